@@ -1,0 +1,30 @@
+//! hmdposer: streaming full-body pose from a headset, two controllers and optional IMUs.
+//!
+//! Data flows one way through modules named after their stage:
+//!
+//! ```text
+//! frame (raw device sample)
+//!   -> frame::ValidFrame         validated at the edge, in the session's convention
+//!   -> convention                converted into the model's z-up world
+//!   -> resample                  device timeline -> exact 60 Hz model ticks
+//!   -> features                  the 135-value HMD-Poser input vector
+//!   -> session                   per-session resampler, feature history, LSTM state
+//!   -> model                     manifest + tract runtime, batched stateful step
+//!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
+//!   -> pose                      what a client receives
+//! ```
+//!
+//! Everything in this crate's core (the modules above) is synchronous and knows nothing of
+//! threads, sockets or async runtimes; front ends adapt it.
+
+pub mod body;
+pub mod convention;
+pub mod features;
+pub mod frame;
+pub mod kinematics;
+pub mod model;
+pub mod npy;
+pub mod pose;
+pub mod resample;
+pub mod rotation;
+pub mod session;

@@ -1,0 +1,262 @@
+//! Minimal `.npy` / `.npz` reading and writing of numeric arrays for fixtures, replay and body
+//! model files. Any integer or float dtype reads into `f64`/`f32`/`i64`; Fortran order is
+//! transposed to C order on read so callers only ever see row-major data.
+
+use std::fs::File;
+use std::io::{self, BufReader, Read};
+use std::path::{Path, PathBuf};
+
+use npyz::{DType, NpyFile, Order, TypeChar, WriterBuilder};
+
+/// A dense row-major array.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NdArray<T> {
+    pub shape: Vec<usize>,
+    pub data: Vec<T>,
+}
+
+impl<T> NdArray<T> {
+    pub fn new(shape: Vec<usize>, data: Vec<T>) -> Self {
+        debug_assert_eq!(shape.iter().product::<usize>(), data.len());
+        Self { shape, data }
+    }
+
+    /// Fails with a message naming `what` unless the shape equals `expected` (`None` = any size).
+    pub fn expect_shape(&self, what: &str, expected: &[Option<usize>]) -> Result<(), NpyError> {
+        let ok = self.shape.len() == expected.len()
+            && self.shape.iter().zip(expected).all(|(s, e)| e.is_none_or(|e| e == *s));
+        if ok {
+            Ok(())
+        } else {
+            let want: Vec<String> = expected
+                .iter()
+                .map(|e| e.map_or("*".to_string(), |v| v.to_string()))
+                .collect();
+            Err(NpyError::Shape {
+                what: what.to_string(),
+                expected: format!("[{}]", want.join(", ")),
+                actual: format!("{:?}", self.shape),
+            })
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum NpyError {
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: io::Error },
+    #[error("{path}: array `{name}` is missing")]
+    Missing { path: PathBuf, name: String },
+    #[error("{path}: array `{name}` has unsupported dtype {dtype}")]
+    DType { path: PathBuf, name: String, dtype: String },
+    #[error("{what}: expected shape {expected}, found {actual}")]
+    Shape { what: String, expected: String, actual: String },
+}
+
+/// Element types an array can be read into.
+pub trait Element: Copy {
+    fn from_f64(v: f64) -> Self;
+    fn from_i64(v: i64) -> Self;
+}
+impl Element for f64 {
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+    fn from_i64(v: i64) -> Self {
+        v as f64
+    }
+}
+impl Element for f32 {
+    fn from_f64(v: f64) -> Self {
+        v as f32
+    }
+    fn from_i64(v: i64) -> Self {
+        v as f32
+    }
+}
+impl Element for i64 {
+    fn from_f64(v: f64) -> Self {
+        v as i64
+    }
+    fn from_i64(v: i64) -> Self {
+        v
+    }
+}
+
+fn decode<T: Element, R: Read>(npy: NpyFile<R>) -> Result<NdArray<T>, String> {
+    let dtype = npy.dtype();
+    let shape: Vec<usize> = npy.shape().iter().map(|&s| s as usize).collect();
+    let fortran = npy.order() == Order::Fortran;
+    let DType::Plain(ts) = &dtype else {
+        return Err(dtype.descr());
+    };
+    let bytes = ts.num_bytes().unwrap_or(0);
+    let err = |e: io::Error| e.to_string();
+    let data: Vec<T> = match (ts.type_char(), bytes) {
+        (TypeChar::Float, 4) => npy.into_vec::<f32>().map_err(err)?.into_iter().map(|v| T::from_f64(v as f64)).collect(),
+        (TypeChar::Float, 8) => npy.into_vec::<f64>().map_err(err)?.into_iter().map(T::from_f64).collect(),
+        (TypeChar::Int, 1) => npy.into_vec::<i8>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 2) => npy.into_vec::<i16>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 4) => npy.into_vec::<i32>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 8) => npy.into_vec::<i64>().map_err(err)?.into_iter().map(T::from_i64).collect(),
+        (TypeChar::Uint, 1) => npy.into_vec::<u8>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 2) => npy.into_vec::<u16>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 4) => npy.into_vec::<u32>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 8) => npy.into_vec::<u64>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Bool, 1) => npy.into_vec::<bool>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        _ => return Err(dtype.descr()),
+    };
+    let data = if fortran && shape.len() > 1 { fortran_to_c(&shape, data) } else { data };
+    Ok(NdArray::new(shape, data))
+}
+
+fn fortran_to_c<T: Copy>(shape: &[usize], data: Vec<T>) -> Vec<T> {
+    let n = data.len();
+    let mut out = Vec::with_capacity(n);
+    let mut idx = vec![0usize; shape.len()];
+    for _ in 0..n {
+        // Fortran offset of the C-order multi-index `idx`.
+        let mut off = 0;
+        let mut stride = 1;
+        for (i, &s) in shape.iter().enumerate() {
+            off += idx[i] * stride;
+            stride *= s;
+        }
+        out.push(data[off]);
+        for d in (0..shape.len()).rev() {
+            idx[d] += 1;
+            if idx[d] < shape[d] {
+                break;
+            }
+            idx[d] = 0;
+        }
+    }
+    out
+}
+
+fn io_err(path: &Path) -> impl FnOnce(io::Error) -> NpyError + '_ {
+    move |source| NpyError::Io { path: path.to_path_buf(), source }
+}
+
+/// Reads a whole `.npy` file.
+pub fn read_npy<T: Element>(path: impl AsRef<Path>) -> Result<NdArray<T>, NpyError> {
+    let path = path.as_ref();
+    let file = File::open(path).map_err(io_err(path))?;
+    let npy = NpyFile::new(BufReader::new(file)).map_err(io_err(path))?;
+    decode(npy).map_err(|dtype| NpyError::DType { path: path.to_path_buf(), name: String::new(), dtype })
+}
+
+/// An opened `.npz` archive (stored or deflated members both work).
+pub struct Npz {
+    path: PathBuf,
+    archive: npyz::npz::NpzArchive<BufReader<File>>,
+}
+
+impl Npz {
+    pub fn open(path: impl AsRef<Path>) -> Result<Self, NpyError> {
+        let path = path.as_ref().to_path_buf();
+        let archive = npyz::npz::NpzArchive::open(&path).map_err(io_err(&path))?;
+        Ok(Self { path, archive })
+    }
+
+    pub fn names(&self) -> Vec<String> {
+        self.archive.array_names().map(str::to_string).collect()
+    }
+
+    pub fn contains(&self, name: &str) -> bool {
+        self.archive.array_names().any(|n| n == name)
+    }
+
+    pub fn read<T: Element>(&mut self, name: &str) -> Result<NdArray<T>, NpyError> {
+        let path = self.path.clone();
+        let npy = self
+            .archive
+            .by_name(name)
+            .map_err(io_err(&path))?
+            .ok_or_else(|| NpyError::Missing { path: path.clone(), name: name.to_string() })?;
+        decode(npy).map_err(|dtype| NpyError::DType { path, name: name.to_string(), dtype })
+    }
+}
+
+/// Writes `data` (row-major, `shape`) as a little-endian `.npy` file.
+pub fn write_npy<T: npyz::AutoSerialize + Copy>(path: impl AsRef<Path>, shape: &[usize], data: &[T]) -> Result<(), NpyError> {
+    let path = path.as_ref();
+    let shape: Vec<u64> = shape.iter().map(|&s| s as u64).collect();
+    let file = io::BufWriter::new(File::create(path).map_err(io_err(path))?);
+    let mut w = npyz::WriteOptions::new().default_dtype().shape(&shape).writer(file).begin_nd().map_err(io_err(path))?;
+    w.extend(data.iter().copied()).map_err(io_err(path))?;
+    w.finish().map_err(io_err(path))
+}
+
+/// Writes several named arrays into one uncompressed `.npz` (readable by `numpy.load`).
+pub struct NpzOut {
+    path: PathBuf,
+    writer: npyz::npz::NpzWriter<io::BufWriter<File>>,
+}
+
+impl NpzOut {
+    pub fn create(path: impl AsRef<Path>) -> Result<Self, NpyError> {
+        let path = path.as_ref().to_path_buf();
+        let writer = npyz::npz::NpzWriter::create(&path).map_err(io_err(&path))?;
+        Ok(Self { path, writer })
+    }
+
+    pub fn add<T: npyz::AutoSerialize + Copy>(&mut self, name: &str, shape: &[usize], data: &[T]) -> Result<(), NpyError> {
+        let shape: Vec<u64> = shape.iter().map(|&s| s as u64).collect();
+        let path = self.path.clone();
+        let opts = zip::write::FileOptions::default().compression_method(zip::CompressionMethod::Stored);
+        let mut w = self
+            .writer
+            .array::<T>(name, opts)
+            .map_err(io_err(&path))?
+            .default_dtype()
+            .shape(&shape)
+            .begin_nd()
+            .map_err(io_err(&path))?;
+        w.extend(data.iter().copied()).map_err(io_err(&path))?;
+        w.finish().map_err(io_err(&path))
+    }
+
+    pub fn finish(mut self) -> Result<(), NpyError> {
+        let path = self.path.clone();
+        self.writer.zip_writer().finish().map(|_| ()).map_err(|e| NpyError::Io { path, source: io::Error::other(e) })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn npy_and_npz_round_trip() {
+        let dir = std::env::temp_dir().join(format!("hmdposer-npy-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let data: Vec<f32> = (0..24).map(|i| i as f32 * 0.5).collect();
+        write_npy(dir.join("a.npy"), &[2, 3, 4], &data).unwrap();
+        let back: NdArray<f32> = read_npy(dir.join("a.npy")).unwrap();
+        assert_eq!(back.shape, vec![2, 3, 4]);
+        assert_eq!(back.data, data);
+
+        let mut out = NpzOut::create(dir.join("b.npz")).unwrap();
+        out.add("x", &[2, 3, 4], &data).unwrap();
+        out.add("k", &[3], &[1i64, -1, 7]).unwrap();
+        out.finish().unwrap();
+        let mut npz = Npz::open(dir.join("b.npz")).unwrap();
+        assert!(npz.contains("x") && npz.contains("k"));
+        let x: NdArray<f64> = npz.read("x").unwrap();
+        assert_eq!(x.data[5], 2.5);
+        let k: NdArray<i64> = npz.read("k").unwrap();
+        assert_eq!(k.data, vec![1, -1, 7]);
+        assert!(matches!(npz.read::<f32>("nope"), Err(NpyError::Missing { .. })));
+        assert!(x.expect_shape("x", &[Some(2), None, Some(4)]).is_ok());
+        assert!(x.expect_shape("x", &[Some(3), None, Some(4)]).is_err());
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn fortran_order_is_transposed() {
+        // shape [2,3]: C order [[0,1,2],[3,4,5]] is stored column-major as 0,3,1,4,2,5.
+        let c = fortran_to_c(&[2, 3], vec![0, 3, 1, 4, 2, 5]);
+        assert_eq!(c, vec![0, 1, 2, 3, 4, 5]);
+    }
+}
