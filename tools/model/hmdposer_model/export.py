@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import warnings
 from pathlib import Path
 from typing import Optional
 
@@ -37,7 +38,11 @@ def export_onnx(model: HMDPoserNet, path: Path) -> None:
     # The fused transformer kernel has no ONNX form; the composite path exports op by op.
     torch.backends.mha.set_fastpath_enabled(False)
     try:
-        with torch.no_grad():
+        with torch.no_grad(), warnings.catch_warnings():
+            # Aimed at LSTMs without state inputs; ours takes h0/c0, so any batch size is safe.
+            warnings.filterwarnings("ignore", message="Exporting a model to ONNX with a batch_size other than 1")
+            # MultiheadAttention's Python shape asserts; the shapes they test are fixed by the config.
+            warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
             torch.onnx.export(
                 folded,
                 example,
