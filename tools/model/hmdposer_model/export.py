@@ -43,6 +43,10 @@ def export_onnx(model: HMDPoserNet, path: Path) -> None:
             warnings.filterwarnings("ignore", message="Exporting a model to ONNX with a batch_size other than 1")
             # MultiheadAttention's Python shape asserts; the shapes they test are fixed by the config.
             warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
+            # Deliberately the TorchScript exporter: dynamo cannot export aten::lstm with a
+            # symbolic time dimension (see docs/model-contract.md).
+            warnings.filterwarnings("ignore", message="You are using the legacy TorchScript-based ONNX export")
+            warnings.filterwarnings("ignore", category=DeprecationWarning, module=r"torch\.onnx")
             torch.onnx.export(
                 folded,
                 example,
