@@ -1,0 +1,49 @@
+"""Skeleton contact sheets (front and side views at several time steps) for eyeballing clips."""
+
+from __future__ import annotations
+
+import numpy as np
+
+BONES = [(0, 1), (0, 2), (0, 3), (1, 4), (2, 5), (3, 6), (4, 7), (5, 8), (6, 9), (7, 10), (8, 11),
+         (9, 12), (9, 13), (9, 14), (12, 15), (13, 16), (14, 17), (16, 18), (17, 19), (18, 20), (19, 21)]
+LEFT = {1, 4, 7, 10, 13, 16, 18, 20}
+
+
+def contact_sheet(joints, path, title, times, fps=60, heading=None):
+    """joints [T,22,3] z-up world. Each column is one time; rows: front and side views in the
+    body's heading frame (front: looking at the person; side: from their right)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    frames = [min(int(t * fps), len(joints) - 1) for t in times]
+    fig, axes = plt.subplots(2, len(frames), figsize=(1.5 * len(frames), 5.6), dpi=80)
+    for col, f in enumerate(frames):
+        j = joints[f]
+        hips = j[1] - j[2]
+        left = np.array([hips[0], hips[1], 0.0]) / max(np.linalg.norm(hips[:2]), 1e-9)
+        fwd = np.cross(left, np.array([0.0, 0.0, 1.0]))
+        centre = j[0] * np.array([1, 1, 0])
+        rel = j - centre
+        views = [(rel @ left, "front"), (rel @ fwd, "side")]  # front: body-left on the right; side: forward to the right
+        for row, (x, name) in enumerate(views):
+            ax = axes[row, col]
+            z = rel[:, 2]
+            for a, b in BONES:
+                colour = "tab:red" if b in LEFT else "tab:blue"
+                ax.plot([x[a], x[b]], [z[a], z[b]], color=colour, lw=2.0)
+            ax.scatter(x, z, s=5, c="k", zorder=3)
+            ax.axhline(0.0, color="0.5", lw=0.8)
+            ax.set_xlim(-0.8, 0.8)
+            ax.set_ylim(-0.05, 2.1)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if row == 0:
+                ax.set_title(f"{f / fps:.1f}s", fontsize=7)
+            if col == 0:
+                ax.set_ylabel(name, fontsize=7)
+    fig.suptitle(title, fontsize=8)
+    fig.tight_layout(pad=0.3)
+    fig.savefig(path)
+    plt.close(fig)
