@@ -66,7 +66,7 @@ class Swing:
 def phase_frequency(speed, style):
     """Gait cycles per second for walking (style 0) and jogging (style 1)."""
     walk = np.clip(0.85 + 0.22 * speed, 0.85, 1.2)
-    run = np.clip(1.3 + 0.06 * speed, 1.3, 1.5)
+    run = np.clip(1.35 + 0.08 * speed, 1.35, 1.6)
     return walk + style * (run - walk)
 
 
@@ -95,8 +95,12 @@ def plan(ctrl, nominal, n, dt, events, rng):
     busy_until = [-1, -1]
     for kind, at, params in events:
         i0 = int(round(at / dt))
+        duration = (2.0 * np.sqrt(2.0 * params["height"] / GRAVITY) if kind == "jump"
+                    else params["duration"])
+        if i0 < 1 or i0 + int(round(duration / dt)) > n - 2:
+            continue  # the clip ends before the jump or kick would
         if kind == "jump":
-            flight = 2.0 * np.sqrt(2.0 * params["height"] / GRAVITY)
+            flight = duration
             i1 = i0 + int(round(flight / dt))
             for foot in (0, 1):
                 swings.append(Swing(foot, i0, i1, params["height"], 0.35, -0.15, "jump"))
@@ -134,11 +138,11 @@ def plan(ctrl, nominal, n, dt, events, rng):
         if cross > last_cross:
             last_cross = cross
             foot = int(cross) % 2
-            if not busy[foot][i]:
-                length = int(round(swing_frac[i] / freq[i] / dt))
+            length = int(round(swing_frac[i] / freq[i] / dt))
+            if not busy[foot][i:i + length + 1].any():
                 stance = (1.0 - swing_frac[i]) / freq[i]
                 end = min(i + length, n - 1)
-                lift = 0.07 + 0.05 * ctrl["style"][i] + 0.02 * min(speed[i], 1.5)
+                lift = 0.07 + 0.15 * ctrl["style"][i] + 0.02 * min(speed[i], 1.5)
                 s = Swing(foot, i, end, lift, 0.55 + 0.2 * ctrl["style"][i], 0.25 - 0.2 * ctrl["style"][i])
                 mid = min(int(round(end + 0.5 * stance / dt)), n - 1)
                 landing[id(s)] = nominal(foot, mid)
@@ -198,6 +202,7 @@ def foot_tracks(geom, swings, landing, initial, n, dt, base_pitch, jump_lift):
     plant = initial
     t_prev_end = 0
     own = sorted(swings, key=lambda s: s.start)
+    own = [s for s in own if s.end > s.start]
     for k, s in enumerate(own):
         land = landing[id(s)] if landing[id(s)] is not None else plant
         flat[t_prev_end:s.start + 1] = plant[0]
@@ -246,7 +251,9 @@ def foot_tracks(geom, swings, landing, initial, n, dt, base_pitch, jump_lift):
             pos[:, 2] += s.lift * bump ** 1.3
             p_s = base_pitch[frames] - s.toe_off * (1 - u) - 0.5 * bump
         else:
-            pos[:, 2] += s.lift * np.sin(np.pi * u) ** 1.2
+            # Lift peaks early in the swing: the trailing foot clears the floor (and in
+            # jogging kicks up behind) before it swings forward.
+            pos[:, 2] += s.lift * np.sin(np.pi * u ** 0.75) ** 1.2
             p_s = base_pitch[frames] - s.toe_off * (1 - u) + s.strike * u + 0.1 * np.sin(np.pi * u)
         ankle[frames] = pos
         rot[frames] = heading(yaw_s) @ rot_x(-p_s)

@@ -52,14 +52,16 @@ def check_clip(clip: dict) -> list[str]:
 
 
 def procedural_clips(body, rng, seconds: float, clip_seconds: tuple, prefix: str):
-    made, rejected = 0.0, 0
+    made, rejected = 0.0, {}
     index = 0
     while made < seconds:
         duration = float(rng.uniform(*clip_seconds))
         clip = procedural.generate(body, rng, duration)
         limits = procedural.limit_violations(clip["local"])
-        if check_clip(clip) or limits["frames_over"]:
-            rejected += 1
+        problems = check_clip(clip) + [f"joint {j} past its limit" for j in limits["joints_over"]]
+        if problems:
+            for problem in problems:
+                rejected[problem] = rejected.get(problem, 0) + 1
             continue
         yield f"{prefix}/{index:05d}", clip
         made += duration

@@ -109,7 +109,7 @@ def generate(body: Body, rng, duration: float, betas=None, kinds=None, in_order=
     for foot, (hip_j, knee_j, ankle_j, toe_j) in enumerate([(1, 4, 7, 10), (2, 5, 8, 11)]):
         ankle, foot_rot, toe, _ = feet[foot]
         hip = pelvis + np.einsum("tij,j->ti", pelvis_rot, hip_rest[foot])
-        knee_pole = normalize(foot_rot[:, :, 2] * np.array([1, 1, 0]) + fwd) + 0.3 * UP
+        knee_pole = normalize(foot_rot[:, :, 2] * np.array([1, 1, 0]) + fwd)
         knee, reached, hinge = two_bone(hip, ankle, knee_pole, st.thigh, st.shank)
         down, front = np.array([0.0, -1.0, 0.0]), np.array([0.0, 0.0, 1.0])
         glob[:, hip_j] = bone_rotation(down, front, knee - hip, hinge_pole(hinge, knee - hip))

@@ -47,3 +47,36 @@ def contact_sheet(joints, path, title, times, fps=60, heading=None):
     fig.tight_layout(pad=0.3)
     fig.savefig(path)
     plt.close(fig)
+
+
+# Contact sheets committed under docs/images/ (procedural clips only: nothing derived from the
+# DeepMimic clips is committed). name: (seed, activities in order, seconds, columns)
+DOC_SHEETS = {
+    "motion_locomotion": (21, ["idle", "walk", "turn", "jog", "walk"], 22.0, 12),
+    "motion_lower_body": (22, ["idle", "squat", "kneel", "lunge", "crouch", "jump", "kick"], 28.0, 14),
+    "motion_upper_body": (23, ["reach", "point", "wave", "two_hand", "lean", "dance"], 24.0, 12),
+}
+
+
+def main() -> None:
+    import argparse
+    import pathlib
+
+    import procedural
+    from skeleton import Body
+
+    parser = argparse.ArgumentParser(description="render the documentation contact sheets")
+    parser.add_argument("--out", type=pathlib.Path,
+                        default=pathlib.Path(__file__).resolve().parents[2] / "docs" / "images")
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+    body = Body()
+    for name, (seed, kinds, seconds, columns) in DOC_SHEETS.items():
+        clip = procedural.generate(body, np.random.default_rng(seed), seconds, kinds=kinds, in_order=True)
+        times = np.linspace(0.5, seconds - 0.5, columns)
+        contact_sheet(clip["joints"], args.out / f"{name}.png", " -> ".join(kinds), times)
+        print(args.out / f"{name}.png")
+
+
+if __name__ == "__main__":
+    main()

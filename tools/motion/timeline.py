@@ -178,7 +178,7 @@ def turn(rng, dur, st):
 
 
 def jog(rng, dur, st):
-    speed = rng.uniform(1.8, 3.2)
+    speed = rng.uniform(1.6, 2.8)
     yaw_rate = rng.choice([0.0, rng.uniform(-0.5, 0.5)])
     env = lambda t: envelope(t, 0.8, dur - 1.6, 0.8)
     return {"v_fwd": lambda t: speed * env(t), "yaw_rate": lambda t: yaw_rate * env(t),
@@ -244,6 +244,8 @@ def jump(rng, dur, st):
     events = []
     t = 0.8
     for _ in range(count):
+        if t > dur - 1.0:
+            break  # land (and recover) inside the segment
         events.append(("jump", t, {"height": rng.uniform(0.1, 0.3), "forward": rng.choice([0.0, rng.uniform(0.2, 0.6)])}))
         t += rng.uniform(1.1, 1.5)
     return {"gaze_pitch": const(0.0)}, events

@@ -1,0 +1,100 @@
+"""Checks of the open body, the generator's kinematics and the input synthesis."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+
+import deepmimic  # noqa: E402
+import inputs  # noqa: E402
+import procedural  # noqa: E402
+from skeleton import (DEFAULT_BODY, Body, axis_angle_to_matrices, forward_kinematics,  # noqa: E402
+                      local_to_global, to_6d)
+
+
+@pytest.fixture(scope="module")
+def body():
+    return Body()
+
+
+@pytest.fixture(scope="module")
+def clip(body):
+    return procedural.generate(body, np.random.default_rng(3), 12.0)
+
+
+def test_body_file_layout(body):
+    with np.load(DEFAULT_BODY) as data:
+        assert data["parents"].dtype == np.int64 and data["parents"].shape == (22,)
+        assert data["joints_template"].shape == (22, 3)
+        assert data["joint_shapedirs"].shape == (22, 3, 16)
+        prov = json.loads(data["provenance"].tobytes())
+    assert prov["source"]["package"] == "anny"
+    assert prov["reconstruction_error"]["held_out"]["max_mm"] < 4.0
+    assert body.parents[0] == -1 and all(body.parents[j] < j for j in range(1, 22))
+
+
+def test_rest_pose_is_smpl_frame_tpose(body):
+    rest = body.rest_joints(np.zeros(16))
+    assert rest[15, 1] > rest[0, 1] > rest[7, 1]  # y up
+    assert rest[1, 0] > 0 > rest[2, 0] and rest[20, 0] > 0.5  # body-left is +x
+    assert rest[10, 2] > rest[7, 2] + 0.05  # toes point +z
+    np.testing.assert_allclose(rest[[16, 18, 20], 1], rest[16, 1])  # arms horizontal
+
+
+def test_fk_from_poses_reproduces_joints(body, clip):
+    local = axis_angle_to_matrices(clip["poses"].reshape(len(clip["poses"]), -1))
+    glob = local_to_global(local, body.parents)
+    joints = forward_kinematics(glob, body.rest_joints(clip["betas"]), body.parents, clip["trans"])
+    np.testing.assert_allclose(joints, clip["joints"], atol=1e-9)
+
+
+def test_clip_respects_floor_and_limits(clip):
+    assert clip["joints"][..., 2].min() >= 0.0
+    assert procedural.limit_violations(clip["local"])["frames_over"] == 0
+
+
+def test_generation_is_deterministic(body):
+    a = procedural.generate(body, np.random.default_rng(11), 4.0)
+    b = procedural.generate(body, np.random.default_rng(11), 4.0)
+    np.testing.assert_array_equal(a["poses"], b["poses"])
+
+
+def test_planted_feet_do_not_slide(clip):
+    for ball in (10, 11):
+        z = clip["joints"][:, ball, 2]
+        touching = (z[1:] < 0.02) & (z[:-1] < 0.02)
+        speed = np.linalg.norm(np.diff(clip["joints"][:, ball, :2], axis=0), axis=1) * 60
+        assert np.percentile(speed[touching], 95) < 0.05
+
+
+def test_synthetic_acc_matches_constant_acceleration():
+    t = np.arange(30)[:, None] / 60.0
+    pos = np.concatenate([0.5 * 2.0 * t**2, np.zeros_like(t), -0.5 * 9.0 * t**2], axis=1)[:, None]
+    acc = inputs.synthetic_acc(pos)
+    np.testing.assert_allclose(acc[1:-1, 0], [[2.0, 0.0, -9.0]] * 28, atol=1e-9)
+    np.testing.assert_array_equal(acc[[0, -1]], 0.0)
+
+
+def test_features_layout(clip):
+    s = inputs.sensor_streams(clip["global"], clip["joints"])
+    feat = inputs.FEATURES(s)
+    assert feat.shape == (len(clip["joints"]) - 1, 135)
+    np.testing.assert_allclose(feat[:, 0:6], to_6d(clip["global"][1:, 15]))
+    np.testing.assert_allclose(feat[:, 24:30], to_6d(clip["global"][1:, 5]))
+    np.testing.assert_allclose(feat[:, 72:75], clip["joints"][1:, 15])
+    np.testing.assert_allclose(feat[:, 81:84], clip["joints"][1:, 15] - clip["joints"][:-1, 15])
+    rel = clip["joints"][1:, 20] - clip["joints"][1:, 15]
+    np.testing.assert_allclose(feat[:, 114:117], np.einsum("tji,tj->ti", clip["global"][1:, 15], rel))
+    assert np.isfinite(feat).all()
+
+
+def test_deepmimic_retarget_stays_above_floor(body):
+    clip = deepmimic.retarget(body, "humanoid3d_walk", np.zeros(16), 0.0)
+    assert clip["joints"][..., 2].min() >= 0.0
+    assert clip["joints"][:, 15, 2].mean() > 1.3
