@@ -186,6 +186,11 @@ def build(args) -> dict:
         "fit": joint_errors_mm(reconstruct(betas_fit, mean, basis), rest_fit),
         "held_out": joint_errors_mm(reconstruct(betas_test, mean, basis), rest_test),
     }
+    # How many components the joints really need (held-out error with the first k).
+    recon["held_out_by_components"] = {
+        str(k): joint_errors_mm(reconstruct(betas_test[:, :k], mean, basis[..., :k]), rest_test)
+        for k in (1, 2, 4, 6, 8, 12)
+    }
 
     phen_map = fit_phenotype_map(betas_fit, phen_fit)
     phen_pred = np.clip(

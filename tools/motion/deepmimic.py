@@ -45,7 +45,7 @@ def read_clip(name: str, cycles: int = 1):
     previous one ended (position and heading)."""
     data = json.loads((motions_dir() / f"{name}.txt").read_text())
     frames = np.asarray(data["Frames"], dtype=np.float64)
-    if data.get("Loop") == "wrap" and cycles > 1:
+    if data.get("Loop") == "wrap" and cycles > 1 and loops_cleanly(frames):
         frames = chain_cycles(frames, cycles)
     times = np.concatenate([[0.0], np.cumsum(frames[:-1, 0])])
     out_t = np.arange(0.0, times[-1], 1.0 / FPS)
@@ -60,6 +60,21 @@ def read_clip(name: str, cycles: int = 1):
             rot = Rotation.from_rotvec(values * np.array([0.0, 0.0, 1.0]))
         parts[key] = Slerp(times, rot)(out_t).as_matrix()
     return root_pos, parts
+
+
+def loops_cleanly(frames: np.ndarray, tolerance_deg: float = 30.0) -> bool:
+    """Whether the last frame's joint rotations match the first's (a true cycle)."""
+    col = 8
+    for _, width in LAYOUT[1:]:
+        a, b = frames[0, col:col + width], frames[-1, col:col + width]
+        col += width
+        if width == 4:
+            angle = 2 * np.arccos(min(1.0, abs(float(np.dot(a, b)))))
+        else:
+            angle = abs(float(a[0] - b[0]))
+        if np.degrees(angle) > tolerance_deg:
+            return False
+    return True
 
 
 def chain_cycles(frames: np.ndarray, cycles: int) -> np.ndarray:
@@ -133,5 +148,5 @@ def floor_offset(joints: np.ndarray) -> np.ndarray:
     base = BALL_CLEARANCE - np.percentile(feet, 5)
     lowest = joints[..., 2].min(axis=1) + base
     extra = np.maximum(0.0, -lowest)
-    extra = np.maximum(gaussian_filter1d(maximum_filter1d(extra, 15), 3), extra)
+    extra = np.maximum(gaussian_filter1d(maximum_filter1d(extra, 41), 8), extra)
     return base + extra
