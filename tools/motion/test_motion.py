@@ -98,3 +98,36 @@ def test_deepmimic_retarget_stays_above_floor(body):
     clip = deepmimic.retarget(body, "humanoid3d_walk", np.zeros(16), 0.0)
     assert clip["joints"][..., 2].min() >= 0.0
     assert clip["joints"][:, 15, 2].mean() > 1.3
+
+
+REFERENCE = pathlib.Path(__file__).resolve().parents[1] / "reference" / "features_ref.py"
+
+
+@pytest.mark.skipif(not REFERENCE.exists(), reason="tools/reference/features_ref.py not in this tree")
+def test_features_match_the_independent_reference(clip):
+    sys.path.insert(0, str(REFERENCE.parent))
+    import features_ref
+
+    s = inputs.sensor_streams(clip["global"], clip["joints"])
+    samples = []
+    for t in range(len(clip["joints"])):
+        frame = {"head": (s["head_rot"][t], s["head_pos"][t], None),
+                 "left_hand": (s["hand_rot"][t, 0], s["hand_pos"][t, 0], None),
+                 "right_hand": (s["hand_rot"][t, 1], s["hand_pos"][t, 1], None)}
+        for k, part in enumerate(("left_leg", "right_leg", "pelvis")):
+            frame[part] = (s["imu_rot"][t, k], None, s["imu_acc"][t, k])
+        samples.append(frame)
+    # The reference emits frame 0 too (identity deltas); prepare_data starts at frame 1.
+    np.testing.assert_allclose(inputs.FEATURES(s), features_ref.features(samples)[1:], atol=1e-12)
+
+
+def test_sensor_noise_leaves_ground_truth_and_shapes(clip):
+    s = inputs.sensor_streams(clip["global"], clip["joints"])
+    noisy = inputs.add_sensor_noise(s, np.random.default_rng(0))
+    for key in s:
+        assert noisy[key].shape == s[key].shape
+    err = np.linalg.norm(noisy["head_pos"] - s["head_pos"], axis=1)
+    assert 0.001 < err.mean() < 0.006
+    r = np.swapaxes(s["imu_rot"], -1, -2) @ noisy["imu_rot"]
+    angle = np.degrees(np.arccos(np.clip((np.trace(r, axis1=-2, axis2=-1) - 1) / 2, -1, 1)))
+    assert 0.2 < angle.mean() < 6.0
