@@ -248,7 +248,16 @@ def jump(rng, dur, st):
             break  # land (and recover) inside the segment
         events.append(("jump", t, {"height": rng.uniform(0.1, 0.3), "forward": rng.choice([0.0, rng.uniform(0.2, 0.6)])}))
         t += rng.uniform(1.1, 1.5)
-    return {"gaze_pitch": const(0.0)}, events
+    takeoffs = np.array([at for _, at, _ in events])
+    bump = lambda u, centre, width: np.exp(-(((u - centre) / width) ** 2))
+
+    def hand(t):
+        # Arms swing back while crouching for the take-off, then forward and up.
+        u = t[:, None] - takeoffs[None, :]
+        swing = (-0.6 * bump(u, -0.2, 0.12) + 1.9 * bump(u, 0.12, 0.18)).sum(axis=1)
+        return np.stack([np.full_like(t, 0.12), -np.cos(swing), np.sin(swing) + 0.08], axis=1) * 0.95 * st.arm
+    env = lambda t: envelope(t, 0.4, dur - 0.8, 0.4)
+    return {"gaze_pitch": const(0.0), "hand_l": hand, "hand_r": hand, "arm_l": env, "arm_r": env}, events
 
 
 def kick(rng, dur, st):
