@@ -74,7 +74,8 @@ def plan(ctrl, nominal, n, dt, events, rng):
     """Swings per foot and the plant each swing lands on.
 
     `nominal(foot, frame)` gives the wanted plant (flat ankle xy, yaw) at a frame.
-    Returns (swings, landing) with landing[i] = (xy, yaw) of swing i, plus the gait phase.
+    Returns (swings, landing, phase, moving): landing[id(swing)] = (xy, yaw) or None for a
+    kick (back to where it started), the gait phase [n] and the locomotion weight [n].
     """
     speed = np.hypot(ctrl["v_fwd"], ctrl["v_side"])
     moving = np.maximum(np.clip((speed - 0.06) / 0.15, 0, 1),
@@ -92,7 +93,6 @@ def plan(ctrl, nominal, n, dt, events, rng):
 
     scripted = []  # frames owned by jumps/kicks: no gait or corrective step starts there
     swings: list[Swing] = []
-    busy_until = [-1, -1]
     for kind, at, params in events:
         i0 = int(round(at / dt))
         duration = (2.0 * np.sqrt(2.0 * params["height"] / GRAVITY) if kind == "jump"
@@ -110,8 +110,6 @@ def plan(ctrl, nominal, n, dt, events, rng):
             i1 = i0 + int(round(params["duration"] / dt))
             swings.append(Swing(foot, i0, i1, params["height"], 0.2, 0.0, "kick", params["reach"]))
             scripted.append((i0 - int(0.3 / dt), i1 + int(0.3 / dt)))
-    for s in swings:
-        busy_until[s.foot] = max(busy_until[s.foot], s.end)
     in_script = np.zeros(n, dtype=bool)
     for a, b in scripted:
         in_script[max(a, 0):max(b, 0)] = True
@@ -124,12 +122,8 @@ def plan(ctrl, nominal, n, dt, events, rng):
     last_cross = np.floor(phase[0] * 2)
     cooldown = 0
     landing = {}
-    for s in swings:
-        xy, yaw = nominal(s.foot, s.end)
-        if s.kind == "kick":
-            landing[id(s)] = None
-        else:
-            landing[id(s)] = (xy, yaw)
+    for s in swings:  # a kick returns to its own plant (None); a jump lands on the stance
+        landing[id(s)] = None if s.kind == "kick" else nominal(s.foot, s.end)
     for i in range(1, n):
         cross = np.floor(phase[i] * 2)
         if in_script[i]:
@@ -201,8 +195,7 @@ def foot_tracks(geom, swings, landing, initial, n, dt, base_pitch, jump_lift):
     ankle_override = {}
     plant = initial
     t_prev_end = 0
-    own = sorted(swings, key=lambda s: s.start)
-    own = [s for s in own if s.end > s.start]
+    own = sorted((s for s in swings if s.end > s.start), key=lambda s: s.start)
     for k, s in enumerate(own):
         land = landing[id(s)] if landing[id(s)] is not None else plant
         flat[t_prev_end:s.start + 1] = plant[0]
@@ -221,7 +214,7 @@ def foot_tracks(geom, swings, landing, initial, n, dt, base_pitch, jump_lift):
         t_prev_end = s.end
     flat[t_prev_end:] = plant[0]
     yaw[t_prev_end:] = plant[1]
-    if own and len(own) and own[-1].strike and t_prev_end < n:
+    if own and t_prev_end < n:
         fade = np.clip(np.arange(n - t_prev_end) * dt / 0.12, 0, 1)
         pitch[t_prev_end:] += own[-1].strike * (1 - minjerk(fade))
 

@@ -17,7 +17,6 @@ DT = 1.0 / FPS
 KNEEL_PITCH = 1.0  # toes tucked under: heel raised by ~57 degrees on the kneeling foot
 KNEE_CLEARANCE = 0.07
 BETA_CLIP = 2.5
-UP = np.array([0.0, 0.0, 1.0])
 MAX_REACH_DROP = 0.12  # beyond this a foot is left short of its target rather than the pelvis sinking
 
 # Largest rotation (rad) of each joint's local rotation relative to the rest pose.
@@ -136,7 +135,9 @@ def generate(body: Body, rng, duration: float, betas=None, kinds=None, in_order=
     labels = activity_labels(segments, n)
     return {"poses": matrices_to_axis_angle(local), "trans": pelvis - rest[0], "betas": betas,
             "joints": joints, "local": local, "global": glob, "contact": contact,
-            "activities": labels, "ankle_targets": np.stack([feet[0][0], feet[1][0]], 1)}
+            "activities": labels, "ankle_targets": np.stack([feet[0][0], feet[1][0]], 1),
+            "segments": [(seg.kind, seg.start, seg.end) for seg in segments],
+            "events": [(kind, at, params) for kind, at, params in events]}
 
 
 def kneel_foot_offset(geom: FootGeometry, st: Static) -> float:

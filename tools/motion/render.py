@@ -50,12 +50,27 @@ def contact_sheet(joints, path, title, times, fps=60, heading=None):
 
 
 # Contact sheets committed under docs/images/ (procedural clips only: nothing derived from the
-# DeepMimic clips is committed). name: (seed, activities in order, seconds, columns)
+# DeepMimic clips is committed). name: (seed, activities in order, seconds)
 DOC_SHEETS = {
-    "motion_locomotion": (21, ["idle", "walk", "turn", "jog", "walk"], 22.0, 12),
-    "motion_lower_body": (22, ["idle", "squat", "kneel", "lunge", "crouch", "jump", "kick"], 28.0, 14),
-    "motion_upper_body": (23, ["reach", "point", "wave", "two_hand", "lean", "dance"], 24.0, 12),
+    "motion_locomotion": (21, ["idle", "walk", "turn", "jog", "walk"], 22.0),
+    "motion_lower_body": (22, ["squat", "kneel", "lunge", "crouch", "jump", "kick"], 26.0),
+    "motion_upper_body": (23, ["reach", "point", "wave", "two_hand", "lean", "dance"], 24.0),
 }
+
+
+def telling_times(clip) -> list[float]:
+    """Two moments per activity (a third and two thirds in), jumps in flight, kicks at full
+    extension: the frames that show what each activity looks like."""
+    times = []
+    for kind, start, end in clip["segments"]:
+        events = [(k, at, p) for k, at, p in clip["events"] if start <= at < end]
+        if events:
+            for k, at, p in events[:2]:
+                times.append(at + (0.15 if k == "jump" else p["duration"] / 2))
+        else:
+            times += [start + (end - start) / 3, start + 2 * (end - start) / 3]
+    last = len(clip["joints"]) / 60 - 0.1
+    return [t for t in times if t < last]
 
 
 def main() -> None:
@@ -71,10 +86,11 @@ def main() -> None:
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     body = Body()
-    for name, (seed, kinds, seconds, columns) in DOC_SHEETS.items():
+    for name, (seed, kinds, seconds) in DOC_SHEETS.items():
         clip = procedural.generate(body, np.random.default_rng(seed), seconds, kinds=kinds, in_order=True)
-        times = np.linspace(0.5, seconds - 0.5, columns)
-        contact_sheet(clip["joints"], args.out / f"{name}.png", " -> ".join(kinds), times)
+        times = telling_times(clip)
+        title = " | ".join(f"{k} {a:.1f}-{b:.1f}s" for k, a, b in clip["segments"] if a < seconds)
+        contact_sheet(clip["joints"], args.out / f"{name}.png", title, times)
         print(args.out / f"{name}.png")
 
 
