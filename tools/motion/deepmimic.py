@@ -39,12 +39,14 @@ def clip_names() -> list[str]:
     return sorted(p.stem for p in motions_dir().glob("humanoid3d_*.txt"))
 
 
-def read_clip(name: str, cycles: int = 1):
+def read_clip(name: str, cycles: int = 1, mirror: bool = False):
     """Per-key frames resampled to 60 Hz: root position [T,3] and rotation matrices.
     Looping ("wrap") clips are chained `cycles` times, each cycle continuing from where the
-    previous one ended (position and heading)."""
+    previous one ended (position and heading); `mirror` swaps the body's left and right."""
     data = json.loads((motions_dir() / f"{name}.txt").read_text())
     frames = np.asarray(data["Frames"], dtype=np.float64)
+    if mirror:
+        frames = mirrored(frames)
     if data.get("Loop") == "wrap" and cycles > 1 and loops_cleanly(frames):
         frames = chain_cycles(frames, cycles)
     times = np.concatenate([[0.0], np.cumsum(frames[:-1, 0])])
@@ -60,6 +62,31 @@ def read_clip(name: str, cycles: int = 1):
             rot = Rotation.from_rotvec(values * np.array([0.0, 0.0, 1.0]))
         parts[key] = Slerp(times, rot)(out_t).as_matrix()
     return root_pos, parts
+
+
+def columns() -> dict:
+    """Column slice of every key in a frame row."""
+    out, col = {}, 4
+    for key, width in LAYOUT:
+        out[key] = slice(col, col + width)
+        col += width
+    return out
+
+
+def mirrored(frames: np.ndarray) -> np.ndarray:
+    """Reflect the motion across the body's sagittal plane (DeepMimic z = body right) and swap
+    sides. A rotation vector w reflects to (-wx, -wy, wz), so quaternions (w, x, y, z) become
+    (w, -x, -y, z); the 1-DoF knee and elbow angles (about z) are unchanged."""
+    out = frames.copy()
+    out[:, 3] = -frames[:, 3]  # root position z
+    cols = columns()
+    for key, width in LAYOUT:
+        source = key if key in ("root", "chest", "neck") else ("l_" if key[0] == "r" else "r_") + key[2:]
+        values = frames[:, cols[source]].copy()
+        if width == 4:
+            values[:, 1:3] *= -1.0
+        out[:, cols[key]] = values
+    return out
 
 
 def loops_cleanly(frames: np.ndarray, tolerance_deg: float = 30.0) -> bool:
@@ -104,9 +131,9 @@ def fractional(mats: np.ndarray, fraction: float) -> np.ndarray:
 
 
 def retarget(body: Body, name: str, betas: np.ndarray, yaw: float, offset_xy=(0.0, 0.0),
-             cycles: int = 4) -> dict:
+             cycles: int = 4, mirror: bool = False) -> dict:
     """One DeepMimic clip on the open body with the given shape and heading."""
-    root_pos, dm = read_clip(name, cycles)
+    root_pos, dm = read_clip(name, cycles, mirror)
     n = len(root_pos)
     rest = body.rest_joints(betas)
     local = np.tile(np.eye(3), (n, 22, 1, 1))

@@ -73,11 +73,12 @@ def deepmimic_clips(body, rng, names, variants: int):
     for name in names:
         for v in range(variants):
             betas = procedural.sample_betas(rng)
+            mirror = v % 2 == 1  # every other variant is the left-right mirror image
             clip = deepmimic.retarget(body, name, betas, float(rng.uniform(0, 2 * np.pi)),
-                                      tuple(rng.uniform(-1, 1, 2)))
+                                      tuple(rng.uniform(-1, 1, 2)), mirror=mirror)
             if check_clip(clip):
                 continue
-            yield f"deepmimic/{name}/{v}", clip
+            yield f"deepmimic/{name}/{v}{'m' if mirror else ''}", clip
 
 
 def write_split(path: pathlib.Path, records: list[dict], meta: dict) -> None:

@@ -131,3 +131,13 @@ def test_sensor_noise_leaves_ground_truth_and_shapes(clip):
     r = np.swapaxes(s["imu_rot"], -1, -2) @ noisy["imu_rot"]
     angle = np.degrees(np.arccos(np.clip((np.trace(r, axis1=-2, axis2=-1) - 1) / 2, -1, 1)))
     assert 0.2 < angle.mean() < 6.0
+
+
+def test_deepmimic_mirror_swaps_sides_and_is_an_involution():
+    import json as _json
+    frames = np.asarray(_json.loads((deepmimic.motions_dir() / "humanoid3d_punch.txt").read_text())["Frames"])
+    twice = deepmimic.mirrored(deepmimic.mirrored(frames))
+    np.testing.assert_array_equal(twice, frames)
+    cols = deepmimic.columns()
+    once = deepmimic.mirrored(frames)
+    np.testing.assert_array_equal(once[:, cols["l_elbow"]], frames[:, cols["r_elbow"]])
