@@ -14,6 +14,8 @@ from skeleton import R_UP
 
 GRAVITY = 9.81
 BALL_CLEARANCE = 0.015  # ball joint height above the floor with the foot flat
+MIN_PLANT_GAP = 0.16  # closest two planted ankles may stand (horizontal)
+SWING_BOW = 0.035  # outward bow of a stepping foot's path at mid-swing
 
 
 @dataclass
@@ -21,6 +23,7 @@ class FootGeometry:
     ball: np.ndarray  # ankle -> ball joint, body frame
     heel: np.ndarray  # ankle -> heel contact point, body frame
     ball_floor: np.ndarray  # ankle -> floor point under the ball, body frame
+    side: float  # +1 left foot, -1 right foot
 
     @classmethod
     def from_rest(cls, rest: np.ndarray, side: int) -> "FootGeometry":
@@ -28,7 +31,7 @@ class FootGeometry:
         vec = rest[ball] - rest[ankle]
         height = BALL_CLEARANCE - vec[1]
         return cls(ball=vec, heel=np.array([0.0, -height, -0.055]),
-                   ball_floor=vec + np.array([0.0, -BALL_CLEARANCE, 0.0]))
+                   ball_floor=vec + np.array([0.0, -BALL_CLEARANCE, 0.0]), side=float(side))
 
     @property
     def ankle_height(self) -> float:
@@ -139,7 +142,8 @@ def plan(ctrl, nominal, n, dt, events, rng):
                 lift = 0.07 + 0.15 * ctrl["style"][i] + 0.02 * min(speed[i], 1.5)
                 s = Swing(foot, i, end, lift, 0.55 + 0.2 * ctrl["style"][i], 0.25 - 0.2 * ctrl["style"][i])
                 mid = min(int(round(end + 0.5 * stance / dt)), n - 1)
-                landing[id(s)] = nominal(foot, mid)
+                landing[id(s)] = apart(nominal(foot, mid), current_plant(1 - foot, end, swings, landing, plants),
+                                       1.0 - 2.0 * foot)
                 swings.append(s)
                 busy[foot][i:end + 1] = True
                 cooldown = int(0.15 / dt)
@@ -162,12 +166,28 @@ def plan(ctrl, nominal, n, dt, events, rng):
             if end - i < 5 or busy[worst][i:end + 1].any() or busy[1 - worst][i:end + 1].any():
                 continue
             s = Swing(worst, i, end, 0.05 + 0.04 * min(worst_dev, 1.0), 0.12, 0.08)
-            landing[id(s)] = nominal(worst, min(end + int(0.2 / dt), n - 1))
+            landing[id(s)] = apart(nominal(worst, min(end + int(0.2 / dt), n - 1)),
+                                   current_plant(1 - worst, end, swings, landing, plants), 1.0 - 2.0 * worst)
             swings.append(s)
             busy[worst][i:end + 1] = True
             cooldown = int(0.1 / dt)
     swings.sort(key=lambda s: (s.foot, s.start))
     return swings, landing, phase, moving
+
+
+def apart(plant, other, side, gap=MIN_PLANT_GAP):
+    """The plant kept on its own side of the other foot's plant (no cross-over stance) and at
+    least `gap` away from it. `side` is +1 for the left foot."""
+    xy, yaw = plant
+    left = np.array([np.cos(yaw), np.sin(yaw)])  # heading(yaw) maps body-left x to this
+    lateral = side * float((xy - other[0]) @ left)
+    if lateral < 0.8 * gap:
+        xy = xy + side * (0.8 * gap - lateral) * left
+    offset = xy - other[0]
+    dist = float(np.linalg.norm(offset))
+    if dist < gap:
+        xy = other[0] + offset / dist * gap
+    return xy, yaw
 
 
 def wrap(angle):
@@ -245,8 +265,11 @@ def foot_tracks(geom, swings, landing, initial, n, dt, base_pitch, jump_lift):
             p_s = base_pitch[frames] - s.toe_off * (1 - u) - 0.5 * bump
         else:
             # Lift peaks early in the swing: the trailing foot clears the floor (and in
-            # jogging kicks up behind) before it swings forward.
+            # jogging kicks up behind) before it swings forward. The path bows outward so
+            # that it never cuts across the stance foot on curves and side steps.
             pos[:, 2] += s.lift * np.sin(np.pi * u ** 0.75) ** 1.2
+            outward = geom.side * heading(yaw_s)[:, :, 0]
+            pos += outward * (SWING_BOW * np.sin(np.pi * u))[:, None]
             p_s = base_pitch[frames] - s.toe_off * (1 - u) + s.strike * u + 0.1 * np.sin(np.pi * u)
         ankle[frames] = pos
         rot[frames] = heading(yaw_s) @ rot_x(-p_s)

@@ -17,6 +17,7 @@ DT = 1.0 / FPS
 KNEEL_PITCH = 1.0  # toes tucked under: heel raised by ~57 degrees on the kneeling foot
 KNEE_CLEARANCE = 0.07
 BETA_CLIP = 2.5
+MIN_FOOT_GAP = 0.17  # closest horizontal ankle distance while one foot swings past the other
 MAX_REACH_DROP = 0.12  # beyond this a foot is left short of its target rather than the pelvis sinking
 
 # Largest rotation (rad) of each joint's local rotation relative to the rest pose.
@@ -85,6 +86,8 @@ def generate(body: Body, rng, duration: float, betas=None, kinds=None, in_order=
         feet.append(foot_tracks(geoms[foot], [w for w in swings if w.foot == foot], landing,
                                 initial, n, DT, base_pitch, jump_lift))
 
+    keep_feet_apart(feet)
+
     # Pelvis: height from the controls, gait bob/sway/rotation, jumps.
     gait = gaussian_filter1d(moving, 6)
     cyc = 2 * np.pi * phase
@@ -138,6 +141,18 @@ def generate(body: Body, rng, duration: float, betas=None, kinds=None, in_order=
             "activities": labels, "ankle_targets": np.stack([feet[0][0], feet[1][0]], 1),
             "segments": [(seg.kind, seg.start, seg.end) for seg in segments],
             "events": [(kind, at, params) for kind, at, params in events]}
+
+
+def keep_feet_apart(feet) -> None:
+    """Push a swinging ankle out of a horizontal disc around the planted one (in place), so
+    that fast turns and side steps never sweep one leg through the other."""
+    for swing, stance in ((0, 1), (1, 0)):
+        ankle, other = feet[swing][0], feet[stance][0]
+        moving = ~feet[swing][3] & feet[stance][3]
+        gap = (ankle - other)[:, :2]
+        dist = np.linalg.norm(gap, axis=1)
+        push = moving & (dist < MIN_FOOT_GAP) & (dist > 1e-6)
+        ankle[push, :2] = other[push, :2] + gap[push] / dist[push, None] * MIN_FOOT_GAP
 
 
 def kneel_foot_offset(geom: FootGeometry, st: Static) -> float:
