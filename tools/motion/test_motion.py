@@ -141,3 +141,19 @@ def test_deepmimic_mirror_swaps_sides_and_is_an_involution():
     cols = deepmimic.columns()
     once = deepmimic.mirrored(frames)
     np.testing.assert_array_equal(once[:, cols["l_elbow"]], frames[:, cols["r_elbow"]])
+
+
+def segment_distance(p1, q1, p2, q2, samples=11):
+    s = np.linspace(0.0, 1.0, samples)[None, :, None]
+    a = p1[:, None] + (q1 - p1)[:, None] * s
+    b = p2[:, None] + (q2 - p2)[:, None] * s
+    return np.linalg.norm(a[:, :, None] - b[:, None, :], axis=-1).min(axis=(1, 2))
+
+
+def test_legs_never_pass_through_each_other(body):
+    clip = procedural.generate(body, np.random.default_rng(5), 24.0,
+                               kinds=["dance", "turn", "walk"], in_order=True)
+    j = clip["joints"]
+    shanks = segment_distance(j[:, 4], j[:, 7], j[:, 5], j[:, 8])
+    feet = segment_distance(j[:, 7], j[:, 10], j[:, 8], j[:, 11])
+    assert min(shanks.min(), feet.min()) > 0.05
