@@ -179,6 +179,8 @@ def apart(plant, other, side, gap=MIN_PLANT_GAP):
     """The plant kept on its own side of the other foot's plant (no cross-over stance) and at
     least `gap` away from it. `side` is +1 for the left foot."""
     xy, yaw = plant
+    # Feet turned toward each other (while turning) need more room for the toes.
+    gap = gap + 0.15 * abs(wrap(yaw - other[1]))
     left = np.array([np.cos(yaw), np.sin(yaw)])  # heading(yaw) maps body-left x to this
     lateral = side * float((xy - other[0]) @ left)
     if lateral < 0.8 * gap:

@@ -172,7 +172,7 @@ def walk(rng, dur, st):
 
 
 def turn(rng, dur, st):
-    rate = rng.choice([-1, 1]) * rng.uniform(0.8, 2.0)
+    rate = rng.choice([-1, 1]) * rng.uniform(0.8, 1.6)
     env = lambda t: envelope(t, 0.4, dur - 0.8, 0.4)
     return {"yaw_rate": lambda t: rate * env(t), "gaze_yaw": lambda t: 0.4 * np.sign(rate) * env(t)}, []
 
