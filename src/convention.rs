@@ -199,8 +199,8 @@ mod tests {
     fn unity_and_openxr_agree_on_the_same_physical_pose() {
         // A device turned 30 degrees to the user's left: about +y in OpenXR, about -y in Unity
         // (left-handed rotation sense flips with the handedness).
-        let xr = DQuat::from_rotation_y(0.5236);
-        let unity = DQuat::from_rotation_y(-0.5236);
+        let xr = DQuat::from_rotation_y(std::f64::consts::FRAC_PI_6);
+        let unity = DQuat::from_rotation_y(-std::f64::consts::FRAC_PI_6);
         let a = Convention::OpenXr.joint_rotation_to_model(xr);
         let b = Convention::Unity.joint_rotation_to_model(unity);
         assert!(same_rotation(a, b));

@@ -292,3 +292,38 @@ fn rejected_frames_leave_the_session_untouched() {
         assert!(err < GOLDEN_TOLERANCE, "tick {k} feature {i}");
     }
 }
+
+#[test]
+fn the_worked_example_of_docs_conventions_holds() {
+    let frame: Frame = serde_json::from_str(
+        r#"{"time_s": 0.0, "head": {"position": [0.1, 1.65, -0.2], "orientation": [0, 0.258819, 0, 0.965926]}}"#,
+    )
+    .unwrap();
+    let out = Pipeline::new(Convention::OpenXr).run(&[frame], Scenario::Hmd);
+    let f = &out[0].1;
+    let want = [
+        (
+            features::GLOBAL_ROTATIONS.start,
+            [-0.866025, -0.5, 0.0, 0.0, 0.0, 1.0],
+        ),
+        (
+            features::ROTATION_DELTAS.start,
+            [1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+        ),
+    ];
+    for (start, values) in want {
+        for (i, v) in values.iter().enumerate() {
+            assert!(
+                (f[start + i] as f64 - v).abs() < 1e-5,
+                "feature {}",
+                start + i
+            );
+        }
+    }
+    let position = &f[features::POSITIONS][..3];
+    assert!(position
+        .iter()
+        .zip([0.1, 0.2, 1.65])
+        .all(|(g, w)| (*g as f64 - w).abs() < 1e-6));
+    assert!(f[features::POSITION_DELTAS][..3].iter().all(|&v| v == 0.0));
+}
