@@ -248,15 +248,18 @@ pub fn validate(
         }
     }
     let head = match frame.head {
-        Some(p) if p.tracked => pose(&p, Device::Head, settings)?,
+        Some(p) if p.tracked => model_pose(&p, Device::Head, settings)?,
         _ => return Err(FrameError::HeadNotTracked),
     };
     let hand = |p: &Option<TrackedPose>, device| match p {
-        Some(p) if p.tracked => pose(p, device, settings).map(Some),
+        Some(p) if p.tracked => model_pose(p, device, settings).map(Some),
         _ => Ok(None),
     };
-    let imu =
-        |s: &Option<ImuSample>, device| s.as_ref().map(|s| imu(s, device, settings)).transpose();
+    let imu = |s: &Option<ImuSample>, device| {
+        s.as_ref()
+            .map(|s| model_imu(s, device, settings))
+            .transpose()
+    };
     Ok(ValidFrame {
         time_s: frame.time_s,
         seq: frame.seq,
@@ -269,7 +272,11 @@ pub fn validate(
     })
 }
 
-fn pose(p: &TrackedPose, device: Device, settings: &InputSettings) -> Result<Pose, FrameError> {
+fn model_pose(
+    p: &TrackedPose,
+    device: Device,
+    settings: &InputSettings,
+) -> Result<Pose, FrameError> {
     let position = finite_vector(&p.position, device, "position")?;
     let orientation = unit_quaternion(&p.orientation, device)?;
     if position.length() > MAX_POSITION_M {
@@ -286,7 +293,11 @@ fn pose(p: &TrackedPose, device: Device, settings: &InputSettings) -> Result<Pos
     })
 }
 
-fn imu(s: &ImuSample, device: Device, settings: &InputSettings) -> Result<ImuReading, FrameError> {
+fn model_imu(
+    s: &ImuSample,
+    device: Device,
+    settings: &InputSettings,
+) -> Result<ImuReading, FrameError> {
     let orientation = unit_quaternion(&s.orientation, device)?;
     let acceleration = finite_vector(&s.acceleration, device, "acceleration")?;
     if acceleration.length() > MAX_ACCELERATION {
