@@ -90,6 +90,8 @@ impl Default for Resampler {
 }
 
 impl Resampler {
+    /// `max_gap_s` should span a few device sample intervals: below one interval every sample
+    /// is a gap and every tick a reset tick.
     pub fn new(max_gap_s: f64) -> Self {
         Resampler {
             max_gap_s,
