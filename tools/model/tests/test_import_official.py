@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import onnxruntime as ort
 import pytest
@@ -80,3 +84,16 @@ def test_not_a_checkpoint_is_rejected(tmp_path):
     torch.save([1, 2, 3], path)
     with pytest.raises(CheckpointError, match="state_dict"):
         load_checkpoint(path)
+
+
+def test_cli_reports_bad_checkpoint_without_traceback(tmp_path):
+    path = tmp_path / "garbage.pt"
+    path.write_bytes(b"not a checkpoint")
+    script = Path(__file__).resolve().parents[1] / "import_official.py"
+    result = subprocess.run(
+        [sys.executable, str(script), str(path), str(tmp_path / "out")], capture_output=True, text=True, timeout=120
+    )
+    assert result.returncode != 0
+    assert "import_official: cannot load checkpoint" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert not (tmp_path / "out").exists()
