@@ -18,19 +18,37 @@ fn fixture_frame() -> (BodyModel, Vec<f32>, Vec<f32>) {
     let pose6d: NdArray<f32> = golden.read("pose6d").expect("pose6d");
     let betas: NdArray<f32> = golden.read("betas").expect("betas");
     // Frame 5: a random pose with non-zero betas.
-    (body, pose6d.data[5 * POSE6D_LEN..6 * POSE6D_LEN].to_vec(), betas.data[5 * 16..6 * 16].to_vec())
+    (
+        body,
+        pose6d.data[5 * POSE6D_LEN..6 * POSE6D_LEN].to_vec(),
+        betas.data[5 * 16..6 * 16].to_vec(),
+    )
 }
 
 fn bench_pose(c: &mut Criterion) {
     let (body, pose6d, betas) = fixture_frame();
     let head = DVec3::new(0.1, -0.2, 1.65);
     c.bench_function("Pose::from_model_output", |b| {
-        b.iter(|| Pose::from_model_output(black_box(&body), black_box(&pose6d), black_box(&betas), Some(head)))
+        b.iter(|| {
+            Pose::from_model_output(
+                black_box(&body),
+                black_box(&pose6d),
+                black_box(&betas),
+                Some(head),
+            )
+        })
     });
     let pose6d: [f32; POSE6D_LEN] = pose6d.try_into().unwrap();
     let betas: [f32; 16] = betas.try_into().unwrap();
     c.bench_function("forward_kinematics", |b| {
-        b.iter(|| forward_kinematics(black_box(&body), black_box(&pose6d), black_box(&betas), Some(head)))
+        b.iter(|| {
+            forward_kinematics(
+                black_box(&body),
+                black_box(&pose6d),
+                black_box(&betas),
+                Some(head),
+            )
+        })
     });
 }
 

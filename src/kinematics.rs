@@ -50,7 +50,11 @@ impl Skeleton {
             global[i] = global[parent] * local[i];
             joints[i] = global[parent] * (rest[i] - rest[parent]) + joints[parent];
         }
-        Self { local, global, joints }
+        Self {
+            local,
+            global,
+            joints,
+        }
     }
 
     /// Translates every joint so the head joint lands on `head`, as the official evaluation

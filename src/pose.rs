@@ -14,7 +14,10 @@ pub struct Pose {
     /// Rotation of each joint relative to its parent, quaternion (x, y, z, w) with w >= 0.
     pub local_quats: [[f32; 4]; NUM_JOINTS],
     /// The network's raw 6D output, for clients that retarget from it themselves.
-    #[serde(serialize_with = "serialize_pose6d", skip_serializing_if = "Option::is_none")]
+    #[serde(
+        serialize_with = "serialize_pose6d",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub pose6d: Option<[f32; POSE6D_LEN]>,
     /// World rotation of each joint, quaternion (x, y, z, w) with w >= 0.
     pub global_quats: [[f32; 4]; NUM_JOINTS],
@@ -28,7 +31,11 @@ pub struct Pose {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseError {
     #[error("`{field}` has {actual} values, expected {expected}")]
-    Length { field: &'static str, expected: usize, actual: usize },
+    Length {
+        field: &'static str,
+        expected: usize,
+        actual: usize,
+    },
     #[error("`{field}` holds a non-finite value at index {index}")]
     NonFinite { field: &'static str, index: usize },
 }
@@ -53,7 +60,11 @@ impl Pose {
     }
 
     /// Packs an already posed skeleton.
-    pub fn from_skeleton(skeleton: &Skeleton, pose6d: Option<[f32; POSE6D_LEN]>, betas: [f32; NUM_BETAS]) -> Pose {
+    pub fn from_skeleton(
+        skeleton: &Skeleton,
+        pose6d: Option<[f32; POSE6D_LEN]>,
+        betas: [f32; NUM_BETAS],
+    ) -> Pose {
         Pose {
             local_quats: skeleton.local.map(|m| quat_xyzw(&m)),
             pose6d,
@@ -69,9 +80,15 @@ fn quat_xyzw(m: &DMat3) -> [f32; 4] {
     quat_from_mat(m).as_quat().to_array()
 }
 
-fn fixed<'a, const N: usize>(field: &'static str, values: &'a [f32]) -> Result<&'a [f32; N], PoseError> {
-    let array: &[f32; N] =
-        values.try_into().map_err(|_| PoseError::Length { field, expected: N, actual: values.len() })?;
+fn fixed<'a, const N: usize>(
+    field: &'static str,
+    values: &'a [f32],
+) -> Result<&'a [f32; N], PoseError> {
+    let array: &[f32; N] = values.try_into().map_err(|_| PoseError::Length {
+        field,
+        expected: N,
+        actual: values.len(),
+    })?;
     finite(field, array.iter().map(|&v| f64::from(v)))?;
     Ok(array)
 }
@@ -84,7 +101,10 @@ fn finite(field: &'static str, values: impl IntoIterator<Item = f64>) -> Result<
 }
 
 /// serde derives arrays only up to 32 elements; 132 goes out as a plain sequence.
-fn serialize_pose6d<S: Serializer>(pose6d: &Option<[f32; POSE6D_LEN]>, serializer: S) -> Result<S::Ok, S::Error> {
+fn serialize_pose6d<S: Serializer>(
+    pose6d: &Option<[f32; POSE6D_LEN]>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
     match pose6d {
         Some(values) => serializer.collect_seq(values),
         None => serializer.serialize_none(),
@@ -106,14 +126,20 @@ mod tests {
     }
 
     fn identity_pose() -> Vec<f32> {
-        IDENTITY_6D.iter().map(|&v| v as f32).cycle().take(POSE6D_LEN).collect()
+        IDENTITY_6D
+            .iter()
+            .map(|&v| v as f32)
+            .cycle()
+            .take(POSE6D_LEN)
+            .collect()
     }
 
     #[test]
     fn pose_packs_fk_output_in_f32() {
         let pose6d = identity_pose();
         let head = DVec3::new(0.0, 0.0, 1.6);
-        let pose = Pose::from_model_output(&body(), &pose6d, &[0.0; NUM_BETAS], Some(head)).unwrap();
+        let pose =
+            Pose::from_model_output(&body(), &pose6d, &[0.0; NUM_BETAS], Some(head)).unwrap();
         assert_eq!(pose.local_quats, [[0.0, 0.0, 0.0, 1.0]; NUM_JOINTS]);
         assert_eq!(pose.joints[15], [0.0, 0.0, 1.6]);
         assert_eq!(pose.root_position, pose.joints[0]);
@@ -138,26 +164,68 @@ mod tests {
     fn bad_model_output_is_rejected() {
         let body = body();
         let pose6d = identity_pose();
-        let err = Pose::from_model_output(&body, &pose6d[..131], &[0.0; NUM_BETAS], None).unwrap_err();
-        assert_eq!(err, PoseError::Length { field: "pose6d", expected: 132, actual: 131 });
+        let err =
+            Pose::from_model_output(&body, &pose6d[..131], &[0.0; NUM_BETAS], None).unwrap_err();
+        assert_eq!(
+            err,
+            PoseError::Length {
+                field: "pose6d",
+                expected: 132,
+                actual: 131
+            }
+        );
         let err = Pose::from_model_output(&body, &pose6d, &[0.0; 10], None).unwrap_err();
-        assert_eq!(err, PoseError::Length { field: "betas", expected: 16, actual: 10 });
+        assert_eq!(
+            err,
+            PoseError::Length {
+                field: "betas",
+                expected: 16,
+                actual: 10
+            }
+        );
         let mut nan = pose6d.clone();
         nan[40] = f32::NAN;
         let err = Pose::from_model_output(&body, &nan, &[0.0; NUM_BETAS], None).unwrap_err();
-        assert_eq!(err, PoseError::NonFinite { field: "pose6d", index: 40 });
-        let err = Pose::from_model_output(&body, &pose6d, &[0.0; NUM_BETAS], Some(DVec3::new(0.0, f64::INFINITY, 0.0)))
-            .unwrap_err();
-        assert_eq!(err, PoseError::NonFinite { field: "head_anchor", index: 1 });
+        assert_eq!(
+            err,
+            PoseError::NonFinite {
+                field: "pose6d",
+                index: 40
+            }
+        );
+        let err = Pose::from_model_output(
+            &body,
+            &pose6d,
+            &[0.0; NUM_BETAS],
+            Some(DVec3::new(0.0, f64::INFINITY, 0.0)),
+        )
+        .unwrap_err();
+        assert_eq!(
+            err,
+            PoseError::NonFinite {
+                field: "head_anchor",
+                index: 1
+            }
+        );
     }
 
     #[test]
     fn serialises_to_json_with_all_132_pose_values() {
-        let pose = Pose::from_model_output(&body(), &identity_pose(), &[0.0; NUM_BETAS], None).unwrap();
+        let pose =
+            Pose::from_model_output(&body(), &identity_pose(), &[0.0; NUM_BETAS], None).unwrap();
         let json: serde_json::Value = serde_json::to_value(&pose).unwrap();
         assert_eq!(json["pose6d"].as_array().unwrap().len(), 132);
-        assert_eq!(json["local_quats"][3], serde_json::json!([0.0, 0.0, 0.0, 1.0]));
-        let without = Pose { pose6d: None, ..pose };
-        assert!(serde_json::to_value(&without).unwrap().get("pose6d").is_none());
+        assert_eq!(
+            json["local_quats"][3],
+            serde_json::json!([0.0, 0.0, 0.0, 1.0])
+        );
+        let without = Pose {
+            pose6d: None,
+            ..pose
+        };
+        assert!(serde_json::to_value(&without)
+            .unwrap()
+            .get("pose6d")
+            .is_none());
     }
 }

@@ -13,7 +13,9 @@ const JOINT_TOLERANCE_M: f64 = 1e-5;
 const ROTATION_TOLERANCE: f64 = 1e-6;
 
 fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/kinematics").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/kinematics")
+        .join(name)
 }
 
 struct Golden {
@@ -48,11 +50,15 @@ impl Golden {
     }
 
     fn pose6d(&self, f: usize) -> [f32; POSE6D_LEN] {
-        self.pose6d.data[f * POSE6D_LEN..(f + 1) * POSE6D_LEN].try_into().unwrap()
+        self.pose6d.data[f * POSE6D_LEN..(f + 1) * POSE6D_LEN]
+            .try_into()
+            .unwrap()
     }
 
     fn betas(&self, f: usize) -> [f32; NUM_BETAS] {
-        self.betas.data[f * NUM_BETAS..(f + 1) * NUM_BETAS].try_into().unwrap()
+        self.betas.data[f * NUM_BETAS..(f + 1) * NUM_BETAS]
+            .try_into()
+            .unwrap()
     }
 
     fn vec3(array: &NdArray<f64>, index: usize) -> DVec3 {
@@ -69,11 +75,17 @@ impl Golden {
 fn check_body_against_golden(body: &BodyModel, golden: &Golden) {
     for j in 0..NUM_JOINTS {
         let expected = Golden::vec3(&golden.joints_template, j);
-        assert!((body.joints_template()[j] - expected).length() < 1e-9, "J0 of joint {j}");
+        assert!(
+            (body.joints_template()[j] - expected).length() < 1e-9,
+            "J0 of joint {j}"
+        );
         for k in 0..NUM_BETAS {
             for c in 0..3 {
                 let expected = golden.joint_shapedirs.data[(j * 3 + c) * NUM_BETAS + k];
-                assert!((body.joint_shapedirs()[j][k][c] - expected).abs() < 1e-9, "S[{j},{c},{k}]");
+                assert!(
+                    (body.joint_shapedirs()[j][k][c] - expected).abs() < 1e-9,
+                    "S[{j},{c},{k}]"
+                );
             }
         }
     }
@@ -86,12 +98,21 @@ fn check_body_against_golden(body: &BodyModel, golden: &Golden) {
             let expected = Golden::vec3(&golden.joints, f * NUM_JOINTS + j);
             worst_joint = worst_joint.max((skeleton.joints[j] - expected).length());
             let diff = skeleton.global[j] - golden.rotation(f, j);
-            let entry = diff.to_cols_array().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let entry = diff
+                .to_cols_array()
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()));
             worst_rotation = worst_rotation.max(entry);
         }
     }
-    assert!(worst_joint <= JOINT_TOLERANCE_M, "joint error {worst_joint} m");
-    assert!(worst_rotation <= ROTATION_TOLERANCE, "rotation entry error {worst_rotation}");
+    assert!(
+        worst_joint <= JOINT_TOLERANCE_M,
+        "joint error {worst_joint} m"
+    );
+    assert!(
+        worst_rotation <= ROTATION_TOLERANCE,
+        "rotation entry error {worst_rotation}"
+    );
 }
 
 #[test]
@@ -121,12 +142,16 @@ fn head_anchored_pose_matches_reference() {
     let body = BodyModel::load(fixture("smplh_model.npz")).unwrap();
     for f in 0..golden.frames {
         let head = Golden::vec3(&golden.head_anchor, f);
-        let pose = Pose::from_model_output(&body, &golden.pose6d(f), &golden.betas(f), Some(head)).unwrap();
+        let pose = Pose::from_model_output(&body, &golden.pose6d(f), &golden.betas(f), Some(head))
+            .unwrap();
         for j in 0..NUM_JOINTS {
             let expected = Golden::vec3(&golden.joints_anchored, f * NUM_JOINTS + j);
             let got = DVec3::from_array(pose.joints[j].map(f64::from));
             // f32 output: a few ulps of metres-scale values on top of the f64 tolerance.
-            assert!((got - expected).length() < JOINT_TOLERANCE_M, "frame {f} joint {j}");
+            assert!(
+                (got - expected).length() < JOINT_TOLERANCE_M,
+                "frame {f} joint {j}"
+            );
         }
         assert_eq!(pose.root_position, pose.joints[0]);
         let head_got = DVec3::from_array(pose.joints[15].map(f64::from));

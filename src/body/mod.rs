@@ -24,14 +24,34 @@ pub const HEAD_JOINT: usize = 15;
 
 /// SMPL joint names in model order.
 pub const JOINT_NAMES: [&str; NUM_JOINTS] = [
-    "pelvis", "l_hip", "r_hip", "spine1", "l_knee", "r_knee", "spine2", "l_ankle", "r_ankle",
-    "spine3", "l_foot", "r_foot", "neck", "l_collar", "r_collar", "head", "l_shoulder",
-    "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist",
+    "pelvis",
+    "l_hip",
+    "r_hip",
+    "spine1",
+    "l_knee",
+    "r_knee",
+    "spine2",
+    "l_ankle",
+    "r_ankle",
+    "spine3",
+    "l_foot",
+    "r_foot",
+    "neck",
+    "l_collar",
+    "r_collar",
+    "head",
+    "l_shoulder",
+    "r_shoulder",
+    "l_elbow",
+    "r_elbow",
+    "l_wrist",
+    "r_wrist",
 ];
 
 /// Parent of each joint in SMPL's tree (-1 for the root); every parent precedes its child.
-pub const SMPL_PARENTS: [i64; NUM_JOINTS] =
-    [-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19];
+pub const SMPL_PARENTS: [i64; NUM_JOINTS] = [
+    -1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19,
+];
 
 /// Rest-pose joints as an affine function of shape: `J(beta) = J0 + sum_k beta_k S_k`.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,7 +67,10 @@ pub enum BodyModelError {
     Npy(#[from] NpyError),
     /// A content problem found in a file; `problem` never is another `InFile`.
     #[error("{}: {problem}", .path.display())]
-    InFile { path: PathBuf, problem: Box<BodyModelError> },
+    InFile {
+        path: PathBuf,
+        problem: Box<BodyModelError>,
+    },
     #[error(
         "not a body model: keys [{found}]; expected an SMPL-H model (v_template, shapedirs, \
          J_regressor, kintree_table) or an open body file (format, parents, joints_template, \
@@ -55,15 +78,29 @@ pub enum BodyModelError {
     )]
     UnrecognisedKeys { found: String },
     #[error("`{key}` has shape {actual:?}, expected {expected}")]
-    Shape { key: &'static str, expected: String, actual: Vec<usize> },
+    Shape {
+        key: &'static str,
+        expected: String,
+        actual: Vec<usize>,
+    },
     #[error("`format` is {found:?}; this build reads {:?}", OPEN_BODY_FORMAT)]
     Format { found: String },
     #[error("`{key}` is not a UTF-8 string")]
     NotUtf8 { key: &'static str },
     #[error("`{key}`: joint {joint} has parent {parent}; a parent must be an earlier joint")]
-    ParentOrder { key: &'static str, joint: usize, parent: i64 },
+    ParentOrder {
+        key: &'static str,
+        joint: usize,
+        parent: i64,
+    },
     #[error("`{key}`: joint {joint} ({name}) has parent {found}, SMPL's tree has {expected}")]
-    Tree { key: &'static str, joint: usize, name: &'static str, found: i64, expected: i64 },
+    Tree {
+        key: &'static str,
+        joint: usize,
+        name: &'static str,
+        found: i64,
+        expected: i64,
+    },
     #[error("`{key}` holds a non-finite value at flat index {index}")]
     NonFinite { key: &'static str, index: usize },
 }
@@ -73,7 +110,10 @@ impl BodyModelError {
     fn in_file(self, path: &Path) -> Self {
         match self {
             Self::Npy(_) | Self::InFile { .. } => self,
-            problem => Self::InFile { path: path.to_path_buf(), problem: Box::new(problem) },
+            problem => Self::InFile {
+                path: path.to_path_buf(),
+                problem: Box::new(problem),
+            },
         }
     }
 
@@ -98,7 +138,11 @@ impl BodyModel {
         check_finite("joints_template", template)?;
         let dirs = joint_shapedirs.iter().flatten().flat_map(|v| v.to_array());
         check_finite("joint_shapedirs", dirs)?;
-        Ok(Self { joints_template, joint_shapedirs, provenance })
+        Ok(Self {
+            joints_template,
+            joint_shapedirs,
+            provenance,
+        })
     }
 
     /// Loads either format, chosen by the keys the archive holds.
@@ -167,11 +211,21 @@ impl BodyModel {
 
 /// Checks that `parents` (the first 22 entries of a parent list) is SMPL's tree. The root's
 /// entry is not a joint index: -1, or a huge unsigned value in SMPL-H files.
-fn check_tree(key: &'static str, parents: &[i64], num_joints_in_file: usize) -> Result<(), BodyModelError> {
+fn check_tree(
+    key: &'static str,
+    parents: &[i64],
+    num_joints_in_file: usize,
+) -> Result<(), BodyModelError> {
     let is_joint = |p: i64| p >= 0 && (p as u64) < num_joints_in_file as u64;
     if is_joint(parents[0]) {
         let expected = SMPL_PARENTS[0];
-        return Err(BodyModelError::Tree { key, joint: 0, name: JOINT_NAMES[0], found: parents[0], expected });
+        return Err(BodyModelError::Tree {
+            key,
+            joint: 0,
+            name: JOINT_NAMES[0],
+            found: parents[0],
+            expected,
+        });
     }
     for (joint, &parent) in parents.iter().enumerate().take(NUM_JOINTS).skip(1) {
         if !(0..joint as i64).contains(&parent) {
@@ -179,22 +233,46 @@ fn check_tree(key: &'static str, parents: &[i64], num_joints_in_file: usize) -> 
         }
         if parent != SMPL_PARENTS[joint] {
             let expected = SMPL_PARENTS[joint];
-            return Err(BodyModelError::Tree { key, joint, name: JOINT_NAMES[joint], found: parent, expected });
+            return Err(BodyModelError::Tree {
+                key,
+                joint,
+                name: JOINT_NAMES[joint],
+                found: parent,
+                expected,
+            });
         }
     }
     Ok(())
 }
 
-fn check_shape(key: &'static str, actual: &[usize], expected: &[Option<usize>]) -> Result<(), BodyModelError> {
-    let matches = actual.len() == expected.len() && actual.iter().zip(expected).all(|(a, e)| e.is_none_or(|e| e == *a));
+fn check_shape(
+    key: &'static str,
+    actual: &[usize],
+    expected: &[Option<usize>],
+) -> Result<(), BodyModelError> {
+    let matches = actual.len() == expected.len()
+        && actual
+            .iter()
+            .zip(expected)
+            .all(|(a, e)| e.is_none_or(|e| e == *a));
     if matches {
         return Ok(());
     }
-    let dims: Vec<String> = expected.iter().map(|e| e.map_or("*".to_string(), |v| v.to_string())).collect();
-    Err(BodyModelError::Shape { key, expected: format!("[{}]", dims.join(", ")), actual: actual.to_vec() })
+    let dims: Vec<String> = expected
+        .iter()
+        .map(|e| e.map_or("*".to_string(), |v| v.to_string()))
+        .collect();
+    Err(BodyModelError::Shape {
+        key,
+        expected: format!("[{}]", dims.join(", ")),
+        actual: actual.to_vec(),
+    })
 }
 
-fn check_finite(key: &'static str, values: impl IntoIterator<Item = f64>) -> Result<(), BodyModelError> {
+fn check_finite(
+    key: &'static str,
+    values: impl IntoIterator<Item = f64>,
+) -> Result<(), BodyModelError> {
     match values.into_iter().position(|v| !v.is_finite()) {
         Some(index) => Err(BodyModelError::NonFinite { key, index }),
         None => Ok(()),

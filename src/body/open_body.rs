@@ -5,7 +5,10 @@ use std::path::Path;
 
 use glam::DVec3;
 
-use super::{check_finite, check_shape, check_tree, BodyModel, BodyModelError, NUM_BETAS, NUM_JOINTS, SMPL_PARENTS};
+use super::{
+    check_finite, check_shape, check_tree, BodyModel, BodyModelError, NUM_BETAS, NUM_JOINTS,
+    SMPL_PARENTS,
+};
 use crate::npy::{Npz, NpzOut};
 
 /// Value of the `format` key (UTF-8 bytes in a uint8 array) this build reads and writes.
@@ -22,14 +25,26 @@ pub(super) fn read(npz: &mut Npz) -> Result<BodyModel, BodyModelError> {
     check_tree("parents", &parents.data, NUM_JOINTS)?;
 
     let template = npz.read::<f64>("joints_template")?;
-    check_shape("joints_template", &template.shape, &[Some(NUM_JOINTS), Some(3)])?;
+    check_shape(
+        "joints_template",
+        &template.shape,
+        &[Some(NUM_JOINTS), Some(3)],
+    )?;
     check_finite("joints_template", template.data.iter().copied())?;
 
     let dirs = npz.read::<f64>("joint_shapedirs")?;
-    check_shape("joint_shapedirs", &dirs.shape, &[Some(NUM_JOINTS), Some(3), Some(NUM_BETAS)])?;
+    check_shape(
+        "joint_shapedirs",
+        &dirs.shape,
+        &[Some(NUM_JOINTS), Some(3), Some(NUM_BETAS)],
+    )?;
     check_finite("joint_shapedirs", dirs.data.iter().copied())?;
 
-    let provenance = if npz.contains("provenance") { Some(read_string(npz, "provenance")?) } else { None };
+    let provenance = if npz.contains("provenance") {
+        Some(read_string(npz, "provenance")?)
+    } else {
+        None
+    };
 
     let mut joints_template = [DVec3::ZERO; NUM_JOINTS];
     let mut joint_shapedirs = [[DVec3::ZERO; NUM_BETAS]; NUM_JOINTS];
@@ -44,7 +59,11 @@ pub(super) fn read(npz: &mut Npz) -> Result<BodyModel, BodyModelError> {
 }
 
 pub(super) fn write(body: &BodyModel, path: &Path) -> Result<(), BodyModelError> {
-    let template: Vec<f64> = body.joints_template.iter().flat_map(|v| v.to_array()).collect();
+    let template: Vec<f64> = body
+        .joints_template
+        .iter()
+        .flat_map(|v| v.to_array())
+        .collect();
     let mut dirs = Vec::with_capacity(NUM_JOINTS * 3 * NUM_BETAS);
     for joint_dirs in &body.joint_shapedirs {
         for axis in 0..3 {
@@ -52,7 +71,11 @@ pub(super) fn write(body: &BodyModel, path: &Path) -> Result<(), BodyModelError>
         }
     }
     let mut out = NpzOut::create(path)?;
-    out.add("format", &[OPEN_BODY_FORMAT.len()], OPEN_BODY_FORMAT.as_bytes())?;
+    out.add(
+        "format",
+        &[OPEN_BODY_FORMAT.len()],
+        OPEN_BODY_FORMAT.as_bytes(),
+    )?;
     out.add("parents", &[NUM_JOINTS], &SMPL_PARENTS)?;
     out.add("joints_template", &[NUM_JOINTS, 3], &template)?;
     out.add("joint_shapedirs", &[NUM_JOINTS, 3, NUM_BETAS], &dirs)?;
@@ -68,5 +91,7 @@ fn read_string(npz: &mut Npz, key: &'static str) -> Result<String, BodyModelErro
     let bytes = npz.read::<i64>(key)?;
     check_shape(key, &bytes.shape, &[None])?;
     let bytes: Option<Vec<u8>> = bytes.data.iter().map(|&b| u8::try_from(b).ok()).collect();
-    bytes.and_then(|b| String::from_utf8(b).ok()).ok_or(BodyModelError::NotUtf8 { key })
+    bytes
+        .and_then(|b| String::from_utf8(b).ok())
+        .ok_or(BodyModelError::NotUtf8 { key })
 }

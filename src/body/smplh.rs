@@ -3,7 +3,9 @@
 
 use glam::DVec3;
 
-use super::{check_finite, check_shape, check_tree, BodyModel, BodyModelError, NUM_BETAS, NUM_JOINTS};
+use super::{
+    check_finite, check_shape, check_tree, BodyModel, BodyModelError, NUM_BETAS, NUM_JOINTS,
+};
 use crate::npy::Npz;
 
 pub(super) fn read(npz: &mut Npz) -> Result<BodyModel, BodyModelError> {
@@ -12,7 +14,11 @@ pub(super) fn read(npz: &mut Npz) -> Result<BodyModel, BodyModelError> {
     let num_vertices = v_template.shape[0];
 
     let shapedirs = npz.read::<f64>("shapedirs")?;
-    check_shape("shapedirs", &shapedirs.shape, &[Some(num_vertices), Some(3), None])?;
+    check_shape(
+        "shapedirs",
+        &shapedirs.shape,
+        &[Some(num_vertices), Some(3), None],
+    )?;
     let num_dirs = shapedirs.shape[2];
 
     let regressor = npz.read::<f64>("J_regressor")?;
@@ -27,7 +33,11 @@ pub(super) fn read(npz: &mut Npz) -> Result<BodyModel, BodyModelError> {
     }
 
     let kintree = npz.read::<i64>("kintree_table")?;
-    check_shape("kintree_table", &kintree.shape, &[Some(2), Some(num_joints)])?;
+    check_shape(
+        "kintree_table",
+        &kintree.shape,
+        &[Some(2), Some(num_joints)],
+    )?;
     check_tree("kintree_table", &kintree.data[..NUM_JOINTS], num_joints)?;
 
     check_finite("v_template", v_template.data.iter().copied())?;

@@ -34,8 +34,12 @@ struct SmplhArrays {
 impl SmplhArrays {
     fn new(num_joints: usize, num_dirs: usize) -> Self {
         let num_vertices = num_joints * 4;
-        let v_template = (0..num_vertices * 3).map(|i| (i as f64 * 0.37).sin()).collect();
-        let shapedirs = (0..num_vertices * 3 * num_dirs).map(|i| (i as f32 * 0.11).cos() * 0.01).collect();
+        let v_template = (0..num_vertices * 3)
+            .map(|i| (i as f64 * 0.37).sin())
+            .collect();
+        let shapedirs = (0..num_vertices * 3 * num_dirs)
+            .map(|i| (i as f32 * 0.11).cos() * 0.01)
+            .collect();
         let mut regressor = vec![0.0; num_joints * num_vertices];
         for j in 0..num_joints {
             regressor[j * num_vertices + j * 4..j * num_vertices + j * 4 + 4].fill(0.25);
@@ -44,7 +48,14 @@ impl SmplhArrays {
         parents.resize(num_joints, 20);
         parents[0] = 4294967295;
         let kintree = parents.into_iter().chain(0..num_joints as i64).collect();
-        Self { v_template, shapedirs, num_dirs, regressor, kintree, num_joints }
+        Self {
+            v_template,
+            shapedirs,
+            num_dirs,
+            regressor,
+            kintree,
+            num_joints,
+        }
     }
 
     fn write(&self, path: &Path, skip: &str) {
@@ -55,14 +66,17 @@ impl SmplhArrays {
         }
         if skip != "shapedirs" {
             let rows = self.shapedirs.len() / (3 * self.num_dirs);
-            out.add("shapedirs", &[rows, 3, self.num_dirs], &self.shapedirs).unwrap();
+            out.add("shapedirs", &[rows, 3, self.num_dirs], &self.shapedirs)
+                .unwrap();
         }
         if skip != "J_regressor" {
             let columns = self.regressor.len() / self.num_joints;
-            out.add("J_regressor", &[self.num_joints, columns], &self.regressor).unwrap();
+            out.add("J_regressor", &[self.num_joints, columns], &self.regressor)
+                .unwrap();
         }
         if skip != "kintree_table" {
-            out.add("kintree_table", &[2, self.num_joints], &self.kintree).unwrap();
+            out.add("kintree_table", &[2, self.num_joints], &self.kintree)
+                .unwrap();
         }
         out.finish().unwrap();
     }
@@ -82,7 +96,10 @@ fn smplh_joints_are_the_regressed_template() {
     arrays.write(&dir.0.join("m.npz"), "");
     let body = BodyModel::load(dir.0.join("m.npz")).unwrap();
     for j in 0..NUM_JOINTS {
-        let mean: DVec3 = (0..4).map(|i| DVec3::from_slice(&arrays.v_template[(j * 4 + i) * 3..])).sum::<DVec3>() / 4.0;
+        let mean: DVec3 = (0..4)
+            .map(|i| DVec3::from_slice(&arrays.v_template[(j * 4 + i) * 3..]))
+            .sum::<DVec3>()
+            / 4.0;
         assert!((body.joints_template()[j] - mean).length() < 1e-12);
     }
     // Only 10 directions in the file: betas 10..15 are zero-padded and move nothing.
@@ -94,7 +111,9 @@ fn smplh_joints_are_the_regressed_template() {
 /// Joint j's regressed shape direction k, axis c, computed directly from the arrays.
 fn j_vertex_dir(arrays: &SmplhArrays, j: usize, k: usize, c: usize) -> f64 {
     let n = arrays.num_dirs;
-    (0..4).map(|i| arrays.shapedirs[(j * 4 + i) * 3 * n + c * n + k] as f64 * 0.25).sum()
+    (0..4)
+        .map(|i| arrays.shapedirs[(j * 4 + i) * 3 * n + c * n + k] as f64 * 0.25)
+        .sum()
 }
 
 #[test]
@@ -105,12 +124,30 @@ fn smplh_shape_errors_name_the_key() {
     arrays.v_template.truncate(arrays.v_template.len() - 3); // one vertex short
     arrays.write(&path, "");
     let err = problem_of(BodyModel::from_smplh_npz(&path));
-    assert!(matches!(err, BodyModelError::Shape { key: "shapedirs", .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::Shape {
+                key: "shapedirs",
+                ..
+            }
+        ),
+        "{err}"
+    );
 
     let arrays = SmplhArrays::new(20, 16);
     arrays.write(&path, "");
     let err = problem_of(BodyModel::from_smplh_npz(&path));
-    assert!(matches!(err, BodyModelError::Shape { key: "J_regressor", .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::Shape {
+                key: "J_regressor",
+                ..
+            }
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -119,13 +156,19 @@ fn missing_keys_are_reported() {
     let path = dir.0.join("m.npz");
     SmplhArrays::new(52, 16).write(&path, "kintree_table");
     let err = BodyModel::load(&path).unwrap_err();
-    assert!(matches!(&err, BodyModelError::Npy(NpyError::Missing { name, .. }) if name == "kintree_table"), "{err}");
+    assert!(
+        matches!(&err, BodyModelError::Npy(NpyError::Missing { name, .. }) if name == "kintree_table"),
+        "{err}"
+    );
 
     let mut out = NpzOut::create(&path).unwrap();
     out.add("something", &[1], &[1.0f64]).unwrap();
     out.finish().unwrap();
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(&err, BodyModelError::UnrecognisedKeys { found } if found == "something"), "{err}");
+    assert!(
+        matches!(&err, BodyModelError::UnrecognisedKeys { found } if found == "something"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -136,18 +179,42 @@ fn wrong_trees_are_rejected() {
     arrays.kintree[16] = 12; // l_shoulder hung from the neck instead of l_collar
     arrays.write(&path, "");
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::Tree { joint: 16, found: 12, expected: 13, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::Tree {
+                joint: 16,
+                found: 12,
+                expected: 13,
+                ..
+            }
+        ),
+        "{err}"
+    );
 
     arrays.kintree[16] = 18; // a child listed before its parent
     arrays.write(&path, "");
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::ParentOrder { joint: 16, parent: 18, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::ParentOrder {
+                joint: 16,
+                parent: 18,
+                ..
+            }
+        ),
+        "{err}"
+    );
 
     let mut arrays = SmplhArrays::new(52, 16);
     arrays.kintree[0] = 3; // the root must not have a parent joint
     arrays.write(&path, "");
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::Tree { joint: 0, .. }), "{err}");
+    assert!(
+        matches!(err, BodyModelError::Tree { joint: 0, .. }),
+        "{err}"
+    );
 }
 
 #[test]
@@ -158,12 +225,30 @@ fn non_finite_values_are_rejected() {
     arrays.shapedirs[100] = f32::NAN;
     arrays.write(&path, "");
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::NonFinite { key: "shapedirs", index: 100 }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::NonFinite {
+                key: "shapedirs",
+                index: 100
+            }
+        ),
+        "{err}"
+    );
 
     let mut dirs = [[DVec3::ZERO; NUM_BETAS]; NUM_JOINTS];
     dirs[2][1].y = f64::INFINITY;
     let err = BodyModel::new([DVec3::ZERO; NUM_JOINTS], dirs, None).unwrap_err();
-    assert!(matches!(err, BodyModelError::NonFinite { key: "joint_shapedirs", index: 100 }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::NonFinite {
+                key: "joint_shapedirs",
+                index: 100
+            }
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -173,23 +258,46 @@ fn open_body_round_trips_with_provenance() {
     let smplh = dir.0.join("m.npz");
     SmplhArrays::new(52, 16).write(&smplh, "");
     let body = BodyModel::load(&smplh).unwrap();
-    let body = BodyModel::new(*body.joints_template(), *body.joint_shapedirs(), Some("synthetic test body".into())).unwrap();
+    let body = BodyModel::new(
+        *body.joints_template(),
+        *body.joint_shapedirs(),
+        Some("synthetic test body".into()),
+    )
+    .unwrap();
     body.write_open_body_npz(&path).unwrap();
     let back = BodyModel::load(&path).unwrap();
     assert_eq!(back, body);
     assert_eq!(back.provenance(), Some("synthetic test body"));
 }
 
+/// Adds one array to an archive being written.
+type AddArray<'a> = &'a dyn Fn(&mut NpzOut);
+
 /// Writes an open body file with one array replaced.
-fn write_open_body(path: &Path, replace: &str, bad: &dyn Fn(&mut NpzOut)) {
+fn write_open_body(path: &Path, replace: &str, bad: AddArray) {
     let template = vec![0.0f64; NUM_JOINTS * 3];
     let dirs = vec![0.0f64; NUM_JOINTS * 3 * NUM_BETAS];
     let mut out = NpzOut::create(path).unwrap();
-    let keys: [(&str, &dyn Fn(&mut NpzOut)); 4] = [
-        ("format", &|o| o.add("format", &[OPEN_BODY_FORMAT.len()], OPEN_BODY_FORMAT.as_bytes()).unwrap()),
-        ("parents", &|o| o.add("parents", &[NUM_JOINTS], &SMPL_PARENTS).unwrap()),
-        ("joints_template", &|o| o.add("joints_template", &[NUM_JOINTS, 3], &template).unwrap()),
-        ("joint_shapedirs", &|o| o.add("joint_shapedirs", &[NUM_JOINTS, 3, NUM_BETAS], &dirs).unwrap()),
+    let keys: [(&str, AddArray); 4] = [
+        ("format", &|o| {
+            o.add(
+                "format",
+                &[OPEN_BODY_FORMAT.len()],
+                OPEN_BODY_FORMAT.as_bytes(),
+            )
+            .unwrap()
+        }),
+        ("parents", &|o| {
+            o.add("parents", &[NUM_JOINTS], &SMPL_PARENTS).unwrap()
+        }),
+        ("joints_template", &|o| {
+            o.add("joints_template", &[NUM_JOINTS, 3], &template)
+                .unwrap()
+        }),
+        ("joint_shapedirs", &|o| {
+            o.add("joint_shapedirs", &[NUM_JOINTS, 3, NUM_BETAS], &dirs)
+                .unwrap()
+        }),
     ];
     for (key, add) in keys {
         if key == replace {
@@ -206,33 +314,83 @@ fn open_body_errors_name_the_key() {
     let dir = TempDir::new("open-bad");
     let path = dir.0.join("body.npz");
 
-    write_open_body(&path, "format", &|o| o.add("format", &[15], b"hmdposer-body/9").unwrap());
+    write_open_body(&path, "format", &|o| {
+        o.add("format", &[15], b"hmdposer-body/9").unwrap()
+    });
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(&err, BodyModelError::Format { found } if found == "hmdposer-body/9"), "{err}");
+    assert!(
+        matches!(&err, BodyModelError::Format { found } if found == "hmdposer-body/9"),
+        "{err}"
+    );
 
-    write_open_body(&path, "format", &|o| o.add("format", &[2], &[0xffu8, 0xfe]).unwrap());
+    write_open_body(&path, "format", &|o| {
+        o.add("format", &[2], &[0xffu8, 0xfe]).unwrap()
+    });
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::NotUtf8 { key: "format" }), "{err}");
+    assert!(
+        matches!(err, BodyModelError::NotUtf8 { key: "format" }),
+        "{err}"
+    );
 
-    write_open_body(&path, "joints_template", &|o| o.add("joints_template", &[21, 3], &[0.0f64; 63]).unwrap());
+    write_open_body(&path, "joints_template", &|o| {
+        o.add("joints_template", &[21, 3], &[0.0f64; 63]).unwrap()
+    });
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::Shape { key: "joints_template", .. }), "{err}");
-    assert!(err.to_string().contains("[21, 3]") && err.to_string().contains("[22, 3]"), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::Shape {
+                key: "joints_template",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert!(
+        err.to_string().contains("[21, 3]") && err.to_string().contains("[22, 3]"),
+        "{err}"
+    );
 
     let mut parents = SMPL_PARENTS;
     parents[20] = 17;
-    write_open_body(&path, "parents", &|o| o.add("parents", &[NUM_JOINTS], &parents).unwrap());
+    write_open_body(&path, "parents", &|o| {
+        o.add("parents", &[NUM_JOINTS], &parents).unwrap()
+    });
     let err = problem_of(BodyModel::load(&path));
-    assert!(matches!(err, BodyModelError::Tree { key: "parents", joint: 20, name: "l_wrist", .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            BodyModelError::Tree {
+                key: "parents",
+                joint: 20,
+                name: "l_wrist",
+                ..
+            }
+        ),
+        "{err}"
+    );
 
     let mut dirs = vec![0.0f64; NUM_JOINTS * 3 * NUM_BETAS];
     dirs[7] = f64::NAN;
     write_open_body(&path, "joint_shapedirs", &|o| {
-        o.add("joint_shapedirs", &[NUM_JOINTS, 3, NUM_BETAS], &dirs).unwrap()
+        o.add("joint_shapedirs", &[NUM_JOINTS, 3, NUM_BETAS], &dirs)
+            .unwrap()
     });
     let err = BodyModel::load(&path).unwrap_err();
-    assert!(err.to_string().starts_with(&path.display().to_string()), "{err}");
-    assert!(matches!(err.problem(), BodyModelError::NonFinite { key: "joint_shapedirs", index: 7 }), "{err}");
+    assert!(
+        err.to_string().starts_with(&path.display().to_string()),
+        "{err}"
+    );
+    assert!(
+        matches!(
+            err.problem(),
+            BodyModelError::NonFinite {
+                key: "joint_shapedirs",
+                index: 7
+            }
+        ),
+        "{err}"
+    );
 }
 
 #[test]
