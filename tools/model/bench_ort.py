@@ -17,17 +17,24 @@ import onnxruntime as ort
 from hmdposer_model import synthetic_features
 
 
-def time_steps(session: ort.InferenceSession, batch: int, hidden: int, num_lstm: int, steps: int) -> np.ndarray:
+def time_steps(
+    session: ort.InferenceSession, batch: int, hidden: int, num_lstm: int, steps: int
+) -> tuple[np.ndarray, float]:
+    """Wall milliseconds per step, and CPU milliseconds per step (robust to a busy machine)."""
     rng = np.random.default_rng(0)
     frames = synthetic_features(rng, batch, steps + 20)
     h = np.zeros((batch, num_lstm, hidden), np.float32)
     c = np.zeros_like(h)
     elapsed = []
+    cpu_start = 0.0
     for t in range(frames.shape[1]):
+        if t == 20:
+            cpu_start = time.process_time()
         start = time.perf_counter()
         _, _, h, c = session.run(None, {"features": frames[:, t : t + 1], "h0": h, "c0": c})
         elapsed.append(time.perf_counter() - start)
-    return np.array(elapsed[20:]) * 1e3
+    cpu_ms = (time.process_time() - cpu_start) * 1e3 / steps
+    return np.array(elapsed[20:]) * 1e3, cpu_ms
 
 
 def main() -> None:
@@ -46,10 +53,11 @@ def main() -> None:
     session = ort.InferenceSession(str(args.model_dir / "model.onnx"), options, providers=["CPUExecutionProvider"])
     state = manifest["state"]
     for batch in args.batch:
-        ms = time_steps(session, batch, state["hidden_size"], state["num_lstm"], args.steps)
+        ms, cpu_ms = time_steps(session, batch, state["hidden_size"], state["num_lstm"], args.steps)
         print(
             f"ort {args.threads} thread(s) B={batch}: mean {ms.mean():.3f} ms, p50 {np.median(ms):.3f} ms, "
-            f"p90 {np.percentile(ms, 90):.3f} ms, per session {ms.mean() / batch:.3f} ms"
+            f"p90 {np.percentile(ms, 90):.3f} ms, min {ms.min():.3f} ms, per session {ms.mean() / batch:.3f} ms, "
+            f"cpu/step {cpu_ms:.2f} ms"
         )
 
 
