@@ -1,2 +1,95 @@
 //! The HMD-Poser network as the server runs it: a model directory (manifest + ONNX) loaded and
 //! optimised once with tract, stepped for a batch of sessions with their carried LSTM state.
+
+mod graph;
+mod manifest;
+mod runtime;
+mod worker;
+
+use std::path::PathBuf;
+
+pub use manifest::{
+    BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, NetworkConfig, Provenance,
+    ProvenanceSource, StateSpec, TensorSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,
+};
+pub use runtime::{batch_bucket, Model};
+pub use worker::ModelWorker;
+
+/// Values per frame of the network input (the official 135-vector).
+pub const FEATURES_PER_FRAME: usize = 135;
+/// Values per frame of `pose6d`: 22 joints x 6D local rotation, root first.
+pub const POSE6D_PER_FRAME: usize = 132;
+/// Values per frame of `betas`.
+pub const BETAS_PER_FRAME: usize = 16;
+/// LSTMs whose state a session carries: 2 blocks x 8 parts, index `block * 8 + part`.
+pub const NUM_LSTM: usize = 16;
+/// The only frame rate the network was trained at.
+pub const FRAME_RATE_HZ: u32 = 60;
+
+/// One session's recurrent state, batch-first: `h[k * H + j]` is unit `j` of LSTM `k`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LstmState {
+    pub h: Vec<f32>,
+    pub c: Vec<f32>,
+}
+
+impl LstmState {
+    /// The official `None` state (what a new session starts from); `len` is `Model::state_len()`.
+    pub fn zeros(len: usize) -> Self {
+        Self { h: vec![0.0; len], c: vec![0.0; len] }
+    }
+}
+
+/// One session's share of a batched step: `frames` feature vectors and the state to advance.
+#[derive(Debug)]
+pub struct StepRequest<'a> {
+    /// `frames * 135` values, frame-major.
+    pub features: &'a [f32],
+    /// Advanced in place by exactly `frames` frames, and only when the whole step succeeds.
+    pub state: &'a mut LstmState,
+}
+
+/// What the network predicts for one session over the stepped frames.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StepOutput {
+    /// `frames * 132` values: per frame 22 joints x 6D local rotation, root first.
+    pub pose6d: Vec<f32>,
+    /// `frames * 16` body shape coefficients.
+    pub betas: Vec<f32>,
+}
+
+/// Everything that can go wrong loading or stepping a model.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: not valid manifest JSON: {source}")]
+    ManifestSyntax { path: PathBuf, source: serde_json::Error },
+    /// A manifest field breaks the contract, or disagrees with the directory or the ONNX graph.
+    #[error("{path}: {field} {problem}")]
+    Manifest { path: PathBuf, field: String, problem: String },
+    #[error("{path}: tract could not load the graph: {message}")]
+    Onnx { path: PathBuf, message: String },
+    #[error("optimising the plan for batch {batch}, {frames} frame(s): {message}")]
+    Plan { batch: usize, frames: usize, message: String },
+    #[error("running the network (batch {batch}, {frames} frame(s)): {message}")]
+    Run { batch: usize, frames: usize, message: String },
+    #[error("a step must advance at least one frame")]
+    NoFrames,
+    /// A caller-side mistake in one request; nothing was run and no state changed.
+    #[error("step request {index}: {problem}")]
+    Request { index: usize, problem: String },
+    /// The network produced NaN or infinity; no state was changed.
+    #[error("network output `{output}` for step request {index} is not finite; no state was updated")]
+    NonFiniteOutput { output: &'static str, index: usize },
+}
+
+impl ModelError {
+    /// The manifest field a `Manifest` error names (for callers and tests that branch on it).
+    pub fn manifest_field(&self) -> Option<&str> {
+        match self {
+            ModelError::Manifest { field, .. } => Some(field),
+            _ => None,
+        }
+    }
+}

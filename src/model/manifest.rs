@@ -1,0 +1,318 @@
+//! `manifest.json` of a model directory ("hmdposer-model/1"): parsed, then checked against the
+//! contract and the files beside it, so the runtime never has to guess a size or a layout.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+use super::{
+    ModelError, BETAS_PER_FRAME, FEATURES_PER_FRAME, FRAME_RATE_HZ, NUM_LSTM, POSE6D_PER_FRAME,
+};
+
+pub const FORMAT: &str = "hmdposer-model/1";
+pub const FEATURE_LAYOUT: &str = "hmdposer-135/1";
+pub const KNOWN_SCENARIOS: [&str; 3] = ["hmd", "hmd-2imu", "hmd-3imu"];
+const MANIFEST_FILE: &str = "manifest.json";
+const ONNX_FILE: &str = "model.onnx";
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    pub format: String,
+    pub architecture: String,
+    pub config: NetworkConfig,
+    pub feature_layout: String,
+    pub frame_rate_hz: f64,
+    pub scenarios: Vec<String>,
+    pub inputs: Vec<TensorSpec>,
+    pub outputs: Vec<TensorSpec>,
+    pub state: StateSpec,
+    pub body_model: BodyModelSpec,
+    pub provenance: Provenance,
+    pub onnx_sha256: String,
+}
+
+/// Hyper-parameters of the exported network (informational except `hidden_size`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NetworkConfig {
+    pub hidden_size: usize,
+    pub num_layers: usize,
+    pub nhead: usize,
+    pub block_num: usize,
+    pub dim_feedforward: usize,
+    pub head_hidden: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TensorSpec {
+    pub name: String,
+    pub shape: Vec<Dim>,
+}
+
+/// A tensor dimension: fixed, or one of the symbolic `batch` / `time` axes.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Dim {
+    Fixed(usize),
+    Symbol(String),
+}
+
+impl fmt::Display for Dim {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Dim::Fixed(n) => write!(f, "{n}"),
+            Dim::Symbol(s) => write!(f, "\"{s}\""),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StateSpec {
+    pub num_lstm: usize,
+    pub hidden_size: usize,
+    pub layout: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BodyModelSpec {
+    pub kind: BodyModelKind,
+    /// A body model file shipped in the directory; absent when the server supplies its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BodyModelKind {
+    SmplhNeutral,
+    OpenBody,
+}
+
+/// Where the weights came from; everything beyond `source` is kept verbatim for `/info`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    pub source: ProvenanceSource,
+    #[serde(flatten)]
+    pub details: BTreeMap<String, serde_json::Value>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ProvenanceSource {
+    OfficialCheckpoint,
+    RandomInit,
+    TrainedByHmdposer,
+}
+
+/// A model directory whose manifest has been checked against the contract and whose
+/// `model.onnx` matches the recorded checksum. The graph itself is checked by `Model::load`.
+#[derive(Debug, Clone)]
+pub struct ModelDir {
+    root: PathBuf,
+    manifest: Manifest,
+}
+
+impl ModelDir {
+    pub fn open(root: impl AsRef<Path>) -> Result<Self, ModelError> {
+        let root = root.as_ref().to_path_buf();
+        let manifest_path = root.join(MANIFEST_FILE);
+        let text = fs::read_to_string(&manifest_path)
+            .map_err(|source| ModelError::Io { path: manifest_path.clone(), source })?;
+        let manifest: Manifest = serde_json::from_str(&text)
+            .map_err(|source| ModelError::ManifestSyntax { path: manifest_path.clone(), source })?;
+        let dir = Self { root, manifest };
+        dir.check_contract()?;
+        dir.check_files()?;
+        Ok(dir)
+    }
+
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    pub fn manifest(&self) -> &Manifest {
+        &self.manifest
+    }
+
+    pub fn manifest_path(&self) -> PathBuf {
+        self.root.join(MANIFEST_FILE)
+    }
+
+    pub fn onnx_path(&self) -> PathBuf {
+        self.root.join(ONNX_FILE)
+    }
+
+    /// The body model file shipped with the model, if the manifest names one.
+    pub fn body_model_path(&self) -> Option<PathBuf> {
+        self.manifest.body_model.file.as_ref().map(|f| self.root.join(f))
+    }
+
+    pub(crate) fn invalid(&self, field: impl Into<String>, problem: impl Into<String>) -> ModelError {
+        ModelError::Manifest {
+            path: self.manifest_path(),
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+
+    fn check_contract(&self) -> Result<(), ModelError> {
+        let m = &self.manifest;
+        if m.format != FORMAT {
+            return Err(self.invalid("format", format!("is \"{}\", expected \"{FORMAT}\"", m.format)));
+        }
+        if m.feature_layout != FEATURE_LAYOUT {
+            return Err(self.invalid(
+                "feature_layout",
+                format!("is \"{}\", the only known layout is \"{FEATURE_LAYOUT}\"", m.feature_layout),
+            ));
+        }
+        if m.frame_rate_hz != f64::from(FRAME_RATE_HZ) {
+            return Err(self.invalid(
+                "frame_rate_hz",
+                format!("is {}, the network only runs at {FRAME_RATE_HZ} Hz", m.frame_rate_hz),
+            ));
+        }
+        if m.scenarios.is_empty() {
+            return Err(self.invalid("scenarios", "is empty"));
+        }
+        for (i, s) in m.scenarios.iter().enumerate() {
+            if !KNOWN_SCENARIOS.contains(&s.as_str()) {
+                return Err(self.invalid(
+                    format!("scenarios[{i}]"),
+                    format!("is \"{s}\", known scenarios are {KNOWN_SCENARIOS:?}"),
+                ));
+            }
+        }
+        let h = m.config.hidden_size;
+        if h == 0 {
+            return Err(self.invalid("config.hidden_size", "is 0"));
+        }
+        if m.state.hidden_size != h {
+            return Err(self.invalid(
+                "state.hidden_size",
+                format!("is {} but config.hidden_size is {h}", m.state.hidden_size),
+            ));
+        }
+        if m.state.num_lstm != NUM_LSTM {
+            return Err(self.invalid(
+                "state.num_lstm",
+                format!("is {}, the network carries {NUM_LSTM} LSTM states", m.state.num_lstm),
+            ));
+        }
+        self.check_specs("inputs", &m.inputs, &expected_inputs(h))?;
+        self.check_specs("outputs", &m.outputs, &expected_outputs(h))?;
+        if !is_sha256_hex(&m.onnx_sha256) {
+            return Err(self.invalid("onnx_sha256", "is not 64 hexadecimal digits"));
+        }
+        Ok(())
+    }
+
+    fn check_specs(
+        &self,
+        list: &str,
+        actual: &[TensorSpec],
+        expected: &[TensorSpec],
+    ) -> Result<(), ModelError> {
+        if actual.len() != expected.len() {
+            return Err(self.invalid(
+                list,
+                format!("has {} entries, expected {} ({})", actual.len(), expected.len(), names(expected)),
+            ));
+        }
+        for (i, (a, e)) in actual.iter().zip(expected).enumerate() {
+            if a.name != e.name {
+                return Err(self.invalid(
+                    format!("{list}[{i}].name"),
+                    format!("is \"{}\", expected \"{}\"", a.name, e.name),
+                ));
+            }
+            if a.shape.len() != e.shape.len() {
+                return Err(self.invalid(
+                    format!("{list}[{i}].shape"),
+                    format!("has rank {}, expected {}", a.shape.len(), shape_text(&e.shape)),
+                ));
+            }
+            for (d, (ad, ed)) in a.shape.iter().zip(&e.shape).enumerate() {
+                if ad != ed {
+                    return Err(self.invalid(
+                        format!("{list}[{i}].shape[{d}]"),
+                        format!("is {ad}, expected {ed}"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn check_files(&self) -> Result<(), ModelError> {
+        let onnx = self.onnx_path();
+        let bytes = fs::read(&onnx).map_err(|source| ModelError::Io { path: onnx.clone(), source })?;
+        let actual = hex::encode(Sha256::digest(&bytes));
+        if !actual.eq_ignore_ascii_case(&self.manifest.onnx_sha256) {
+            return Err(self.invalid(
+                "onnx_sha256",
+                format!("is {} but {} hashes to {actual}", self.manifest.onnx_sha256, onnx.display()),
+            ));
+        }
+        if let Some(file) = &self.manifest.body_model.file {
+            let plain_name = Path::new(file).file_name().is_some_and(|n| n == file.as_str());
+            if !plain_name {
+                return Err(self.invalid(
+                    "body_model.file",
+                    format!("is \"{file}\", expected a file name inside the model directory"),
+                ));
+            }
+            if !self.root.join(file).is_file() {
+                return Err(self.invalid("body_model.file", format!("names \"{file}\", which is not in the directory")));
+            }
+        } else if self.manifest.body_model.kind == BodyModelKind::OpenBody {
+            return Err(self.invalid("body_model.file", "is required for kind \"open-body\""));
+        }
+        Ok(())
+    }
+}
+
+fn spec(name: &str, shape: [Dim; 3]) -> TensorSpec {
+    TensorSpec { name: name.to_string(), shape: shape.to_vec() }
+}
+
+fn sym(s: &str) -> Dim {
+    Dim::Symbol(s.to_string())
+}
+
+/// The contract's graph inputs for hidden size `h`, in order.
+pub(crate) fn expected_inputs(h: usize) -> [TensorSpec; 3] {
+    let state = [sym("batch"), Dim::Fixed(NUM_LSTM), Dim::Fixed(h)];
+    [
+        spec("features", [sym("batch"), sym("time"), Dim::Fixed(FEATURES_PER_FRAME)]),
+        spec("h0", state.clone()),
+        spec("c0", state),
+    ]
+}
+
+/// The contract's graph outputs for hidden size `h`, in order.
+pub(crate) fn expected_outputs(h: usize) -> [TensorSpec; 4] {
+    let state = [sym("batch"), Dim::Fixed(NUM_LSTM), Dim::Fixed(h)];
+    [
+        spec("pose6d", [sym("batch"), sym("time"), Dim::Fixed(POSE6D_PER_FRAME)]),
+        spec("betas", [sym("batch"), sym("time"), Dim::Fixed(BETAS_PER_FRAME)]),
+        spec("hn", state.clone()),
+        spec("cn", state),
+    ]
+}
+
+pub(crate) fn shape_text(shape: &[Dim]) -> String {
+    let dims: Vec<String> = shape.iter().map(Dim::to_string).collect();
+    format!("[{}]", dims.join(", "))
+}
+
+fn names(specs: &[TensorSpec]) -> String {
+    specs.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", ")
+}
+
+fn is_sha256_hex(s: &str) -> bool {
+    s.len() == 64 && s.bytes().all(|b| b.is_ascii_hexdigit())
+}

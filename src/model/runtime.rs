@@ -1,0 +1,178 @@
+//! The loaded network, shared by every worker thread: the symbolic graph plus a cache of plans
+//! optimised for concrete (batch bucket, frames) sizes, which tract runs markedly faster than
+//! symbolic ones.
+
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::{Arc, Mutex, PoisonError};
+
+use tract_onnx::prelude::*;
+
+use super::graph::{self, SymbolicGraph};
+use super::manifest::{Manifest, ModelDir};
+use super::worker::ModelWorker;
+use super::{LstmState, ModelError, StepRequest, FEATURES_PER_FRAME, NUM_LSTM};
+
+/// The batch size a step of `sessions` requests runs at: the next power of two, so a handful of
+/// plans covers every load and the padding never more than doubles the work.
+pub fn batch_bucket(sessions: usize) -> usize {
+    sessions.max(1).next_power_of_two()
+}
+
+/// Sizes a plan is optimised for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub(crate) struct PlanKey {
+    pub batch: usize,
+    pub frames: usize,
+}
+
+pub(crate) type Plan = Arc<TypedSimplePlan>;
+
+/// Built at most once; concurrent callers wanting the same sizes wait for the first one.
+type PlanSlot = Arc<Mutex<Option<Plan>>>;
+
+/// A model directory loaded and checked; cheap to clone (shared state), Send + Sync.
+#[derive(Clone)]
+pub struct Model {
+    inner: Arc<Inner>,
+}
+
+struct Inner {
+    dir: ModelDir,
+    graph: SymbolicGraph,
+    plans: Mutex<HashMap<PlanKey, PlanSlot>>,
+}
+
+impl std::fmt::Debug for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Model")
+            .field("dir", &self.inner.dir.root())
+            .field("hidden_size", &self.hidden_size())
+            .field("plans", &self.cached_plans())
+            .finish()
+    }
+}
+
+impl Model {
+    /// Opens `dir`, checks manifest, checksum and graph against each other, and types the graph.
+    /// No plan is optimised yet: see `warm_up`.
+    pub fn load(dir: impl AsRef<Path>) -> Result<Self, ModelError> {
+        Self::from_dir(ModelDir::open(dir)?)
+    }
+
+    pub fn from_dir(dir: ModelDir) -> Result<Self, ModelError> {
+        let graph = graph::load(&dir)?;
+        Ok(Self { inner: Arc::new(Inner { dir, graph, plans: Mutex::new(HashMap::new()) }) })
+    }
+
+    pub fn dir(&self) -> &ModelDir {
+        &self.inner.dir
+    }
+
+    pub fn manifest(&self) -> &Manifest {
+        self.inner.dir.manifest()
+    }
+
+    pub fn hidden_size(&self) -> usize {
+        self.manifest().state.hidden_size
+    }
+
+    /// Values in each of `LstmState::h` and `LstmState::c`: 16 LSTMs x hidden size.
+    pub fn state_len(&self) -> usize {
+        NUM_LSTM * self.hidden_size()
+    }
+
+    /// A stepping context for one thread. Workers share this model's plans.
+    pub fn worker(&self) -> ModelWorker {
+        ModelWorker::new(self.clone())
+    }
+
+    /// Optimises the plans for every bucket of `batch_sizes` crossed with every entry of
+    /// `frames`, so the first real steps do not pay for it (seconds per plan for the official
+    /// model size).
+    pub fn warm_up(&self, batch_sizes: &[usize], frames: &[usize]) -> Result<(), ModelError> {
+        for &b in batch_sizes {
+            for &t in frames {
+                if t == 0 {
+                    return Err(ModelError::NoFrames);
+                }
+                self.plan(PlanKey { batch: batch_bucket(b), frames: t })?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs one real single-frame step from the zero state and checks the outputs are finite:
+    /// proof that the model can serve (for a readiness probe).
+    pub fn readiness_check(&self) -> Result<(), ModelError> {
+        let features = vec![0.0; FEATURES_PER_FRAME];
+        let mut state = LstmState::zeros(self.state_len());
+        let mut worker = self.worker();
+        worker.step(1, &mut [StepRequest { features: &features, state: &mut state }])?;
+        Ok(())
+    }
+
+    /// The (batch, frames) sizes whose plans are optimised so far, sorted.
+    pub fn cached_plans(&self) -> Vec<(usize, usize)> {
+        let plans = self.inner.plans.lock().unwrap_or_else(PoisonError::into_inner);
+        let mut built: Vec<(usize, usize)> = plans
+            .iter()
+            .filter(|(_, slot)| slot.lock().unwrap_or_else(PoisonError::into_inner).is_some())
+            .map(|(k, _)| (k.batch, k.frames))
+            .collect();
+        built.sort_unstable();
+        built
+    }
+
+    pub(crate) fn plan(&self, key: PlanKey) -> Result<Plan, ModelError> {
+        let slot = {
+            let mut plans = self.inner.plans.lock().unwrap_or_else(PoisonError::into_inner);
+            plans.entry(key).or_default().clone()
+        };
+        // Only this key's slot stays locked while optimising, so other sizes proceed.
+        let mut built = slot.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some(plan) = built.as_ref() {
+            return Ok(plan.clone());
+        }
+        let plan = self.optimise(key)?;
+        *built = Some(plan.clone());
+        Ok(plan)
+    }
+
+    fn optimise(&self, key: PlanKey) -> Result<Plan, ModelError> {
+        let graph = &self.inner.graph;
+        let sizes = HashMap::from([
+            (graph.batch.clone(), TDim::Val(key.batch as i64)),
+            (graph.time.clone(), TDim::Val(key.frames as i64)),
+        ]);
+        graph
+            .model
+            .set_symbols(&sizes)
+            .and_then(|m| m.into_optimized())
+            .and_then(TypedSimplePlan::new)
+            .map_err(|e| ModelError::Plan {
+                batch: key.batch,
+                frames: key.frames,
+                message: format!("{e:#}"),
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn buckets_are_powers_of_two_covering_the_batch() {
+        let buckets: Vec<usize> = [0, 1, 2, 3, 4, 5, 8, 9, 33, 128].map(batch_bucket).to_vec();
+        assert_eq!(buckets, vec![1, 1, 2, 4, 4, 8, 8, 16, 64, 128]);
+    }
+
+    #[test]
+    fn model_and_worker_cross_threads() {
+        fn send_sync<T: Send + Sync>() {}
+        fn send<T: Send>() {}
+        send_sync::<Model>();
+        send::<ModelWorker>();
+    }
+}

@@ -1,0 +1,354 @@
+//! The model runtime against the golden fixture (tests/fixtures/model-tiny, written by
+//! tools/model): chunked stepping with carried state, batch padding, manifest/graph checks and
+//! the rule that nothing non-finite reaches an LSTM state.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use hmdposer::model::{
+    LstmState, Model, ModelDir, ModelError, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME,
+    POSE6D_PER_FRAME,
+};
+use hmdposer::npy::Npz;
+
+/// Max abs difference allowed against the PyTorch golden outputs (float32 kernels differ).
+const GOLDEN_TOLERANCE: f32 = 1e-4;
+
+fn fixture_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
+}
+
+struct Golden {
+    sequences: usize,
+    frames: usize,
+    /// Per sequence, frame-major.
+    features: Vec<Vec<f32>>,
+    pose6d: Vec<Vec<f32>>,
+    betas: Vec<Vec<f32>>,
+    hn: Vec<Vec<f32>>,
+    cn: Vec<Vec<f32>>,
+}
+
+fn per_sequence(data: Vec<f32>, sequences: usize) -> Vec<Vec<f32>> {
+    let len = data.len() / sequences;
+    data.chunks(len).map(<[f32]>::to_vec).collect()
+}
+
+fn golden(model: &Model) -> Golden {
+    let mut npz = Npz::open(fixture_dir().join("golden.npz")).expect("golden.npz");
+    let features = npz.read::<f32>("features").unwrap();
+    features.expect_shape("features", &[None, None, Some(FEATURES_PER_FRAME)]).unwrap();
+    let (sequences, frames) = (features.shape[0], features.shape[1]);
+    let state_len = model.state_len();
+    let mut read = |name: &str, shape: &[Option<usize>]| {
+        let array = npz.read::<f32>(name).unwrap();
+        array.expect_shape(name, shape).unwrap();
+        per_sequence(array.data, sequences)
+    };
+    let h = Some(model.hidden_size());
+    Golden {
+        sequences,
+        frames,
+        pose6d: read("pose6d", &[Some(sequences), Some(frames), Some(POSE6D_PER_FRAME)]),
+        betas: read("betas", &[Some(sequences), Some(frames), Some(BETAS_PER_FRAME)]),
+        hn: read("hn", &[Some(sequences), Some(16), h]),
+        cn: read("cn", &[Some(sequences), Some(16), h]),
+        features: per_sequence(features.data, sequences),
+    }
+    .checked(state_len)
+}
+
+impl Golden {
+    fn checked(self, state_len: usize) -> Self {
+        assert!(self.sequences >= 2 && self.frames >= 24, "fixture too small for these tests");
+        assert_eq!(self.hn[0].len(), state_len);
+        self
+    }
+}
+
+fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
+    assert_eq!(a.len(), b.len(), "length mismatch");
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+}
+
+/// Runs every golden sequence together in chunks of `chunks` frames, carrying state, and returns
+/// per sequence the concatenated pose6d, betas and the final state.
+fn run_chunked(model: &Model, golden: &Golden, chunks: &[usize]) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
+    assert_eq!(chunks.iter().sum::<usize>(), golden.frames);
+    let mut worker = model.worker();
+    let mut states: Vec<LstmState> = (0..golden.sequences).map(|_| LstmState::zeros(model.state_len())).collect();
+    let mut pose = vec![Vec::new(); golden.sequences];
+    let mut betas = vec![Vec::new(); golden.sequences];
+    let mut start = 0;
+    for &t in chunks {
+        let range = start * FEATURES_PER_FRAME..(start + t) * FEATURES_PER_FRAME;
+        let mut batch: Vec<StepRequest> = states
+            .iter_mut()
+            .zip(&golden.features)
+            .map(|(state, f)| StepRequest { features: &f[range.clone()], state })
+            .collect();
+        let outputs = worker.step(t, &mut batch).expect("step");
+        for (s, out) in outputs.into_iter().enumerate() {
+            assert_eq!(out.pose6d.len(), t * POSE6D_PER_FRAME);
+            assert_eq!(out.betas.len(), t * BETAS_PER_FRAME);
+            pose[s].extend(out.pose6d);
+            betas[s].extend(out.betas);
+        }
+        start += t;
+    }
+    pose.into_iter().zip(betas).zip(states).map(|((p, b), s)| (p, b, s)).collect()
+}
+
+fn assert_matches_golden(label: &str, chunks: &[usize]) {
+    let model = Model::load(fixture_dir()).expect("load fixture");
+    let golden = golden(&model);
+    let results = run_chunked(&model, &golden, chunks);
+    let mut worst = 0.0f32;
+    for (s, (pose, betas, state)) in results.iter().enumerate() {
+        let diffs = [
+            ("pose6d", max_abs_diff(pose, &golden.pose6d[s])),
+            ("betas", max_abs_diff(betas, &golden.betas[s])),
+            ("hn", max_abs_diff(&state.h, &golden.hn[s])),
+            ("cn", max_abs_diff(&state.c, &golden.cn[s])),
+        ];
+        println!("{label}: sequence {s}: max abs diff {diffs:?}");
+        for (name, d) in diffs {
+            assert!(d <= GOLDEN_TOLERANCE, "{label}: sequence {s} {name} differs by {d}");
+            worst = worst.max(d);
+        }
+    }
+    println!("{label}: worst max abs diff {worst:e} (tolerance {GOLDEN_TOLERANCE:e})");
+}
+
+#[test]
+fn whole_sequence_in_one_call_matches_golden() {
+    assert_matches_golden("T=24", &[24]);
+}
+
+#[test]
+fn frame_by_frame_with_carried_state_matches_golden() {
+    assert_matches_golden("T=1 x 24", &[1; 24]);
+}
+
+#[test]
+fn mixed_chunks_match_golden() {
+    assert_matches_golden("T=1,4,16,3", &[1, 4, 16, 3]);
+}
+
+/// Runs `sequences` (indices into the golden set) as one batch for `frames` frames.
+fn run_batch(model: &Model, golden: &Golden, sequences: &[usize], frames: usize) -> Vec<(Vec<f32>, LstmState)> {
+    let mut worker = model.worker();
+    let mut states: Vec<LstmState> = sequences.iter().map(|_| LstmState::zeros(model.state_len())).collect();
+    let mut batch: Vec<StepRequest> = states
+        .iter_mut()
+        .zip(sequences)
+        .map(|(state, &s)| StepRequest { features: &golden.features[s][..frames * FEATURES_PER_FRAME], state })
+        .collect();
+    let outputs = worker.step(frames, &mut batch).expect("step");
+    outputs.into_iter().map(|o| o.pose6d).zip(states).collect()
+}
+
+#[test]
+fn batched_sessions_equal_each_session_alone() {
+    let model = Model::load(fixture_dir()).unwrap();
+    let golden = golden(&model);
+    let frames = 6;
+    let alone: Vec<_> = (0..2).map(|s| run_batch(&model, &golden, &[s], frames).remove(0)).collect();
+    // 2 sessions run at batch 2; 3 sessions are padded to batch 4 with zero rows.
+    for sequences in [vec![0, 1], vec![1, 0, 1]] {
+        let together = run_batch(&model, &golden, &sequences, frames);
+        for ((pose, state), &s) in together.iter().zip(&sequences) {
+            let d = max_abs_diff(pose, &alone[s].0)
+                .max(max_abs_diff(&state.h, &alone[s].1.h))
+                .max(max_abs_diff(&state.c, &alone[s].1.c));
+            println!("batch {sequences:?}: sequence {s} differs from running alone by {d:e}");
+            assert!(d <= 1e-6, "batching changed sequence {s} by {d}");
+        }
+    }
+    assert_eq!(model.cached_plans(), vec![(1, frames), (2, frames), (4, frames)]);
+}
+
+#[test]
+fn non_finite_input_is_rejected_and_state_kept() {
+    let model = Model::load(fixture_dir()).unwrap();
+    let golden = golden(&model);
+    let mut worker = model.worker();
+    let mut good = LstmState::zeros(model.state_len());
+    let features = &golden.features[0][..FEATURES_PER_FRAME];
+    worker.step(1, &mut [StepRequest { features, state: &mut good }]).unwrap();
+    let advanced = good.clone();
+
+    let mut poisoned = features.to_vec();
+    poisoned[40] = f32::NAN;
+    let mut other = advanced.clone();
+    let err = worker
+        .step(1, &mut [StepRequest { features, state: &mut other }, StepRequest { features: &poisoned, state: &mut good }])
+        .unwrap_err();
+    assert!(
+        matches!(&err, ModelError::Request { index: 1, problem } if problem.contains("features[40]")),
+        "{err}"
+    );
+    assert_eq!(good, advanced, "a rejected step changed the state");
+    assert_eq!(other, advanced, "a rejected batch changed its valid member's state");
+
+    let mut bad_state = advanced.clone();
+    bad_state.c[3] = f32::INFINITY;
+    let err = worker.step(1, &mut [StepRequest { features, state: &mut bad_state }]).unwrap_err();
+    assert!(matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("state.c[3]")), "{err}");
+
+    // Finite but huge inputs overflow inside the network; the non-finite result must not land.
+    let huge = vec![f32::MAX; FEATURES_PER_FRAME];
+    let err = worker.step(1, &mut [StepRequest { features: &huge, state: &mut good }]).unwrap_err();
+    assert!(matches!(err, ModelError::NonFiniteOutput { index: 0, .. }), "{err}");
+    assert_eq!(good, advanced, "a non-finite output reached the state");
+    assert!(worker.step(1, &mut [StepRequest { features, state: &mut good }]).is_ok(), "worker unusable after rejection");
+}
+
+#[test]
+fn request_lengths_are_validated() {
+    let model = Model::load(fixture_dir()).unwrap();
+    let mut worker = model.worker();
+    let mut state = LstmState::zeros(model.state_len());
+    let features = vec![0.0; 2 * FEATURES_PER_FRAME];
+    let err = worker.step(1, &mut [StepRequest { features: &features, state: &mut state }]).unwrap_err();
+    assert!(matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("270 values")), "{err}");
+    assert!(matches!(worker.step(0, &mut []), Err(ModelError::NoFrames)));
+    let mut short = LstmState::zeros(model.state_len() - 1);
+    let err = worker.step(2, &mut [StepRequest { features: &features, state: &mut short }]).unwrap_err();
+    assert!(matches!(&err, ModelError::Request { problem, .. } if problem.contains("state.h")), "{err}");
+    model.readiness_check().expect("readiness check");
+}
+
+/// A copy of the fixture to tamper with, removed afterwards.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("hmdposer-model-{}-{name}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        for file in ["model.onnx", "manifest.json"] {
+            fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
+        }
+        Self(dir)
+    }
+
+    fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
+        let path = self.0.join("manifest.json");
+        let mut json: serde_json::Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        edit(&mut json);
+        fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
+    }
+
+    /// Rewrites the ONNX bytes and records their new checksum, as a careless exporter would.
+    fn edit_onnx(&self, edit: impl FnOnce(&mut Vec<u8>)) {
+        let path = self.0.join("model.onnx");
+        let mut bytes = fs::read(&path).unwrap();
+        edit(&mut bytes);
+        fs::write(&path, &bytes).unwrap();
+        use sha2::Digest;
+        let sha = hex::encode(sha2::Sha256::digest(&bytes));
+        self.edit_manifest(|m| m["onnx_sha256"] = sha.into());
+    }
+
+    fn load_error(&self) -> ModelError {
+        Model::load(&self.0).expect_err("tampered model directory was accepted")
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn assert_field(err: &ModelError, field: &str, message_part: &str) {
+    println!("{err}");
+    assert_eq!(err.manifest_field(), Some(field), "{err}");
+    assert!(err.to_string().contains(message_part), "{err}");
+}
+
+#[test]
+fn fixture_is_accepted_untouched() {
+    let dir = ModelDir::open(fixture_dir()).unwrap();
+    assert_eq!(dir.manifest().state.num_lstm, 16);
+    Model::from_dir(dir).unwrap();
+}
+
+#[test]
+fn wrong_checksum_is_rejected() {
+    let scratch = Scratch::new("sha");
+    scratch.edit_manifest(|m| m["onnx_sha256"] = "0".repeat(64).into());
+    assert_field(&scratch.load_error(), "onnx_sha256", "hashes to");
+}
+
+#[test]
+fn output_renamed_in_graph_is_rejected() {
+    let scratch = Scratch::new("name");
+    // Same length, so the protobuf stays valid: the graph now outputs `betaz`.
+    scratch.edit_onnx(|bytes| {
+        let (from, to) = (b"betas", b"betaz");
+        let mut i = 0;
+        while i + from.len() <= bytes.len() {
+            if &bytes[i..i + from.len()] == from {
+                bytes[i..i + from.len()].copy_from_slice(to);
+            }
+            i += 1;
+        }
+    });
+    assert_field(&scratch.load_error(), "outputs[1].name", "\"betaz\"");
+}
+
+#[test]
+fn output_renamed_in_manifest_is_rejected() {
+    let scratch = Scratch::new("manifest-name");
+    scratch.edit_manifest(|m| m["outputs"][1]["name"] = "shape".into());
+    assert_field(&scratch.load_error(), "outputs[1].name", "expected \"betas\"");
+}
+
+#[test]
+fn wrong_hidden_size_is_rejected_against_the_graph() {
+    let scratch = Scratch::new("hidden");
+    let h = ModelDir::open(fixture_dir()).unwrap().manifest().state.hidden_size;
+    let wrong = h + 1;
+    scratch.edit_manifest(|m| {
+        m["config"]["hidden_size"] = wrong.into();
+        m["state"]["hidden_size"] = wrong.into();
+        for list in ["inputs", "outputs"] {
+            for spec in m[list].as_array_mut().unwrap() {
+                if spec["shape"][1] == 16 {
+                    spec["shape"][2] = wrong.into();
+                }
+            }
+        }
+    });
+    assert_field(&scratch.load_error(), "inputs[1].shape[2]", &format!("is {wrong} but the graph says {h}"));
+}
+
+#[test]
+fn inconsistent_state_size_is_rejected() {
+    let scratch = Scratch::new("state");
+    scratch.edit_manifest(|m| m["state"]["num_lstm"] = 8.into());
+    assert_field(&scratch.load_error(), "state.num_lstm", "16");
+}
+
+#[test]
+fn other_frame_rates_and_unknown_scenarios_are_rejected() {
+    let scratch = Scratch::new("rate");
+    scratch.edit_manifest(|m| m["frame_rate_hz"] = 30.into());
+    assert_field(&scratch.load_error(), "frame_rate_hz", "60 Hz");
+    let scratch = Scratch::new("scenario");
+    scratch.edit_manifest(|m| m["scenarios"][1] = "hmd-9imu".into());
+    assert_field(&scratch.load_error(), "scenarios[1]", "hmd-9imu");
+}
+
+#[test]
+fn missing_files_are_named() {
+    let scratch = Scratch::new("missing");
+    fs::remove_file(scratch.0.join("model.onnx")).unwrap();
+    let err = scratch.load_error();
+    assert!(matches!(&err, ModelError::Io { path, .. } if path.ends_with("model.onnx")), "{err}");
+    fs::remove_file(scratch.0.join("manifest.json")).unwrap();
+    let err = scratch.load_error();
+    assert!(matches!(&err, ModelError::Io { path, .. } if path.ends_with("manifest.json")), "{err}");
+}
