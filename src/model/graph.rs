@@ -55,8 +55,8 @@ pub(crate) fn load(dir: &ModelDir) -> Result<SymbolicGraph, ModelError> {
         check_fact(dir, &format!("outputs[{i}]"), spec, fact)?;
     }
     // check_fact has shown both symbols are present in the graph under these names.
-    let batch = model.symbols.sym("batch");
-    let time = model.symbols.sym("time");
+    let batch = model.sym("batch");
+    let time = model.sym("time");
     Ok(SymbolicGraph { model, batch, time })
 }
 

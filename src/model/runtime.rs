@@ -117,7 +117,8 @@ impl Model {
         let plans = self.inner.plans.lock().unwrap_or_else(PoisonError::into_inner);
         let mut built: Vec<(usize, usize)> = plans
             .iter()
-            .filter(|(_, slot)| slot.lock().unwrap_or_else(PoisonError::into_inner).is_some())
+            // A plan still being optimised holds its slot and does not count yet.
+            .filter(|(_, slot)| slot.try_lock().is_ok_and(|plan| plan.is_some()))
             .map(|(k, _)| (k.batch, k.frames))
             .collect();
         built.sort_unstable();

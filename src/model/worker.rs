@@ -5,6 +5,7 @@
 use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 
+use tract_onnx::prelude::tract_data::internal::{ensure, TractErrorContext};
 use tract_onnx::prelude::*;
 
 use super::runtime::{batch_bucket, Model, PlanKey};
