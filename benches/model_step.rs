@@ -11,7 +11,9 @@ use hmdposer::model::{LstmState, Model, StepOutput, StepRequest, FEATURES_PER_FR
 fn model_dir() -> PathBuf {
     std::env::var_os("HMDPOSER_BENCH_MODEL")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models/local/official-random"))
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models/local/official-random")
+        })
 }
 
 /// Deterministic, plausible-magnitude features (the values do not change the cost).
@@ -41,27 +43,40 @@ fn bench_steps(c: &mut Criterion) {
     for (sessions, frames) in cases {
         model.warm_up(&[sessions], &[frames]).expect("warm up");
     }
-    eprintln!("model_step: {} plans optimised in {:.1?}", cases.len(), started.elapsed());
+    eprintln!(
+        "model_step: {} plans optimised in {:.1?}",
+        cases.len(),
+        started.elapsed()
+    );
 
     let mut group = c.benchmark_group("model_step");
-    group.sample_size(20).measurement_time(Duration::from_secs(8));
+    group
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(8));
     for (sessions, frames) in cases {
         let mut worker = model.worker();
         let inputs = features(sessions, frames);
-        let mut states: Vec<LstmState> = (0..sessions).map(|_| LstmState::zeros(model.state_len())).collect();
+        let mut states: Vec<LstmState> = (0..sessions)
+            .map(|_| LstmState::zeros(model.state_len()))
+            .collect();
         let mut outputs: Vec<StepOutput> = Vec::new();
         // One "element" is one session-frame, so criterion reports frames/s.
         group.throughput(Throughput::Elements((sessions * frames) as u64));
-        group.bench_function(BenchmarkId::new(format!("B{sessions}"), format!("T{frames}")), |b| {
-            b.iter(|| {
-                let mut batch: Vec<StepRequest> = states
-                    .iter_mut()
-                    .zip(&inputs)
-                    .map(|(state, f)| StepRequest { features: f, state })
-                    .collect();
-                worker.step_into(frames, &mut batch, &mut outputs).expect("step");
-            })
-        });
+        group.bench_function(
+            BenchmarkId::new(format!("B{sessions}"), format!("T{frames}")),
+            |b| {
+                b.iter(|| {
+                    let mut batch: Vec<StepRequest> = states
+                        .iter_mut()
+                        .zip(&inputs)
+                        .map(|(state, f)| StepRequest { features: f, state })
+                        .collect();
+                    worker
+                        .step_into(frames, &mut batch, &mut outputs)
+                        .expect("step");
+                })
+            },
+        );
     }
     group.finish();
 }

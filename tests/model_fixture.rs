@@ -37,7 +37,9 @@ fn per_sequence(data: Vec<f32>, sequences: usize) -> Vec<Vec<f32>> {
 fn golden(model: &Model) -> Golden {
     let mut npz = Npz::open(fixture_dir().join("golden.npz")).expect("golden.npz");
     let features = npz.read::<f32>("features").unwrap();
-    features.expect_shape("features", &[None, None, Some(FEATURES_PER_FRAME)]).unwrap();
+    features
+        .expect_shape("features", &[None, None, Some(FEATURES_PER_FRAME)])
+        .unwrap();
     let (sequences, frames) = (features.shape[0], features.shape[1]);
     let state_len = model.state_len();
     let mut read = |name: &str, shape: &[Option<usize>]| {
@@ -49,8 +51,14 @@ fn golden(model: &Model) -> Golden {
     Golden {
         sequences,
         frames,
-        pose6d: read("pose6d", &[Some(sequences), Some(frames), Some(POSE6D_PER_FRAME)]),
-        betas: read("betas", &[Some(sequences), Some(frames), Some(BETAS_PER_FRAME)]),
+        pose6d: read(
+            "pose6d",
+            &[Some(sequences), Some(frames), Some(POSE6D_PER_FRAME)],
+        ),
+        betas: read(
+            "betas",
+            &[Some(sequences), Some(frames), Some(BETAS_PER_FRAME)],
+        ),
         hn: read("hn", &[Some(sequences), Some(16), h]),
         cn: read("cn", &[Some(sequences), Some(16), h]),
         features: per_sequence(features.data, sequences),
@@ -60,7 +68,10 @@ fn golden(model: &Model) -> Golden {
 
 impl Golden {
     fn checked(self, state_len: usize) -> Self {
-        assert!(self.sequences >= 2 && self.frames >= 24, "fixture too small for these tests");
+        assert!(
+            self.sequences >= 2 && self.frames >= 24,
+            "fixture too small for these tests"
+        );
         assert_eq!(self.hn[0].len(), state_len);
         self
     }
@@ -68,15 +79,24 @@ impl Golden {
 
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len(), "length mismatch");
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
 }
 
 /// Runs every golden sequence together in chunks of `chunks` frames, carrying state, and returns
 /// per sequence the concatenated pose6d, betas and the final state.
-fn run_chunked(model: &Model, golden: &Golden, chunks: &[usize]) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
+fn run_chunked(
+    model: &Model,
+    golden: &Golden,
+    chunks: &[usize],
+) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
     assert_eq!(chunks.iter().sum::<usize>(), golden.frames);
     let mut worker = model.worker();
-    let mut states: Vec<LstmState> = (0..golden.sequences).map(|_| LstmState::zeros(model.state_len())).collect();
+    let mut states: Vec<LstmState> = (0..golden.sequences)
+        .map(|_| LstmState::zeros(model.state_len()))
+        .collect();
     let mut pose = vec![Vec::new(); golden.sequences];
     let mut betas = vec![Vec::new(); golden.sequences];
     let mut start = 0;
@@ -85,7 +105,10 @@ fn run_chunked(model: &Model, golden: &Golden, chunks: &[usize]) -> Vec<(Vec<f32
         let mut batch: Vec<StepRequest> = states
             .iter_mut()
             .zip(&golden.features)
-            .map(|(state, f)| StepRequest { features: &f[range.clone()], state })
+            .map(|(state, f)| StepRequest {
+                features: &f[range.clone()],
+                state,
+            })
             .collect();
         let outputs = worker.step(t, &mut batch).expect("step");
         for (s, out) in outputs.into_iter().enumerate() {
@@ -96,7 +119,11 @@ fn run_chunked(model: &Model, golden: &Golden, chunks: &[usize]) -> Vec<(Vec<f32
         }
         start += t;
     }
-    pose.into_iter().zip(betas).zip(states).map(|((p, b), s)| (p, b, s)).collect()
+    pose.into_iter()
+        .zip(betas)
+        .zip(states)
+        .map(|((p, b), s)| (p, b, s))
+        .collect()
 }
 
 fn assert_matches_golden(label: &str, chunks: &[usize]) {
@@ -113,7 +140,10 @@ fn assert_matches_golden(label: &str, chunks: &[usize]) {
         ];
         println!("{label}: sequence {s}: max abs diff {diffs:?}");
         for (name, d) in diffs {
-            assert!(d <= GOLDEN_TOLERANCE, "{label}: sequence {s} {name} differs by {d}");
+            assert!(
+                d <= GOLDEN_TOLERANCE,
+                "{label}: sequence {s} {name} differs by {d}"
+            );
             worst = worst.max(d);
         }
     }
@@ -136,13 +166,24 @@ fn mixed_chunks_match_golden() {
 }
 
 /// Runs `sequences` (indices into the golden set) as one batch for `frames` frames.
-fn run_batch(model: &Model, golden: &Golden, sequences: &[usize], frames: usize) -> Vec<(Vec<f32>, LstmState)> {
+fn run_batch(
+    model: &Model,
+    golden: &Golden,
+    sequences: &[usize],
+    frames: usize,
+) -> Vec<(Vec<f32>, LstmState)> {
     let mut worker = model.worker();
-    let mut states: Vec<LstmState> = sequences.iter().map(|_| LstmState::zeros(model.state_len())).collect();
+    let mut states: Vec<LstmState> = sequences
+        .iter()
+        .map(|_| LstmState::zeros(model.state_len()))
+        .collect();
     let mut batch: Vec<StepRequest> = states
         .iter_mut()
         .zip(sequences)
-        .map(|(state, &s)| StepRequest { features: &golden.features[s][..frames * FEATURES_PER_FRAME], state })
+        .map(|(state, &s)| StepRequest {
+            features: &golden.features[s][..frames * FEATURES_PER_FRAME],
+            state,
+        })
         .collect();
     let outputs = worker.step(frames, &mut batch).expect("step");
     outputs.into_iter().map(|o| o.pose6d).zip(states).collect()
@@ -153,7 +194,9 @@ fn batched_sessions_equal_each_session_alone() {
     let model = Model::load(fixture_dir()).unwrap();
     let golden = golden(&model);
     let frames = 6;
-    let alone: Vec<_> = (0..2).map(|s| run_batch(&model, &golden, &[s], frames).remove(0)).collect();
+    let alone: Vec<_> = (0..2)
+        .map(|s| run_batch(&model, &golden, &[s], frames).remove(0))
+        .collect();
     // 2 sessions run at batch 2; 3 sessions are padded to batch 4 with zero rows.
     for sequences in [vec![0, 1], vec![1, 0, 1]] {
         let together = run_batch(&model, &golden, &sequences, frames);
@@ -165,7 +208,10 @@ fn batched_sessions_equal_each_session_alone() {
             assert!(d <= 1e-6, "batching changed sequence {s} by {d}");
         }
     }
-    assert_eq!(model.cached_plans(), vec![(1, frames), (2, frames), (4, frames)]);
+    assert_eq!(
+        model.cached_plans(),
+        vec![(1, frames), (2, frames), (4, frames)]
+    );
 }
 
 #[test]
@@ -175,33 +221,89 @@ fn non_finite_input_is_rejected_and_state_kept() {
     let mut worker = model.worker();
     let mut good = LstmState::zeros(model.state_len());
     let features = &golden.features[0][..FEATURES_PER_FRAME];
-    worker.step(1, &mut [StepRequest { features, state: &mut good }]).unwrap();
+    worker
+        .step(
+            1,
+            &mut [StepRequest {
+                features,
+                state: &mut good,
+            }],
+        )
+        .unwrap();
     let advanced = good.clone();
 
     let mut poisoned = features.to_vec();
     poisoned[40] = f32::NAN;
     let mut other = advanced.clone();
     let err = worker
-        .step(1, &mut [StepRequest { features, state: &mut other }, StepRequest { features: &poisoned, state: &mut good }])
+        .step(
+            1,
+            &mut [
+                StepRequest {
+                    features,
+                    state: &mut other,
+                },
+                StepRequest {
+                    features: &poisoned,
+                    state: &mut good,
+                },
+            ],
+        )
         .unwrap_err();
     assert!(
         matches!(&err, ModelError::Request { index: 1, problem } if problem.contains("features[40]")),
         "{err}"
     );
     assert_eq!(good, advanced, "a rejected step changed the state");
-    assert_eq!(other, advanced, "a rejected batch changed its valid member's state");
+    assert_eq!(
+        other, advanced,
+        "a rejected batch changed its valid member's state"
+    );
 
     let mut bad_state = advanced.clone();
     bad_state.c[3] = f32::INFINITY;
-    let err = worker.step(1, &mut [StepRequest { features, state: &mut bad_state }]).unwrap_err();
-    assert!(matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("state.c[3]")), "{err}");
+    let err = worker
+        .step(
+            1,
+            &mut [StepRequest {
+                features,
+                state: &mut bad_state,
+            }],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("state.c[3]")),
+        "{err}"
+    );
 
     // Finite but huge inputs overflow inside the network; the non-finite result must not land.
     let huge = vec![f32::MAX; FEATURES_PER_FRAME];
-    let err = worker.step(1, &mut [StepRequest { features: &huge, state: &mut good }]).unwrap_err();
-    assert!(matches!(err, ModelError::NonFiniteOutput { index: 0, .. }), "{err}");
+    let err = worker
+        .step(
+            1,
+            &mut [StepRequest {
+                features: &huge,
+                state: &mut good,
+            }],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(err, ModelError::NonFiniteOutput { index: 0, .. }),
+        "{err}"
+    );
     assert_eq!(good, advanced, "a non-finite output reached the state");
-    assert!(worker.step(1, &mut [StepRequest { features, state: &mut good }]).is_ok(), "worker unusable after rejection");
+    assert!(
+        worker
+            .step(
+                1,
+                &mut [StepRequest {
+                    features,
+                    state: &mut good
+                }]
+            )
+            .is_ok(),
+        "worker unusable after rejection"
+    );
 }
 
 #[test]
@@ -210,12 +312,34 @@ fn request_lengths_are_validated() {
     let mut worker = model.worker();
     let mut state = LstmState::zeros(model.state_len());
     let features = vec![0.0; 2 * FEATURES_PER_FRAME];
-    let err = worker.step(1, &mut [StepRequest { features: &features, state: &mut state }]).unwrap_err();
-    assert!(matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("270 values")), "{err}");
+    let err = worker
+        .step(
+            1,
+            &mut [StepRequest {
+                features: &features,
+                state: &mut state,
+            }],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&err, ModelError::Request { index: 0, problem } if problem.contains("270 values")),
+        "{err}"
+    );
     assert!(matches!(worker.step(0, &mut []), Err(ModelError::NoFrames)));
     let mut short = LstmState::zeros(model.state_len() - 1);
-    let err = worker.step(2, &mut [StepRequest { features: &features, state: &mut short }]).unwrap_err();
-    assert!(matches!(&err, ModelError::Request { problem, .. } if problem.contains("state.h")), "{err}");
+    let err = worker
+        .step(
+            2,
+            &mut [StepRequest {
+                features: &features,
+                state: &mut short,
+            }],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&err, ModelError::Request { problem, .. } if problem.contains("state.h")),
+        "{err}"
+    );
     model.readiness_check().expect("readiness check");
 }
 
@@ -224,7 +348,8 @@ struct Scratch(PathBuf);
 
 impl Scratch {
     fn new(name: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("hmdposer-model-{}-{name}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("hmdposer-model-{}-{name}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).unwrap();
         for file in ["model.onnx", "manifest.json"] {
@@ -235,7 +360,8 @@ impl Scratch {
 
     fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
         let path = self.0.join("manifest.json");
-        let mut json: serde_json::Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        let mut json: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
         edit(&mut json);
         fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
     }
@@ -303,13 +429,21 @@ fn output_renamed_in_graph_is_rejected() {
 fn output_renamed_in_manifest_is_rejected() {
     let scratch = Scratch::new("manifest-name");
     scratch.edit_manifest(|m| m["outputs"][1]["name"] = "shape".into());
-    assert_field(&scratch.load_error(), "outputs[1].name", "expected \"betas\"");
+    assert_field(
+        &scratch.load_error(),
+        "outputs[1].name",
+        "expected \"betas\"",
+    );
 }
 
 #[test]
 fn wrong_hidden_size_is_rejected_against_the_graph() {
     let scratch = Scratch::new("hidden");
-    let h = ModelDir::open(fixture_dir()).unwrap().manifest().state.hidden_size;
+    let h = ModelDir::open(fixture_dir())
+        .unwrap()
+        .manifest()
+        .state
+        .hidden_size;
     let wrong = h + 1;
     scratch.edit_manifest(|m| {
         m["config"]["hidden_size"] = wrong.into();
@@ -322,7 +456,11 @@ fn wrong_hidden_size_is_rejected_against_the_graph() {
             }
         }
     });
-    assert_field(&scratch.load_error(), "inputs[1].shape[2]", &format!("is {wrong} but the graph says {h}"));
+    assert_field(
+        &scratch.load_error(),
+        "inputs[1].shape[2]",
+        &format!("is {wrong} but the graph says {h}"),
+    );
 }
 
 #[test]
@@ -347,8 +485,14 @@ fn missing_files_are_named() {
     let scratch = Scratch::new("missing");
     fs::remove_file(scratch.0.join("model.onnx")).unwrap();
     let err = scratch.load_error();
-    assert!(matches!(&err, ModelError::Io { path, .. } if path.ends_with("model.onnx")), "{err}");
+    assert!(
+        matches!(&err, ModelError::Io { path, .. } if path.ends_with("model.onnx")),
+        "{err}"
+    );
     fs::remove_file(scratch.0.join("manifest.json")).unwrap();
     let err = scratch.load_error();
-    assert!(matches!(&err, ModelError::Io { path, .. } if path.ends_with("manifest.json")), "{err}");
+    assert!(
+        matches!(&err, ModelError::Io { path, .. } if path.ends_with("manifest.json")),
+        "{err}"
+    );
 }

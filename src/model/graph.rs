@@ -37,7 +37,12 @@ pub(crate) fn load(dir: &ModelDir) -> Result<SymbolicGraph, ModelError> {
         .output_outlets()
         .map_err(|e| onnx_error("reading outputs", e))?
         .iter()
-        .map(|o| inference.outlet_label(*o).unwrap_or(inference.node(o.node).name.as_str()).to_string())
+        .map(|o| {
+            inference
+                .outlet_label(*o)
+                .unwrap_or(inference.node(o.node).name.as_str())
+                .to_string()
+        })
         .collect::<Vec<_>>();
     check_names(dir, "inputs", &manifest.inputs, &input_names)?;
     check_names(dir, "outputs", &manifest.outputs, &output_names)?;
@@ -47,11 +52,15 @@ pub(crate) fn load(dir: &ModelDir) -> Result<SymbolicGraph, ModelError> {
         .and_then(|m| m.into_decluttered())
         .map_err(|e| onnx_error("typing", e))?;
     for (i, spec) in manifest.inputs.iter().enumerate() {
-        let fact = model.input_fact(i).map_err(|e| onnx_error("reading inputs", e))?;
+        let fact = model
+            .input_fact(i)
+            .map_err(|e| onnx_error("reading inputs", e))?;
         check_fact(dir, &format!("inputs[{i}]"), spec, fact)?;
     }
     for (i, spec) in manifest.outputs.iter().enumerate() {
-        let fact = model.output_fact(i).map_err(|e| onnx_error("reading outputs", e))?;
+        let fact = model
+            .output_fact(i)
+            .map_err(|e| onnx_error("reading outputs", e))?;
         check_fact(dir, &format!("outputs[{i}]"), spec, fact)?;
     }
     // check_fact has shown both symbols are present in the graph under these names.
@@ -69,32 +78,53 @@ fn check_names(
     if specs.len() != graph.len() {
         return Err(dir.invalid(
             list,
-            format!("lists {} tensors but the graph has {} ({})", specs.len(), graph.len(), graph.join(", ")),
+            format!(
+                "lists {} tensors but the graph has {} ({})",
+                specs.len(),
+                graph.len(),
+                graph.join(", ")
+            ),
         ));
     }
     for (i, (spec, name)) in specs.iter().zip(graph).enumerate() {
         if spec.name != *name {
             return Err(dir.invalid(
                 format!("{list}[{i}].name"),
-                format!("is \"{}\" but the graph's {list}[{i}] is \"{name}\"", spec.name),
+                format!(
+                    "is \"{}\" but the graph's {list}[{i}] is \"{name}\"",
+                    spec.name
+                ),
             ));
         }
     }
     Ok(())
 }
 
-fn check_fact(dir: &ModelDir, field: &str, spec: &TensorSpec, fact: &TypedFact) -> Result<(), ModelError> {
+fn check_fact(
+    dir: &ModelDir,
+    field: &str,
+    spec: &TensorSpec,
+    fact: &TypedFact,
+) -> Result<(), ModelError> {
     if fact.datum_type != f32::datum_type() {
         return Err(dir.invalid(
             field,
-            format!("(\"{}\") must be float32 but the graph says {:?}", spec.name, fact.datum_type),
+            format!(
+                "(\"{}\") must be float32 but the graph says {:?}",
+                spec.name, fact.datum_type
+            ),
         ));
     }
     let dims: &[TDim] = &fact.shape;
     if dims.len() != spec.shape.len() {
         return Err(dir.invalid(
             format!("{field}.shape"),
-            format!("is {} but the graph says rank {} ({:?})", shape_text(&spec.shape), dims.len(), fact.shape),
+            format!(
+                "is {} but the graph says rank {} ({:?})",
+                shape_text(&spec.shape),
+                dims.len(),
+                fact.shape
+            ),
         ));
     }
     for (d, (want, have)) in spec.shape.iter().zip(dims).enumerate() {

@@ -119,10 +119,15 @@ impl ModelDir {
     pub fn open(root: impl AsRef<Path>) -> Result<Self, ModelError> {
         let root = root.as_ref().to_path_buf();
         let manifest_path = root.join(MANIFEST_FILE);
-        let text = fs::read_to_string(&manifest_path)
-            .map_err(|source| ModelError::Io { path: manifest_path.clone(), source })?;
-        let manifest: Manifest = serde_json::from_str(&text)
-            .map_err(|source| ModelError::ManifestSyntax { path: manifest_path.clone(), source })?;
+        let text = fs::read_to_string(&manifest_path).map_err(|source| ModelError::Io {
+            path: manifest_path.clone(),
+            source,
+        })?;
+        let manifest: Manifest =
+            serde_json::from_str(&text).map_err(|source| ModelError::ManifestSyntax {
+                path: manifest_path.clone(),
+                source,
+            })?;
         let dir = Self { root, manifest };
         dir.check_contract()?;
         dir.check_files()?;
@@ -147,10 +152,18 @@ impl ModelDir {
 
     /// The body model file shipped with the model, if the manifest names one.
     pub fn body_model_path(&self) -> Option<PathBuf> {
-        self.manifest.body_model.file.as_ref().map(|f| self.root.join(f))
+        self.manifest
+            .body_model
+            .file
+            .as_ref()
+            .map(|f| self.root.join(f))
     }
 
-    pub(crate) fn invalid(&self, field: impl Into<String>, problem: impl Into<String>) -> ModelError {
+    pub(crate) fn invalid(
+        &self,
+        field: impl Into<String>,
+        problem: impl Into<String>,
+    ) -> ModelError {
         ModelError::Manifest {
             path: self.manifest_path(),
             field: field.into(),
@@ -161,18 +174,27 @@ impl ModelDir {
     fn check_contract(&self) -> Result<(), ModelError> {
         let m = &self.manifest;
         if m.format != FORMAT {
-            return Err(self.invalid("format", format!("is \"{}\", expected \"{FORMAT}\"", m.format)));
+            return Err(self.invalid(
+                "format",
+                format!("is \"{}\", expected \"{FORMAT}\"", m.format),
+            ));
         }
         if m.feature_layout != FEATURE_LAYOUT {
             return Err(self.invalid(
                 "feature_layout",
-                format!("is \"{}\", the only known layout is \"{FEATURE_LAYOUT}\"", m.feature_layout),
+                format!(
+                    "is \"{}\", the only known layout is \"{FEATURE_LAYOUT}\"",
+                    m.feature_layout
+                ),
             ));
         }
         if m.frame_rate_hz != f64::from(FRAME_RATE_HZ) {
             return Err(self.invalid(
                 "frame_rate_hz",
-                format!("is {}, the network only runs at {FRAME_RATE_HZ} Hz", m.frame_rate_hz),
+                format!(
+                    "is {}, the network only runs at {FRAME_RATE_HZ} Hz",
+                    m.frame_rate_hz
+                ),
             ));
         }
         if m.scenarios.is_empty() {
@@ -199,7 +221,10 @@ impl ModelDir {
         if m.state.num_lstm != NUM_LSTM {
             return Err(self.invalid(
                 "state.num_lstm",
-                format!("is {}, the network carries {NUM_LSTM} LSTM states", m.state.num_lstm),
+                format!(
+                    "is {}, the network carries {NUM_LSTM} LSTM states",
+                    m.state.num_lstm
+                ),
             ));
         }
         self.check_specs("inputs", &m.inputs, &expected_inputs(h))?;
@@ -219,7 +244,12 @@ impl ModelDir {
         if actual.len() != expected.len() {
             return Err(self.invalid(
                 list,
-                format!("has {} entries, expected {} ({})", actual.len(), expected.len(), names(expected)),
+                format!(
+                    "has {} entries, expected {} ({})",
+                    actual.len(),
+                    expected.len(),
+                    names(expected)
+                ),
             ));
         }
         for (i, (a, e)) in actual.iter().zip(expected).enumerate() {
@@ -232,7 +262,11 @@ impl ModelDir {
             if a.shape.len() != e.shape.len() {
                 return Err(self.invalid(
                     format!("{list}[{i}].shape"),
-                    format!("has rank {}, expected {}", a.shape.len(), shape_text(&e.shape)),
+                    format!(
+                        "has rank {}, expected {}",
+                        a.shape.len(),
+                        shape_text(&e.shape)
+                    ),
                 ));
             }
             for (d, (ad, ed)) in a.shape.iter().zip(&e.shape).enumerate() {
@@ -249,16 +283,25 @@ impl ModelDir {
 
     fn check_files(&self) -> Result<(), ModelError> {
         let onnx = self.onnx_path();
-        let bytes = fs::read(&onnx).map_err(|source| ModelError::Io { path: onnx.clone(), source })?;
+        let bytes = fs::read(&onnx).map_err(|source| ModelError::Io {
+            path: onnx.clone(),
+            source,
+        })?;
         let actual = hex::encode(Sha256::digest(&bytes));
         if !actual.eq_ignore_ascii_case(&self.manifest.onnx_sha256) {
             return Err(self.invalid(
                 "onnx_sha256",
-                format!("is {} but {} hashes to {actual}", self.manifest.onnx_sha256, onnx.display()),
+                format!(
+                    "is {} but {} hashes to {actual}",
+                    self.manifest.onnx_sha256,
+                    onnx.display()
+                ),
             ));
         }
         if let Some(file) = &self.manifest.body_model.file {
-            let plain_name = Path::new(file).file_name().is_some_and(|n| n == file.as_str());
+            let plain_name = Path::new(file)
+                .file_name()
+                .is_some_and(|n| n == file.as_str());
             if !plain_name {
                 return Err(self.invalid(
                     "body_model.file",
@@ -266,7 +309,10 @@ impl ModelDir {
                 ));
             }
             if !self.root.join(file).is_file() {
-                return Err(self.invalid("body_model.file", format!("names \"{file}\", which is not in the directory")));
+                return Err(self.invalid(
+                    "body_model.file",
+                    format!("names \"{file}\", which is not in the directory"),
+                ));
             }
         } else if self.manifest.body_model.kind == BodyModelKind::OpenBody {
             return Err(self.invalid("body_model.file", "is required for kind \"open-body\""));
@@ -276,7 +322,10 @@ impl ModelDir {
 }
 
 fn spec(name: &str, shape: [Dim; 3]) -> TensorSpec {
-    TensorSpec { name: name.to_string(), shape: shape.to_vec() }
+    TensorSpec {
+        name: name.to_string(),
+        shape: shape.to_vec(),
+    }
 }
 
 fn sym(s: &str) -> Dim {
@@ -287,7 +336,10 @@ fn sym(s: &str) -> Dim {
 pub(crate) fn expected_inputs(h: usize) -> [TensorSpec; 3] {
     let state = [sym("batch"), Dim::Fixed(NUM_LSTM), Dim::Fixed(h)];
     [
-        spec("features", [sym("batch"), sym("time"), Dim::Fixed(FEATURES_PER_FRAME)]),
+        spec(
+            "features",
+            [sym("batch"), sym("time"), Dim::Fixed(FEATURES_PER_FRAME)],
+        ),
         spec("h0", state.clone()),
         spec("c0", state),
     ]
@@ -297,8 +349,14 @@ pub(crate) fn expected_inputs(h: usize) -> [TensorSpec; 3] {
 pub(crate) fn expected_outputs(h: usize) -> [TensorSpec; 4] {
     let state = [sym("batch"), Dim::Fixed(NUM_LSTM), Dim::Fixed(h)];
     [
-        spec("pose6d", [sym("batch"), sym("time"), Dim::Fixed(POSE6D_PER_FRAME)]),
-        spec("betas", [sym("batch"), sym("time"), Dim::Fixed(BETAS_PER_FRAME)]),
+        spec(
+            "pose6d",
+            [sym("batch"), sym("time"), Dim::Fixed(POSE6D_PER_FRAME)],
+        ),
+        spec(
+            "betas",
+            [sym("batch"), sym("time"), Dim::Fixed(BETAS_PER_FRAME)],
+        ),
         spec("hn", state.clone()),
         spec("cn", state),
     ]
@@ -310,7 +368,11 @@ pub(crate) fn shape_text(shape: &[Dim]) -> String {
 }
 
 fn names(specs: &[TensorSpec]) -> String {
-    specs.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", ")
+    specs
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn is_sha256_hex(s: &str) -> bool {

@@ -36,7 +36,10 @@ pub struct LstmState {
 impl LstmState {
     /// The official `None` state (what a new session starts from); `len` is `Model::state_len()`.
     pub fn zeros(len: usize) -> Self {
-        Self { h: vec![0.0; len], c: vec![0.0; len] }
+        Self {
+            h: vec![0.0; len],
+            c: vec![0.0; len],
+        }
     }
 }
 
@@ -62,25 +65,45 @@ pub struct StepOutput {
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: not valid manifest JSON: {source}")]
-    ManifestSyntax { path: PathBuf, source: serde_json::Error },
+    ManifestSyntax {
+        path: PathBuf,
+        source: serde_json::Error,
+    },
     /// A manifest field breaks the contract, or disagrees with the directory or the ONNX graph.
     #[error("{path}: {field} {problem}")]
-    Manifest { path: PathBuf, field: String, problem: String },
+    Manifest {
+        path: PathBuf,
+        field: String,
+        problem: String,
+    },
     #[error("{path}: tract could not load the graph: {message}")]
     Onnx { path: PathBuf, message: String },
     #[error("optimising the plan for batch {batch}, {frames} frame(s): {message}")]
-    Plan { batch: usize, frames: usize, message: String },
+    Plan {
+        batch: usize,
+        frames: usize,
+        message: String,
+    },
     #[error("running the network (batch {batch}, {frames} frame(s)): {message}")]
-    Run { batch: usize, frames: usize, message: String },
+    Run {
+        batch: usize,
+        frames: usize,
+        message: String,
+    },
     #[error("a step must advance at least one frame")]
     NoFrames,
     /// A caller-side mistake in one request; nothing was run and no state changed.
     #[error("step request {index}: {problem}")]
     Request { index: usize, problem: String },
     /// The network produced NaN or infinity; no state was changed.
-    #[error("network output `{output}` for step request {index} is not finite; no state was updated")]
+    #[error(
+        "network output `{output}` for step request {index} is not finite; no state was updated"
+    )]
     NonFiniteOutput { output: &'static str, index: usize },
 }
 

@@ -62,7 +62,13 @@ impl Model {
 
     pub fn from_dir(dir: ModelDir) -> Result<Self, ModelError> {
         let graph = graph::load(&dir)?;
-        Ok(Self { inner: Arc::new(Inner { dir, graph, plans: Mutex::new(HashMap::new()) }) })
+        Ok(Self {
+            inner: Arc::new(Inner {
+                dir,
+                graph,
+                plans: Mutex::new(HashMap::new()),
+            }),
+        })
     }
 
     pub fn dir(&self) -> &ModelDir {
@@ -96,7 +102,10 @@ impl Model {
                 if t == 0 {
                     return Err(ModelError::NoFrames);
                 }
-                self.plan(PlanKey { batch: batch_bucket(b), frames: t })?;
+                self.plan(PlanKey {
+                    batch: batch_bucket(b),
+                    frames: t,
+                })?;
             }
         }
         Ok(())
@@ -108,13 +117,23 @@ impl Model {
         let features = vec![0.0; FEATURES_PER_FRAME];
         let mut state = LstmState::zeros(self.state_len());
         let mut worker = self.worker();
-        worker.step(1, &mut [StepRequest { features: &features, state: &mut state }])?;
+        worker.step(
+            1,
+            &mut [StepRequest {
+                features: &features,
+                state: &mut state,
+            }],
+        )?;
         Ok(())
     }
 
     /// The (batch, frames) sizes whose plans are optimised so far, sorted.
     pub fn cached_plans(&self) -> Vec<(usize, usize)> {
-        let plans = self.inner.plans.lock().unwrap_or_else(PoisonError::into_inner);
+        let plans = self
+            .inner
+            .plans
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner);
         let mut built: Vec<(usize, usize)> = plans
             .iter()
             // A plan still being optimised holds its slot and does not count yet.
@@ -127,7 +146,11 @@ impl Model {
 
     pub(crate) fn plan(&self, key: PlanKey) -> Result<Plan, ModelError> {
         let slot = {
-            let mut plans = self.inner.plans.lock().unwrap_or_else(PoisonError::into_inner);
+            let mut plans = self
+                .inner
+                .plans
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner);
             plans.entry(key).or_default().clone()
         };
         // Only this key's slot stays locked while optimising, so other sizes proceed.

@@ -36,12 +36,20 @@ impl Slot {
         let build = || -> TractResult<Slot> {
             Ok(Slot {
                 state: plan.spawn()?,
-                features: Arc::new(Tensor::zero::<f32>(&[key.batch, key.frames, FEATURES_PER_FRAME])?),
+                features: Arc::new(Tensor::zero::<f32>(&[
+                    key.batch,
+                    key.frames,
+                    FEATURES_PER_FRAME,
+                ])?),
                 h0: Arc::new(Tensor::zero::<f32>(&state_shape)?),
                 c0: Arc::new(Tensor::zero::<f32>(&state_shape)?),
             })
         };
-        build().map_err(|e| ModelError::Plan { batch: key.batch, frames: key.frames, message: format!("{e:#}") })
+        build().map_err(|e| ModelError::Plan {
+            batch: key.batch,
+            frames: key.frames,
+            message: format!("{e:#}"),
+        })
     }
 }
 
@@ -55,7 +63,10 @@ struct RunOutputs<'a> {
 
 impl ModelWorker {
     pub(crate) fn new(model: Model) -> Self {
-        Self { model, slots: HashMap::new() }
+        Self {
+            model,
+            slots: HashMap::new(),
+        }
     }
 
     pub fn model(&self) -> &Model {
@@ -88,12 +99,19 @@ impl ModelWorker {
         if batch.is_empty() {
             return Ok(());
         }
-        let key = PlanKey { batch: batch_bucket(batch.len()), frames };
+        let key = PlanKey {
+            batch: batch_bucket(batch.len()),
+            frames,
+        };
         let slot = match self.slots.entry(key) {
             Entry::Occupied(e) => e.into_mut(),
             Entry::Vacant(e) => e.insert(Slot::new(&self.model, key)?),
         };
-        let run_error = |e: TractError| ModelError::Run { batch: key.batch, frames, message: format!("{e:#}") };
+        let run_error = |e: TractError| ModelError::Run {
+            batch: key.batch,
+            frames,
+            message: format!("{e:#}"),
+        };
 
         let gathered = fill_rows(&mut slot.features, batch.iter().map(|r| r.features))
             .and_then(|_| fill_rows(&mut slot.h0, batch.iter().map(|r| r.state.h.as_slice())))
@@ -123,7 +141,11 @@ impl ModelWorker {
 
 impl<'a> RunOutputs<'a> {
     fn read(values: &'a [TValue], key: PlanKey, state_len: usize) -> TractResult<Self> {
-        ensure!(values.len() == 4, "the plan returned {} outputs, expected 4", values.len());
+        ensure!(
+            values.len() == 4,
+            "the plan returned {} outputs, expected 4",
+            values.len()
+        );
         let rows = key.batch * key.frames;
         Ok(Self {
             pose6d: f32s(&values[0], "pose6d", rows * POSE6D_PER_FRAME)?,
@@ -134,7 +156,12 @@ impl<'a> RunOutputs<'a> {
     }
 
     /// Only the real sessions count: padded rows are discarded whatever they hold.
-    fn check_finite(&self, sessions: usize, frames: usize, state_len: usize) -> Result<(), ModelError> {
+    fn check_finite(
+        &self,
+        sessions: usize,
+        frames: usize,
+        state_len: usize,
+    ) -> Result<(), ModelError> {
         let per_session: [(&'static str, &[f32], usize); 4] = [
             ("pose6d", self.pose6d, frames * POSE6D_PER_FRAME),
             ("betas", self.betas, frames * BETAS_PER_FRAME),
@@ -143,7 +170,10 @@ impl<'a> RunOutputs<'a> {
         ];
         for index in 0..sessions {
             for (output, values, len) in per_session {
-                if !values[index * len..(index + 1) * len].iter().all(|v| v.is_finite()) {
+                if !values[index * len..(index + 1) * len]
+                    .iter()
+                    .all(|v| v.is_finite())
+                {
                     return Err(ModelError::NonFiniteOutput { output, index });
                 }
             }
@@ -151,17 +181,29 @@ impl<'a> RunOutputs<'a> {
         Ok(())
     }
 
-    fn scatter(&self, frames: usize, state_len: usize, batch: &mut [StepRequest<'_>], outputs: &mut [StepOutput]) {
+    fn scatter(
+        &self,
+        frames: usize,
+        state_len: usize,
+        batch: &mut [StepRequest<'_>],
+        outputs: &mut [StepOutput],
+    ) {
         let pose_len = frames * POSE6D_PER_FRAME;
         let betas_len = frames * BETAS_PER_FRAME;
         for (i, (request, out)) in batch.iter_mut().zip(outputs).enumerate() {
             out.pose6d.clear();
-            out.pose6d.extend_from_slice(&self.pose6d[i * pose_len..(i + 1) * pose_len]);
+            out.pose6d
+                .extend_from_slice(&self.pose6d[i * pose_len..(i + 1) * pose_len]);
             out.betas.clear();
-            out.betas.extend_from_slice(&self.betas[i * betas_len..(i + 1) * betas_len]);
+            out.betas
+                .extend_from_slice(&self.betas[i * betas_len..(i + 1) * betas_len]);
             let state = &mut *request.state;
-            state.h.copy_from_slice(&self.hn[i * state_len..(i + 1) * state_len]);
-            state.c.copy_from_slice(&self.cn[i * state_len..(i + 1) * state_len]);
+            state
+                .h
+                .copy_from_slice(&self.hn[i * state_len..(i + 1) * state_len]);
+            state
+                .c
+                .copy_from_slice(&self.cn[i * state_len..(i + 1) * state_len]);
         }
     }
 }
@@ -182,7 +224,10 @@ fn validate(frames: usize, state_len: usize, batch: &[StepRequest<'_>]) -> Resul
         }
         for (name, values) in [("state.h", &request.state.h), ("state.c", &request.state.c)] {
             if values.len() != state_len {
-                return Err(problem(format!("{name} has {} values, expected {state_len}", values.len())));
+                return Err(problem(format!(
+                    "{name} has {} values, expected {state_len}",
+                    values.len()
+                )));
             }
             if let Some(j) = values.iter().position(|v| !v.is_finite()) {
                 return Err(problem(format!("{name}[{j}] is {}", values[j])));
@@ -201,10 +246,15 @@ fn validate(frames: usize, state_len: usize, batch: &[StepRequest<'_>]) -> Resul
 }
 
 /// Copies `rows` into the start of `tensor` and zeroes the rest (the padded sessions).
-fn fill_rows<'r>(tensor: &mut Arc<Tensor>, rows: impl Iterator<Item = &'r [f32]>) -> TractResult<()> {
+fn fill_rows<'r>(
+    tensor: &mut Arc<Tensor>,
+    rows: impl Iterator<Item = &'r [f32]>,
+) -> TractResult<()> {
     // tract released its references when the previous run ended, so this does not copy.
     let mut view = Arc::make_mut(tensor).to_plain_array_view_mut::<f32>()?;
-    let all = view.as_slice_mut().context("input tensor is not contiguous")?;
+    let all = view
+        .as_slice_mut()
+        .context("input tensor is not contiguous")?;
     let mut filled = 0;
     for row in rows {
         all[filled..filled + row.len()].copy_from_slice(row);
@@ -219,6 +269,10 @@ fn f32s<'a>(value: &'a TValue, name: &str, len: usize) -> TractResult<&'a [f32]>
         .as_plain_ram()
         .with_context(|| format!("output {name} is not in plain memory"))?
         .as_slice::<f32>()?;
-    ensure!(values.len() == len, "output {name} has {} values, expected {len}", values.len());
+    ensure!(
+        values.len() == len,
+        "output {name} has {} values, expected {len}",
+        values.len()
+    );
     Ok(values)
 }
