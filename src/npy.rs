@@ -24,11 +24,7 @@ impl<T> NdArray<T> {
     /// Fails with a message naming `what` unless the shape equals `expected` (`None` = any size).
     pub fn expect_shape(&self, what: &str, expected: &[Option<usize>]) -> Result<(), NpyError> {
         let ok = self.shape.len() == expected.len()
-            && self
-                .shape
-                .iter()
-                .zip(expected)
-                .all(|(s, e)| e.is_none_or(|e| e == *s));
+            && self.shape.iter().zip(expected).all(|(s, e)| e.is_none_or(|e| e == *s));
         if ok {
             Ok(())
         } else {
@@ -52,17 +48,9 @@ pub enum NpyError {
     #[error("{path}: array `{name}` is missing")]
     Missing { path: PathBuf, name: String },
     #[error("{path}: array `{name}` has unsupported dtype {dtype}")]
-    DType {
-        path: PathBuf,
-        name: String,
-        dtype: String,
-    },
+    DType { path: PathBuf, name: String, dtype: String },
     #[error("{what}: expected shape {expected}, found {actual}")]
-    Shape {
-        what: String,
-        expected: String,
-        actual: String,
-    },
+    Shape { what: String, expected: String, actual: String },
 }
 
 /// Element types an array can be read into.
@@ -105,79 +93,20 @@ fn decode<T: Element, R: Read>(npy: NpyFile<R>) -> Result<NdArray<T>, String> {
     let bytes = ts.num_bytes().unwrap_or(0);
     let err = |e: io::Error| e.to_string();
     let data: Vec<T> = match (ts.type_char(), bytes) {
-        (TypeChar::Float, 4) => npy
-            .into_vec::<f32>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_f64(v as f64))
-            .collect(),
-        (TypeChar::Float, 8) => npy
-            .into_vec::<f64>()
-            .map_err(err)?
-            .into_iter()
-            .map(T::from_f64)
-            .collect(),
-        (TypeChar::Int, 1) => npy
-            .into_vec::<i8>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Int, 2) => npy
-            .into_vec::<i16>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Int, 4) => npy
-            .into_vec::<i32>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Int, 8) => npy
-            .into_vec::<i64>()
-            .map_err(err)?
-            .into_iter()
-            .map(T::from_i64)
-            .collect(),
-        (TypeChar::Uint, 1) => npy
-            .into_vec::<u8>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Uint, 2) => npy
-            .into_vec::<u16>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Uint, 4) => npy
-            .into_vec::<u32>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Uint, 8) => npy
-            .into_vec::<u64>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
-        (TypeChar::Bool, 1) => npy
-            .into_vec::<bool>()
-            .map_err(err)?
-            .into_iter()
-            .map(|v| T::from_i64(v as i64))
-            .collect(),
+        (TypeChar::Float, 4) => npy.into_vec::<f32>().map_err(err)?.into_iter().map(|v| T::from_f64(v as f64)).collect(),
+        (TypeChar::Float, 8) => npy.into_vec::<f64>().map_err(err)?.into_iter().map(T::from_f64).collect(),
+        (TypeChar::Int, 1) => npy.into_vec::<i8>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 2) => npy.into_vec::<i16>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 4) => npy.into_vec::<i32>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Int, 8) => npy.into_vec::<i64>().map_err(err)?.into_iter().map(T::from_i64).collect(),
+        (TypeChar::Uint, 1) => npy.into_vec::<u8>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 2) => npy.into_vec::<u16>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 4) => npy.into_vec::<u32>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Uint, 8) => npy.into_vec::<u64>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
+        (TypeChar::Bool, 1) => npy.into_vec::<bool>().map_err(err)?.into_iter().map(|v| T::from_i64(v as i64)).collect(),
         _ => return Err(dtype.descr()),
     };
-    let data = if fortran && shape.len() > 1 {
-        fortran_to_c(&shape, data)
-    } else {
-        data
-    };
+    let data = if fortran && shape.len() > 1 { fortran_to_c(&shape, data) } else { data };
     Ok(NdArray::new(shape, data))
 }
 
@@ -206,10 +135,7 @@ fn fortran_to_c<T: Copy>(shape: &[usize], data: Vec<T>) -> Vec<T> {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(io::Error) -> NpyError + '_ {
-    move |source| NpyError::Io {
-        path: path.to_path_buf(),
-        source,
-    }
+    move |source| NpyError::Io { path: path.to_path_buf(), source }
 }
 
 /// Reads a whole `.npy` file.
@@ -217,11 +143,7 @@ pub fn read_npy<T: Element>(path: impl AsRef<Path>) -> Result<NdArray<T>, NpyErr
     let path = path.as_ref();
     let file = File::open(path).map_err(io_err(path))?;
     let npy = NpyFile::new(BufReader::new(file)).map_err(io_err(path))?;
-    decode(npy).map_err(|dtype| NpyError::DType {
-        path: path.to_path_buf(),
-        name: String::new(),
-        dtype,
-    })
+    decode(npy).map_err(|dtype| NpyError::DType { path: path.to_path_buf(), name: String::new(), dtype })
 }
 
 /// An opened `.npz` archive (stored or deflated members both work).
@@ -251,33 +173,17 @@ impl Npz {
             .archive
             .by_name(name)
             .map_err(io_err(&path))?
-            .ok_or_else(|| NpyError::Missing {
-                path: path.clone(),
-                name: name.to_string(),
-            })?;
-        decode(npy).map_err(|dtype| NpyError::DType {
-            path,
-            name: name.to_string(),
-            dtype,
-        })
+            .ok_or_else(|| NpyError::Missing { path: path.clone(), name: name.to_string() })?;
+        decode(npy).map_err(|dtype| NpyError::DType { path, name: name.to_string(), dtype })
     }
 }
 
 /// Writes `data` (row-major, `shape`) as a little-endian `.npy` file.
-pub fn write_npy<T: npyz::AutoSerialize + Copy>(
-    path: impl AsRef<Path>,
-    shape: &[usize],
-    data: &[T],
-) -> Result<(), NpyError> {
+pub fn write_npy<T: npyz::AutoSerialize + Copy>(path: impl AsRef<Path>, shape: &[usize], data: &[T]) -> Result<(), NpyError> {
     let path = path.as_ref();
     let shape: Vec<u64> = shape.iter().map(|&s| s as u64).collect();
     let file = io::BufWriter::new(File::create(path).map_err(io_err(path))?);
-    let mut w = npyz::WriteOptions::new()
-        .default_dtype()
-        .shape(&shape)
-        .writer(file)
-        .begin_nd()
-        .map_err(io_err(path))?;
+    let mut w = npyz::WriteOptions::new().default_dtype().shape(&shape).writer(file).begin_nd().map_err(io_err(path))?;
     w.extend(data.iter().copied()).map_err(io_err(path))?;
     w.finish().map_err(io_err(path))
 }
@@ -295,16 +201,10 @@ impl NpzOut {
         Ok(Self { path, writer })
     }
 
-    pub fn add<T: npyz::AutoSerialize + Copy>(
-        &mut self,
-        name: &str,
-        shape: &[usize],
-        data: &[T],
-    ) -> Result<(), NpyError> {
+    pub fn add<T: npyz::AutoSerialize + Copy>(&mut self, name: &str, shape: &[usize], data: &[T]) -> Result<(), NpyError> {
         let shape: Vec<u64> = shape.iter().map(|&s| s as u64).collect();
         let path = self.path.clone();
-        let opts =
-            zip::write::FileOptions::default().compression_method(zip::CompressionMethod::Stored);
+        let opts = zip::write::FileOptions::default().compression_method(zip::CompressionMethod::Stored);
         let mut w = self
             .writer
             .array::<T>(name, opts)
@@ -319,14 +219,7 @@ impl NpzOut {
 
     pub fn finish(mut self) -> Result<(), NpyError> {
         let path = self.path.clone();
-        self.writer
-            .zip_writer()
-            .finish()
-            .map(|_| ())
-            .map_err(|e| NpyError::Io {
-                path,
-                source: io::Error::other(e),
-            })
+        self.writer.zip_writer().finish().map(|_| ()).map_err(|e| NpyError::Io { path, source: io::Error::other(e) })
     }
 }
 
@@ -354,10 +247,7 @@ mod tests {
         assert_eq!(x.data[5], 2.5);
         let k: NdArray<i64> = npz.read("k").unwrap();
         assert_eq!(k.data, vec![1, -1, 7]);
-        assert!(matches!(
-            npz.read::<f32>("nope"),
-            Err(NpyError::Missing { .. })
-        ));
+        assert!(matches!(npz.read::<f32>("nope"), Err(NpyError::Missing { .. })));
         assert!(x.expect_shape("x", &[Some(2), None, Some(4)]).is_ok());
         assert!(x.expect_shape("x", &[Some(3), None, Some(4)]).is_err());
         std::fs::remove_dir_all(&dir).ok();

@@ -22,26 +22,15 @@ pub fn mat_to_6d(m: &DMat3) -> [f64; 6] {
 pub fn sixd_to_mat(d: &[f64; 6]) -> DMat3 {
     let a1 = DVec3::new(d[0], d[1], d[2]);
     let a2 = DVec3::new(d[3], d[4], d[5]);
-    let Some(b1) = a1.try_normalize() else {
-        return DMat3::IDENTITY;
-    };
-    let Some(b2) = (a2 - b1.dot(a2) * b1).try_normalize() else {
-        return DMat3::IDENTITY;
-    };
+    let Some(b1) = a1.try_normalize() else { return DMat3::IDENTITY };
+    let Some(b2) = (a2 - b1.dot(a2) * b1).try_normalize() else { return DMat3::IDENTITY };
     DMat3::from_cols(b1, b2, b1.cross(b2))
 }
 
 /// `sixd_to_mat` for f32 network output.
 pub fn sixd_to_mat_f32(d: &[f32]) -> DMat3 {
     debug_assert!(d.len() >= 6);
-    sixd_to_mat(&[
-        d[0] as f64,
-        d[1] as f64,
-        d[2] as f64,
-        d[3] as f64,
-        d[4] as f64,
-        d[5] as f64,
-    ])
+    sixd_to_mat(&[d[0] as f64, d[1] as f64, d[2] as f64, d[3] as f64, d[4] as f64, d[5] as f64])
 }
 
 /// Unit quaternion of a rotation matrix, with non-negative w so equal rotations compare equal.
@@ -83,10 +72,7 @@ mod tests {
         assert!((m.determinant() - 1.0).abs() < 1e-12);
         assert!((m.x_axis - DVec3::X).length() < 0.06);
         assert_eq!(sixd_to_mat(&[0.0; 6]), DMat3::IDENTITY);
-        assert_eq!(
-            sixd_to_mat(&[1.0, 0.0, 0.0, 2.0, 0.0, 0.0]),
-            DMat3::IDENTITY
-        );
+        assert_eq!(sixd_to_mat(&[1.0, 0.0, 0.0, 2.0, 0.0, 0.0]), DMat3::IDENTITY);
     }
 
     #[test]
