@@ -14,8 +14,9 @@
 //!   -> pose                      what a client receives
 //! ```
 //!
-//! Everything in this crate's core (the modules above) is synchronous and knows nothing of
-//! threads, sockets or async runtimes; front ends adapt it.
+//! `replay` drives that same path offline (recordings, feature matrices). Everything above is
+//! synchronous and knows nothing of threads, sockets or async runtimes; the front ends adapt
+//! it.
 
 pub mod body;
 pub mod convention;
@@ -25,6 +26,7 @@ pub mod kinematics;
 pub mod model;
 pub mod npy;
 pub mod pose;
+pub mod replay;
 pub mod resample;
 pub mod rotation;
 pub mod session;

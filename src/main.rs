@@ -1,4 +1,219 @@
-//! The `hmdposer` command line: replay, kinematics and (later) serve and client.
-fn main() {
-    println!("hmdposer: subcommands arrive with the inference core");
+//! The `hmdposer` command line: serve, client, replay and kinematics, each a thin shell over
+//! the library.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+
+use hmdposer::body::BodyModel;
+use hmdposer::convention::Convention;
+use hmdposer::features::{Scenario, FEATURE_LEN};
+use hmdposer::kinematics::{forward_kinematics, POSE6D_LEN};
+use hmdposer::model::Model;
+use hmdposer::npy::{read_npy, write_npy, NdArray};
+use hmdposer::replay;
+use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
+
+#[derive(Parser)]
+#[command(
+    name = "hmdposer",
+    version,
+    about = "Streaming full-body pose (HMD-Poser) for VR clients"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Replay features or a recorded session offline through the serving path.
+    Replay(ReplayArgs),
+    /// Forward kinematics alone: local 6D pose + betas -> 22 joint positions.
+    Kinematics(KinematicsArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ScenarioArg {
+    Hmd,
+    #[value(name = "hmd-2imu")]
+    Hmd2Imu,
+    #[value(name = "hmd-3imu")]
+    Hmd3Imu,
+}
+
+impl From<ScenarioArg> for Scenario {
+    fn from(s: ScenarioArg) -> Scenario {
+        match s {
+            ScenarioArg::Hmd => Scenario::Hmd,
+            ScenarioArg::Hmd2Imu => Scenario::Hmd2Imu,
+            ScenarioArg::Hmd3Imu => Scenario::Hmd3Imu,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ConventionArg {
+    Openxr,
+    Unity,
+    Zup,
+}
+
+impl From<ConventionArg> for Convention {
+    fn from(c: ConventionArg) -> Convention {
+        match c {
+            ConventionArg::Openxr => Convention::OpenXr,
+            ConventionArg::Unity => Convention::Unity,
+            ConventionArg::Zup => Convention::ZUp,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+#[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames"]))]
+struct ReplayArgs {
+    /// Model directory (model.onnx + manifest.json).
+    #[arg(long)]
+    model: PathBuf,
+    /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
+    #[arg(long)]
+    body_model: Option<PathBuf>,
+    /// Feature-level replay: a T x 135 .npy of model inputs.
+    #[arg(long)]
+    features: Option<PathBuf>,
+    /// Raw-frame replay: a recorded session, one JSON frame per line.
+    #[arg(long)]
+    frames: Option<PathBuf>,
+    /// Scenario; features are masked to it. Frames infer it from their IMUs when omitted.
+    #[arg(long, value_enum)]
+    scenario: Option<ScenarioArg>,
+    /// Convention of the recorded frames.
+    #[arg(long, value_enum, default_value = "openxr")]
+    convention: ConventionArg,
+    /// Output .npz (pose6d, betas, joints, local_quats, global_quats, root_position).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+#[derive(clap::Args)]
+struct KinematicsArgs {
+    /// Body model: SMPL-H model.npz or an open body .npz.
+    #[arg(long)]
+    body_model: PathBuf,
+    /// Local rotations, T x 132 (22 joints x 6D, root first).
+    #[arg(long)]
+    pose: PathBuf,
+    /// Betas, T x 16 or one row of 16 for all frames.
+    #[arg(long)]
+    betas: PathBuf,
+    /// Output .npy, T x 22 x 3 joint positions (no head anchoring, no translation).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+fn main() -> Result<()> {
+    match Cli::parse().command {
+        Command::Replay(args) => run_replay(args),
+        Command::Kinematics(args) => run_kinematics(args),
+    }
+}
+
+fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
+    let path = match explicit {
+        Some(p) => p.to_path_buf(),
+        None => model.dir().body_model_path().context(
+            "the model directory ships no body.npz: pass --body-model (e.g. your SMPL-H model.npz)",
+        )?,
+    };
+    BodyModel::load(&path).with_context(|| format!("loading body model {}", path.display()))
+}
+
+fn run_replay(args: ReplayArgs) -> Result<()> {
+    let model = Model::load(&args.model)?;
+    let body = load_body(args.body_model.as_deref(), &model)?;
+    let mut worker = model.worker();
+    let scenario = args.scenario.map(Scenario::from);
+    if let Some(path) = &args.features {
+        let features: NdArray<f32> = read_npy(path)?;
+        if features.shape.len() != 2 || features.shape[1] != FEATURE_LEN {
+            bail!(
+                "{}: expected T x {FEATURE_LEN}, found {:?}",
+                path.display(),
+                features.shape
+            );
+        }
+        let poses = replay::replay_features(&mut worker, &body, &features.data, scenario)?;
+        replay::write_poses_npz(&args.out, &poses, None)?;
+        eprintln!(
+            "replayed {} feature rows -> {}",
+            poses.len(),
+            args.out.display()
+        );
+    } else if let Some(path) = &args.frames {
+        let frames = replay::read_recording(path)?;
+        let mut config = SessionConfig {
+            scenario: scenario.map_or(ScenarioChoice::Infer, ScenarioChoice::Fixed),
+            output: OutputSelection::everything_in_model_world(),
+            ..SessionConfig::default()
+        };
+        config.input.convention = args.convention.into();
+        let result = replay::replay_frames(&mut worker, &body, config, &frames)?;
+        for r in &result.rejected {
+            eprintln!("frame {}: rejected: {}", r.frame_index, r.error);
+        }
+        let times: Vec<f64> = result.poses.iter().map(|p| p.time_s).collect();
+        let poses: Vec<_> = result.poses.into_iter().map(|p| p.pose).collect();
+        replay::write_poses_npz(&args.out, &poses, Some(&times))?;
+        eprintln!(
+            "replayed {} frames ({} rejected) -> {} ticks -> {}",
+            frames.len(),
+            result.rejected.len(),
+            poses.len(),
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
+fn run_kinematics(args: KinematicsArgs) -> Result<()> {
+    let body = BodyModel::load(&args.body_model)
+        .with_context(|| format!("loading body model {}", args.body_model.display()))?;
+    let pose: NdArray<f32> = read_npy(&args.pose)?;
+    let betas: NdArray<f32> = read_npy(&args.betas)?;
+    if pose.shape.len() != 2 || pose.shape[1] != POSE6D_LEN {
+        bail!(
+            "{}: expected T x {POSE6D_LEN}, found {:?}",
+            args.pose.display(),
+            pose.shape
+        );
+    }
+    let frames = pose.shape[0];
+    let per_frame_betas = match betas.shape.as_slice() {
+        [16] | [1, 16] => false,
+        [t, 16] if *t == frames => true,
+        other => bail!(
+            "{}: expected {frames} x 16 or 16, found {other:?}",
+            args.betas.display()
+        ),
+    };
+    let mut joints = Vec::with_capacity(frames * 22 * 3);
+    for t in 0..frames {
+        let p: &[f32; POSE6D_LEN] = pose.data[t * POSE6D_LEN..(t + 1) * POSE6D_LEN].try_into()?;
+        let b0 = if per_frame_betas { t * 16 } else { 0 };
+        let b: &[f32; 16] = betas.data[b0..b0 + 16].try_into()?;
+        if p.iter().chain(b).any(|v| !v.is_finite()) {
+            bail!("frame {t}: pose or betas hold a non-finite value");
+        }
+        let skeleton = forward_kinematics(&body, p, b, None);
+        joints.extend(
+            skeleton
+                .joints
+                .iter()
+                .flat_map(|j| j.to_array().map(|v| v as f32)),
+        );
+    }
+    write_npy(&args.out, &[frames, 22, 3], &joints)?;
+    eprintln!("{frames} frames -> {}", args.out.display());
+    Ok(())
 }

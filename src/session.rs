@@ -1,2 +1,354 @@
-//! One tracked user: resampler, feature history, LSTM state and last betas. `push(frame)` yields
-//! ticks ready for the model; applying a model output is a pure function of the session.
+//! One tracked user: resampler, feature history, LSTM state and last betas. `push(frame)` turns
+//! a raw frame into queued model ticks; `apply` turns a model output into poses. Nothing here
+//! knows about threads, sockets or clocks, so replay, tests and both front ends share it.
+
+use std::collections::VecDeque;
+
+use glam::{DQuat, DVec3};
+
+use crate::body::BodyModel;
+use crate::convention::Convention;
+use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
+use crate::frame::{self, Frame, FrameError, InputSettings, ValidFrame};
+use crate::model::{LstmState, StepOutput};
+use crate::pose::{Pose, PoseError};
+use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
+
+use crate::body::NUM_BETAS as BETAS_LEN;
+use crate::kinematics::POSE6D_LEN;
+
+/// How a session's scenario is chosen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ScenarioChoice {
+    /// From the IMUs present in the first accepted frame.
+    #[default]
+    Infer,
+    Fixed(Scenario),
+}
+
+/// Which parts of a pose a client wants, and in which convention.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OutputSelection {
+    pub local_quats: bool,
+    pub pose6d: bool,
+    pub global_quats: bool,
+    pub joints: bool,
+    pub betas: bool,
+    /// Convention of joints, root position and global rotations; `None` = the input's.
+    pub convention: Option<Convention>,
+}
+
+impl Default for OutputSelection {
+    fn default() -> Self {
+        OutputSelection {
+            local_quats: true,
+            pose6d: false,
+            global_quats: false,
+            joints: true,
+            betas: true,
+            convention: None,
+        }
+    }
+}
+
+impl OutputSelection {
+    /// Everything, in the model's own z-up world: what replay writes.
+    pub fn everything_in_model_world() -> Self {
+        OutputSelection {
+            local_quats: true,
+            pose6d: true,
+            global_quats: true,
+            joints: true,
+            betas: true,
+            convention: Some(Convention::ZUp),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SessionConfig {
+    pub scenario: ScenarioChoice,
+    pub input: InputSettings,
+    /// Longest interval between samples that is interpolated across (see `resample`).
+    pub max_gap_s: f64,
+    pub output: OutputSelection,
+    /// Use these betas instead of the shape head's (a known user's body).
+    pub fixed_betas: Option<[f32; BETAS_LEN]>,
+    /// Ticks that may wait for the model before new frames are refused (back-pressure).
+    pub max_pending_ticks: usize,
+}
+
+impl Default for SessionConfig {
+    fn default() -> Self {
+        SessionConfig {
+            scenario: ScenarioChoice::Infer,
+            input: InputSettings::default(),
+            max_gap_s: DEFAULT_MAX_GAP_S,
+            output: OutputSelection::default(),
+            fixed_betas: None,
+            max_pending_ticks: 600,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SessionError {
+    #[error(transparent)]
+    Frame(#[from] FrameError),
+    #[error("{field}: scenario {scenario:?} needs this IMU in the session's first frame")]
+    MissingImu {
+        field: &'static str,
+        scenario: Scenario,
+    },
+    #[error("frame refused: {pending} ticks are already waiting for the model (limit {limit})")]
+    Backlog { pending: usize, limit: usize },
+    #[error("model output for {ticks} ticks has {pose6d} pose values and {betas} betas")]
+    OutputShape {
+        ticks: usize,
+        pose6d: usize,
+        betas: usize,
+    },
+    #[error(transparent)]
+    Pose(#[from] PoseError),
+    #[error("LSTM state has {actual} values per tensor, the model needs {expected}")]
+    StateShape { expected: usize, actual: usize },
+}
+
+/// What the caller needs to know about a tick while it is in flight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TickMeta {
+    pub index: u64,
+    /// Device time of the tick, seconds.
+    pub time_s: f64,
+    /// `seq` of the newest input frame the tick covers.
+    pub covers_seq: Option<u64>,
+    /// Number of the accepted frame (0-based, per session) that made the tick ready.
+    pub frame_number: u64,
+    /// Measured head position in the model world: the predicted head joint is moved there.
+    pub head_position: DVec3,
+}
+
+/// A pose for one tick, ready to send.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PoseOut {
+    pub tick: u64,
+    pub time_s: f64,
+    pub covers_seq: Option<u64>,
+    pub pose: Pose,
+}
+
+#[derive(Clone, Debug)]
+struct QueuedTick {
+    features: [f32; FEATURE_LEN],
+    meta: TickMeta,
+}
+
+/// One user's stream, from raw frames to poses.
+#[derive(Clone, Debug)]
+pub struct Session {
+    config: SessionConfig,
+    scenario: Option<Scenario>,
+    resampler: Resampler,
+    features: FeatureBuilder,
+    queue: VecDeque<QueuedTick>,
+    state: LstmState,
+    state_len: usize,
+    betas: [f32; BETAS_LEN],
+    accepted_frames: u64,
+}
+
+impl Session {
+    /// A fresh session for a model whose LSTM state tensors hold `state_len` values each.
+    pub fn new(config: SessionConfig, state_len: usize) -> Session {
+        let scenario = match config.scenario {
+            ScenarioChoice::Fixed(s) => Some(s),
+            ScenarioChoice::Infer => None,
+        };
+        Session {
+            resampler: Resampler::new(config.max_gap_s),
+            features: FeatureBuilder::default(),
+            queue: VecDeque::new(),
+            state: LstmState::zeros(state_len),
+            state_len,
+            betas: config.fixed_betas.unwrap_or([0.0; BETAS_LEN]),
+            accepted_frames: 0,
+            scenario,
+            config,
+        }
+    }
+
+    pub fn config(&self) -> &SessionConfig {
+        &self.config
+    }
+
+    /// The scenario in force; `None` until the first frame when it is inferred.
+    pub fn scenario(&self) -> Option<Scenario> {
+        self.scenario
+    }
+
+    pub fn accepted_frames(&self) -> u64 {
+        self.accepted_frames
+    }
+
+    pub fn pending_ticks(&self) -> usize {
+        self.queue.len()
+    }
+
+    /// Validates, converts and resamples `frame`, queueing the ticks it completes; returns how
+    /// many. A refused frame leaves the session exactly as it was.
+    pub fn push(&mut self, frame: &Frame) -> Result<usize, SessionError> {
+        if self.queue.len() >= self.config.max_pending_ticks {
+            return Err(SessionError::Backlog {
+                pending: self.queue.len(),
+                limit: self.config.max_pending_ticks,
+            });
+        }
+        let valid = frame::validate(frame, &self.config.input, self.resampler.last_time_s())?;
+        let scenario = match (self.scenario, self.accepted_frames) {
+            (Some(s), 0) => {
+                require_imus(&valid, s)?;
+                s
+            }
+            (Some(s), _) => s,
+            (None, _) => Scenario::from_devices(&valid),
+        };
+        // Nothing above mutated the session; from here on the frame is accepted.
+        self.scenario = Some(scenario);
+        let frame_number = self.accepted_frames;
+        self.accepted_frames += 1;
+        let ticks = self.resampler.push(&valid);
+        for tick in ticks {
+            let features = self.features.push(tick, scenario);
+            self.queue.push_back(QueuedTick {
+                features,
+                meta: TickMeta {
+                    index: tick.index,
+                    time_s: tick.time_s,
+                    covers_seq: tick.covers_seq,
+                    frame_number,
+                    head_position: tick.poses.head.position,
+                },
+            });
+        }
+        Ok(ticks.len())
+    }
+
+    /// Moves up to `max` of the oldest queued ticks out: their features (`T * 135`, in order)
+    /// are appended to `features`, their metadata returned.
+    pub fn take_ticks(&mut self, max: usize, features: &mut Vec<f32>) -> Vec<TickMeta> {
+        let n = max.min(self.queue.len());
+        features.reserve(n * FEATURE_LEN);
+        self.queue
+            .drain(..n)
+            .map(|q| {
+                features.extend_from_slice(&q.features);
+                q.meta
+            })
+            .collect()
+    }
+
+    pub fn state(&self) -> &LstmState {
+        &self.state
+    }
+
+    pub fn state_mut(&mut self) -> &mut LstmState {
+        &mut self.state
+    }
+
+    /// Lends the LSTM state out (to a worker thread); `put_state` must bring it back.
+    pub fn take_state(&mut self) -> LstmState {
+        std::mem::replace(
+            &mut self.state,
+            LstmState {
+                h: Vec::new(),
+                c: Vec::new(),
+            },
+        )
+    }
+
+    pub fn put_state(&mut self, state: LstmState) -> Result<(), SessionError> {
+        for actual in [state.h.len(), state.c.len()] {
+            if actual != self.state_len {
+                return Err(SessionError::StateShape {
+                    expected: self.state_len,
+                    actual,
+                });
+            }
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// Turns the model's output for `metas` (in order) into poses, anchoring each at its
+    /// measured head position and converting to the requested output.
+    pub fn apply(
+        &mut self,
+        metas: &[TickMeta],
+        out: &StepOutput,
+        body: &BodyModel,
+    ) -> Result<Vec<PoseOut>, SessionError> {
+        let ticks = metas.len();
+        if out.pose6d.len() != ticks * POSE6D_LEN || out.betas.len() != ticks * BETAS_LEN {
+            return Err(SessionError::OutputShape {
+                ticks,
+                pose6d: out.pose6d.len(),
+                betas: out.betas.len(),
+            });
+        }
+        let convention = (self.config.output.convention).unwrap_or(self.config.input.convention);
+        metas
+            .iter()
+            .enumerate()
+            .map(|(t, meta)| {
+                let pose6d = &out.pose6d[t * POSE6D_LEN..(t + 1) * POSE6D_LEN];
+                if self.config.fixed_betas.is_none() {
+                    self.betas
+                        .copy_from_slice(&out.betas[t * BETAS_LEN..(t + 1) * BETAS_LEN]);
+                }
+                let pose =
+                    Pose::from_model_output(body, pose6d, &self.betas, Some(meta.head_position))?;
+                Ok(PoseOut {
+                    tick: meta.index,
+                    time_s: meta.time_s,
+                    covers_seq: meta.covers_seq,
+                    pose: to_convention(pose, convention),
+                })
+            })
+            .collect()
+    }
+}
+
+fn require_imus(frame: &ValidFrame, scenario: Scenario) -> Result<(), SessionError> {
+    let missing = |field| Err(SessionError::MissingImu { field, scenario });
+    if matches!(scenario, Scenario::Hmd2Imu | Scenario::Hmd3Imu) {
+        if frame.left_leg().is_none() {
+            return missing("left_leg_imu");
+        }
+        if frame.right_leg().is_none() {
+            return missing("right_leg_imu");
+        }
+    }
+    if scenario == Scenario::Hmd3Imu && frame.pelvis().is_none() {
+        return missing("pelvis_imu");
+    }
+    Ok(())
+}
+
+/// Converts the world-frame parts of `pose` into `convention`. Every field stays filled: the
+/// front ends encode only what `OutputSelection` asks for.
+fn to_convention(mut pose: Pose, convention: Convention) -> Pose {
+    let vector = |v: [f32; 3]| {
+        let v = convention.vector_from_model(DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64));
+        [v.x as f32, v.y as f32, v.z as f32]
+    };
+    for j in pose.joints.iter_mut() {
+        *j = vector(*j);
+    }
+    pose.root_position = vector(pose.root_position);
+    for q in pose.global_quats.iter_mut() {
+        let r = DQuat::from_xyzw(q[0] as f64, q[1] as f64, q[2] as f64, q[3] as f64);
+        let r = crate::rotation::canonical(convention.joint_rotation_from_model(r));
+        *q = [r.x as f32, r.y as f32, r.z as f32, r.w as f32];
+    }
+    pose
+}

@@ -10,8 +10,7 @@ use tract_onnx::prelude::*;
 
 use super::runtime::{batch_bucket, Model, PlanKey};
 use super::{
-    LstmState, ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME,
-    POSE6D_PER_FRAME,
+    ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
 };
 
 /// Steps batches of sessions on the calling thread. Create one per thread with `Model::worker`.
@@ -124,6 +123,13 @@ impl ModelWorker {
             TValue::from_const(slot.h0.clone()),
             TValue::from_const(slot.c0.clone()),
         ];
+        if frames > 1 {
+            // tract 0.23 keeps the LSTM scan's inner state across runs of a multi-frame plan,
+            // so a second run would continue from the first one's final state instead of the
+            // h0/c0 given. A fresh state per run is cheap next to the scan itself.
+            let plan = slot.state.plan().clone();
+            slot.state = plan.spawn().map_err(run_error)?;
+        }
         let values = match slot.state.run(inputs) {
             Ok(values) => values,
             Err(e) => {

@@ -1,0 +1,192 @@
+//! Offline replay on the serving path: a recorded session (JSONL frames) or a feature matrix is
+//! pushed through `Session` and the model one 60 Hz tick per step, exactly as the server does.
+
+use std::io::BufRead;
+use std::path::{Path, PathBuf};
+
+use glam::DVec3;
+
+use crate::body::BodyModel;
+use crate::features::{Scenario, FEATURE_LEN};
+use crate::frame::Frame;
+use crate::kinematics::POSE6D_LEN;
+use crate::model::{ModelError, ModelWorker, StepRequest};
+use crate::npy::{NpyError, NpzOut};
+use crate::pose::{Pose, PoseError};
+use crate::session::{PoseOut, Session, SessionConfig, SessionError};
+
+#[derive(Debug, thiserror::Error)]
+pub enum ReplayError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}: not a frame: {source}")]
+    Json {
+        path: PathBuf,
+        line: usize,
+        source: serde_json::Error,
+    },
+    #[error("features: {values} values is not a whole number of {FEATURE_LEN}-value rows")]
+    FeatureShape { values: usize },
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Session(#[from] SessionError),
+    #[error(transparent)]
+    Pose(#[from] PoseError),
+    #[error(transparent)]
+    Npy(#[from] NpyError),
+}
+
+/// Reads a recording: one JSON [`Frame`] per line; blank lines and `#` comments are skipped.
+pub fn read_recording(path: impl AsRef<Path>) -> Result<Vec<Frame>, ReplayError> {
+    let path = path.as_ref();
+    let io = |source| ReplayError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::io::BufReader::new(std::fs::File::open(path).map_err(io)?);
+    let mut frames = Vec::new();
+    for (i, line) in file.lines().enumerate() {
+        let line = line.map_err(io)?;
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let frame = serde_json::from_str(line).map_err(|source| ReplayError::Json {
+            path: path.to_path_buf(),
+            line: i + 1,
+            source,
+        })?;
+        frames.push(frame);
+    }
+    Ok(frames)
+}
+
+/// A frame the session refused, and why; replay carries on as the server would.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rejected {
+    pub frame_index: usize,
+    pub error: SessionError,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct FrameReplay {
+    pub poses: Vec<PoseOut>,
+    pub rejected: Vec<Rejected>,
+}
+
+/// Streams `frames` through a fresh session, stepping the model once per tick.
+pub fn replay_frames(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    config: SessionConfig,
+    frames: &[Frame],
+) -> Result<FrameReplay, ReplayError> {
+    let mut session = Session::new(config, worker.model().state_len());
+    let mut out = FrameReplay::default();
+    let mut features = Vec::with_capacity(FEATURE_LEN);
+    for (frame_index, frame) in frames.iter().enumerate() {
+        if let Err(error) = session.push(frame) {
+            out.rejected.push(Rejected { frame_index, error });
+            continue;
+        }
+        while session.pending_ticks() > 0 {
+            features.clear();
+            let metas = session.take_ticks(1, &mut features);
+            let step = worker.step(
+                1,
+                &mut [StepRequest {
+                    features: &features,
+                    state: session.state_mut(),
+                }],
+            )?;
+            out.poses.extend(session.apply(&metas, &step[0], body)?);
+        }
+    }
+    Ok(out)
+}
+
+/// Replays a `T x 135` feature matrix (e.g. the official prepare_data output), masked to
+/// `scenario` when given, one frame per step from zero state. Each pose is anchored at the
+/// head position the features carry (72..75), as the official evaluation anchors at the head.
+pub fn replay_features(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    features: &[f32],
+    scenario: Option<Scenario>,
+) -> Result<Vec<Pose>, ReplayError> {
+    if !features.len().is_multiple_of(FEATURE_LEN) {
+        return Err(ReplayError::FeatureShape {
+            values: features.len(),
+        });
+    }
+    let mut state = crate::model::LstmState::zeros(worker.model().state_len());
+    let mut poses = Vec::with_capacity(features.len() / FEATURE_LEN);
+    let mut row = [0.0f32; FEATURE_LEN];
+    for input in features.chunks_exact(FEATURE_LEN) {
+        row.copy_from_slice(input);
+        if let Some(scenario) = scenario {
+            for range in scenario.masked_ranges() {
+                row[range.clone()].fill(0.0);
+            }
+        }
+        let step = worker.step(
+            1,
+            &mut [StepRequest {
+                features: &row,
+                state: &mut state,
+            }],
+        )?;
+        let head = DVec3::new(row[72] as f64, row[73] as f64, row[74] as f64);
+        poses.push(Pose::from_model_output(
+            body,
+            &step[0].pose6d,
+            &step[0].betas,
+            Some(head),
+        )?);
+    }
+    Ok(poses)
+}
+
+/// Writes poses as `.npz`: pose6d [T,132], betas [T,16], joints [T,22,3], local_quats and
+/// global_quats [T,22,4] (x, y, z, w), root_position [T,3]; plus tick times when known.
+pub fn write_poses_npz(
+    path: impl AsRef<Path>,
+    poses: &[Pose],
+    tick_times_s: Option<&[f64]>,
+) -> Result<(), ReplayError> {
+    let t = poses.len();
+    let flat = |f: &dyn Fn(&Pose) -> Vec<f32>| poses.iter().flat_map(f).collect::<Vec<f32>>();
+    let mut npz = NpzOut::create(path)?;
+    let pose6d = flat(&|p| p.pose6d.map_or(vec![f32::NAN; POSE6D_LEN], |a| a.to_vec()));
+    npz.add("pose6d", &[t, POSE6D_LEN], &pose6d)?;
+    npz.add("betas", &[t, 16], &flat(&|p| p.betas.to_vec()))?;
+    npz.add(
+        "joints",
+        &[t, 22, 3],
+        &flat(&|p| p.joints.iter().flatten().copied().collect()),
+    )?;
+    npz.add(
+        "local_quats",
+        &[t, 22, 4],
+        &flat(&|p| p.local_quats.iter().flatten().copied().collect()),
+    )?;
+    npz.add(
+        "global_quats",
+        &[t, 22, 4],
+        &flat(&|p| p.global_quats.iter().flatten().copied().collect()),
+    )?;
+    npz.add(
+        "root_position",
+        &[t, 3],
+        &flat(&|p| p.root_position.to_vec()),
+    )?;
+    if let Some(times) = tick_times_s {
+        npz.add("tick_time_s", &[times.len()], times)?;
+    }
+    npz.finish()?;
+    Ok(())
+}
