@@ -39,6 +39,7 @@ PAPER = {"hmd": (2.29, 3.15, 17.52), "hmd-2imu": (1.88, 2.30, 13.34), "hmd-3imu"
 # The body's rest frame is y up, facing +z; root orientations include the +90 deg x turn to z up.
 REST_FORWARD = np.array([0.0, 0.0, 1.0])
 R_UP = Rotation.from_euler("x", 90, degrees=True).as_matrix()
+REST_POSE = np.broadcast_to(np.eye(3), (22, 3, 3))
 
 
 def stream_onnx(session: ort.InferenceSession, features: np.ndarray, hidden: int, num_lstm: int):
@@ -204,6 +205,10 @@ def main() -> None:
                 [clip_metrics(*constant_pose_prediction(mean_pose, split.clip(i)), split.clip(i), body) for i in indices]
             )
             table.append(("constant mean pose (any input)", rows["constant-pose"]))
+            rows["rest-pose"] = average(
+                [clip_metrics(*constant_pose_prediction(REST_POSE, split.clip(i)), split.clip(i), body) for i in indices]
+            )
+            table.append(("constant rest T-pose (any input)", rows["rest-pose"]))
         for scenario, (mpjre, mpjpe, mpjve) in PAPER.items():
             table.append((f"paper Table 1, {SCENARIO_LABELS[scenario]}", {"MPJRE": mpjre, "MPJPE": mpjpe, "MPJVE": mpjve}))
         frames = sum(split.clip(i)["input_feat"].shape[0] for i in indices)

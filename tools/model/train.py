@@ -13,7 +13,6 @@ The budget replaces the epoch count: the decay happens at 75 % of --max-minutes.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import os
