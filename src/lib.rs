@@ -18,6 +18,7 @@
 //! threads, sockets or async runtimes; front ends adapt it.
 
 pub mod body;
+pub mod client;
 pub mod convention;
 pub mod features;
 pub mod frame;
@@ -27,4 +28,5 @@ pub mod npy;
 pub mod pose;
 pub mod resample;
 pub mod rotation;
+pub mod service;
 pub mod session;

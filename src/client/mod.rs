@@ -1,0 +1,298 @@
+//! `hmdposer client`: streams a JSONL recording (one `Frame` per line) or a built-in demo
+//! motion to a server in real time over gRPC or WebSocket, and prints or saves the poses.
+
+pub mod demo;
+pub mod transport;
+
+use std::io::{BufRead, Write};
+use std::path::PathBuf;
+use std::time::Duration;
+
+use tokio::time::Instant;
+
+use crate::frame::Frame;
+use crate::service::wire::{
+    self, parse_acceleration, parse_convention, parse_scenario, Inbound, JsonServerMessage, OutputSpec, StartParams,
+};
+use transport::{Received, WsEncoding};
+
+/// `hmdposer client`: stream frames to a server and receive poses.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ClientArgs {
+    /// Server: grpc://host:port or ws://host:port/v1/track.
+    #[arg(long)]
+    pub url: String,
+
+    /// WebSocket only: send JSON text frames (the default).
+    #[arg(long, conflicts_with = "binary")]
+    pub json: bool,
+
+    /// WebSocket only: send protobuf binary frames.
+    #[arg(long)]
+    pub binary: bool,
+
+    /// JSONL recording to stream, one frame per line.
+    #[arg(long, required_unless_present = "demo", conflicts_with = "demo")]
+    pub frames: Option<PathBuf>,
+
+    /// Stream this many seconds of a built-in motion (head and hands moving smoothly) instead
+    /// of a recording.
+    #[arg(long)]
+    pub demo: Option<f64>,
+
+    /// Frame rate of the demo motion, in Hz (recordings are paced by their time_s).
+    #[arg(long, default_value_t = 90.0)]
+    pub rate_hz: f64,
+
+    /// Send frames as fast as possible instead of in real time.
+    #[arg(long)]
+    pub no_pace: bool,
+
+    /// Write the poses to this JSONL file instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+
+    /// Scenario: hmd, hmd-2imu or hmd-3imu. Default: inferred from the first frame.
+    #[arg(long)]
+    pub scenario: Option<String>,
+
+    /// Convention of the frames: openxr, unity or zup.
+    #[arg(long, default_value = "openxr")]
+    pub input_convention: String,
+
+    /// What the frames' IMU accelerations hold: specific-force (raw accelerometer output) or
+    /// world-linear (gravity removed, world frame).
+    #[arg(long, default_value = "specific-force")]
+    pub acceleration_input: String,
+
+    /// Convention of the poses. Default: the input convention.
+    #[arg(long)]
+    pub output_convention: Option<String>,
+
+    /// Optional pose parts to request, comma-separated: pose6d, global, joints, betas.
+    #[arg(long, value_delimiter = ',', default_value = "joints")]
+    pub include: Vec<String>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ClientError {
+    #[error("--{flag}: {message}")]
+    Arg { flag: &'static str, message: String },
+    #[error("{path}:{line}: {message}")]
+    Recording {
+        path: PathBuf,
+        line: usize,
+        message: String,
+    },
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Transport(#[from] transport::TransportError),
+    #[error("the server closed the session before it was accepted: {0}")]
+    NotAccepted(String),
+}
+
+fn arg_error(flag: &'static str, message: impl Into<String>) -> ClientError {
+    ClientError::Arg {
+        flag,
+        message: message.into(),
+    }
+}
+
+impl ClientArgs {
+    fn start_params(&self) -> Result<StartParams, ClientError> {
+        let scenario = match &self.scenario {
+            None => None,
+            Some(name) => Some(
+                parse_scenario(name)
+                    .ok_or_else(|| arg_error("scenario", format!("unknown scenario {name:?}")))?,
+            ),
+        };
+        let convention = |flag, name: &str| {
+            parse_convention(name)
+                .ok_or_else(|| arg_error(flag, format!("unknown convention {name:?}")))
+        };
+        let mut output = OutputSpec {
+            convention: self
+                .output_convention
+                .as_deref()
+                .map(|c| convention("output-convention", c))
+                .transpose()?,
+            ..OutputSpec::default()
+        };
+        for part in &self.include {
+            match part.as_str() {
+                "pose6d" => output.pose6d = true,
+                "global" => output.global_rotations = true,
+                "joints" => output.joint_positions = true,
+                "betas" => output.betas = true,
+                "" => {}
+                other => return Err(arg_error("include", format!("unknown part {other:?}"))),
+            }
+        }
+        let acceleration_input = parse_acceleration(&self.acceleration_input).ok_or_else(|| {
+            arg_error(
+                "acceleration-input",
+                format!("unknown value {:?}", self.acceleration_input),
+            )
+        })?;
+        Ok(StartParams {
+            scenario,
+            input_convention: convention("input-convention", &self.input_convention)?,
+            acceleration_input,
+            expected_input_rate_hz: self.rate_hz,
+            output,
+            fixed_betas: None,
+            client_session_id: String::new(),
+        })
+    }
+
+    fn frames(&self) -> Result<Vec<Frame>, ClientError> {
+        match (&self.frames, self.demo) {
+            (Some(path), _) => read_recording(path),
+            (None, Some(seconds)) if seconds.is_finite() && seconds > 0.0 => {
+                if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
+                    return Err(arg_error("rate-hz", "must be a positive rate"));
+                }
+                Ok(demo::demo_frames(seconds, self.rate_hz))
+            }
+            (None, _) => Err(arg_error("demo", "give --frames FILE or --demo SECONDS > 0")),
+        }
+    }
+}
+
+/// Reads a JSONL recording: one `Frame` object per non-empty line.
+pub fn read_recording(path: &PathBuf) -> Result<Vec<Frame>, ClientError> {
+    let io = |source| ClientError::Io {
+        path: path.clone(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut frames = Vec::new();
+    for (index, line) in std::io::BufReader::new(file).lines().enumerate() {
+        let line = line.map_err(io)?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let frame = serde_json::from_str(&line).map_err(|e| ClientError::Recording {
+            path: path.clone(),
+            line: index + 1,
+            message: e.to_string(),
+        })?;
+        frames.push(frame);
+    }
+    Ok(frames)
+}
+
+/// What a client run saw.
+#[derive(Debug, Clone, Default)]
+pub struct Summary {
+    pub frames_sent: usize,
+    pub poses: usize,
+    pub errors: usize,
+    pub mean_total_us: f64,
+    pub closed: String,
+}
+
+/// Runs `hmdposer client`; poses go to `--out` or standard output, progress to standard error.
+pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
+    let start = args.start_params()?;
+    let frames = args.frames()?;
+    let encoding = if args.binary {
+        WsEncoding::Protobuf
+    } else {
+        WsEncoding::Json
+    };
+    let mut sink: Box<dyn Write + Send> = match &args.out {
+        Some(path) => Box::new(std::io::BufWriter::new(
+            std::fs::File::create(path).map_err(|source| ClientError::Io {
+                path: path.clone(),
+                source,
+            })?,
+        )),
+        None => Box::new(std::io::stdout()),
+    };
+    let out_path = args.out.clone().unwrap_or_else(|| PathBuf::from("<stdout>"));
+    let write_error = |source| ClientError::Io {
+        path: out_path.clone(),
+        source,
+    };
+
+    let mut connection = transport::connect(&args.url, encoding, Inbound::Start(start)).await?;
+    match connection.receive.recv().await {
+        Some(Received::Message(JsonServerMessage::Accepted(accepted))) => eprintln!(
+            "session {} accepted (model {} from {}, body {})",
+            accepted.session_id,
+            accepted.model.architecture,
+            accepted.model.provenance,
+            accepted.model.body.file
+        ),
+        Some(Received::Message(other)) => {
+            return Err(ClientError::NotAccepted(format!("{other:?}")));
+        }
+        Some(Received::Closed(how)) => return Err(ClientError::NotAccepted(how)),
+        None => return Err(ClientError::NotAccepted("connection lost".into())),
+    }
+
+    let frames_sent = frames.len();
+    let sender = connection.send.clone();
+    drop(connection.send);
+    let pace = !args.no_pace;
+    tokio::spawn(async move {
+        let began = Instant::now();
+        let first_time = frames.first().map_or(0.0, |f| f.time_s);
+        for frame in frames {
+            if pace {
+                let due = Duration::from_secs_f64((frame.time_s - first_time).max(0.0));
+                tokio::time::sleep_until(began + due).await;
+            }
+            if sender.send(Inbound::Frame(Box::new(frame))).await.is_err() {
+                return;
+            }
+        }
+        let _ = sender.send(Inbound::End).await;
+    });
+
+    let mut summary = Summary {
+        frames_sent,
+        ..Summary::default()
+    };
+    let mut total_us = 0u64;
+    while let Some(received) = connection.receive.recv().await {
+        match received {
+            Received::Message(JsonServerMessage::Pose(pose)) => {
+                summary.poses += 1;
+                total_us += pose.timings.total_us;
+                let line = serde_json::to_string(&pose).expect("poses serialise");
+                writeln!(sink, "{line}").map_err(write_error)?;
+            }
+            Received::Message(JsonServerMessage::Error(e)) => {
+                summary.errors += 1;
+                eprintln!("server error {}: {}", e.code, e.message);
+            }
+            Received::Message(JsonServerMessage::Notice(n)) => {
+                eprintln!("server notice {:?}: {}", n.kind, n.message)
+            }
+            Received::Message(JsonServerMessage::Accepted(_)) => {}
+            Received::Closed(how) => {
+                summary.closed = how;
+                break;
+            }
+        }
+    }
+    sink.flush().map_err(write_error)?;
+    if summary.poses > 0 {
+        summary.mean_total_us = total_us as f64 / summary.poses as f64;
+    }
+    eprintln!(
+        "sent {} frames, received {} poses ({} errors), mean server latency {:.0} us; {}",
+        summary.frames_sent, summary.poses, summary.errors, summary.mean_total_us, summary.closed
+    );
+    Ok(summary)
+}
+
+/// The JSON mirror of a pose, as the client writes it (re-exported for tests and tools).
+pub use wire::JsonPose;

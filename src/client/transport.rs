@@ -1,0 +1,215 @@
+//! Client transports: gRPC, WebSocket JSON and WebSocket protobuf, each turned into the same
+//! pair of channels (client messages out, decoded server messages in).
+
+use futures_util::{SinkExt, StreamExt};
+use prost::Message as _;
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+use tokio_tungstenite::tungstenite::Message;
+
+use crate::service::proto as pb;
+use crate::service::proto::pose_tracker_client::PoseTrackerClient;
+use crate::service::wire::{self, Inbound, JsonClientMessage, JsonError, JsonServerMessage};
+
+/// What the client hears from the server, whatever the transport.
+#[derive(Debug, Clone)]
+pub enum Received {
+    Message(JsonServerMessage),
+    /// The stream ended; the text says how (status or close code and reason).
+    Closed(String),
+}
+
+/// An open session stream.
+pub struct Connection {
+    pub send: mpsc::Sender<Inbound>,
+    pub receive: mpsc::Receiver<Received>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum TransportError {
+    #[error("unsupported URL {0:?}: use grpc://host:port or ws://host:port/v1/track")]
+    Url(String),
+    #[error("gRPC connection: {0}")]
+    Grpc(#[from] tonic::transport::Error),
+    #[error("gRPC stream refused: {0}")]
+    Refused(#[from] tonic::Status),
+    #[error("WebSocket connection: {0}")]
+    WebSocket(#[from] tokio_tungstenite::tungstenite::Error),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WsEncoding {
+    Json,
+    Protobuf,
+}
+
+const CHANNEL: usize = 256;
+
+fn to_proto(message: Inbound) -> pb::ClientMessage {
+    use pb::client_message::Message as M;
+    pb::ClientMessage {
+        message: Some(match message {
+            Inbound::Start(params) => M::Start(wire::start_to_proto(&params)),
+            Inbound::Frame(frame) => M::Frame(wire::frame_to_proto(&frame)),
+            Inbound::End => M::End(pb::End {}),
+        }),
+    }
+}
+
+fn to_json(message: Inbound) -> JsonClientMessage {
+    match message {
+        Inbound::Start(params) => JsonClientMessage::Start(wire::start_to_json(&params)),
+        Inbound::Frame(frame) => JsonClientMessage::Frame(frame),
+        Inbound::End => JsonClientMessage::End {},
+    }
+}
+
+/// Decodes a protobuf server message into the JSON mirror the client prints.
+fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
+    use pb::server_message::Message as M;
+    Some(match message.message? {
+        M::Accepted(a) => JsonServerMessage::Accepted(wire::JsonAccepted {
+            session_id: a.session_id,
+            client_session_id: a.client_session_id,
+            scenario: wire::scenario_from_proto_name(a.scenario),
+            model: wire::model_info_from_proto(a.model.unwrap_or_default()),
+        }),
+        M::Pose(p) => JsonServerMessage::Pose(wire::pose_json_from_proto(p)),
+        M::Error(e) => JsonServerMessage::Error(JsonError {
+            code: pb::ErrorCode::try_from(e.code)
+                .map(|c| c.as_str_name().trim_start_matches("ERROR_CODE_").to_lowercase())
+                .unwrap_or_else(|_| e.code.to_string()),
+            message: e.message,
+            field: (!e.field.is_empty()).then_some(e.field),
+        }),
+        M::Notice(n) => JsonServerMessage::Notice(wire::JsonNotice {
+            kind: match pb::NoticeKind::try_from(n.kind) {
+                Ok(pb::NoticeKind::IdleTimeout) => wire::NoticeKind::IdleTimeout,
+                _ => wire::NoticeKind::Draining,
+            },
+            message: n.message,
+        }),
+    })
+}
+
+/// Opens a session stream to `url` and sends `start` as its first message.
+pub async fn connect(
+    url: &str,
+    encoding: WsEncoding,
+    start: Inbound,
+) -> Result<Connection, TransportError> {
+    if let Some(rest) = url.strip_prefix("grpc://") {
+        connect_grpc(format!("http://{rest}"), start).await
+    } else if url.starts_with("ws://") || url.starts_with("wss://") {
+        connect_ws(url, encoding, start).await
+    } else {
+        Err(TransportError::Url(url.to_owned()))
+    }
+}
+
+async fn connect_grpc(endpoint: String, start: Inbound) -> Result<Connection, TransportError> {
+    let mut client = PoseTrackerClient::connect(endpoint).await?;
+    let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
+    let (proto_tx, proto_rx) = mpsc::channel(CHANNEL);
+    proto_tx
+        .send(to_proto(start))
+        .await
+        .expect("the receiver is alive");
+    tokio::spawn(async move {
+        while let Some(message) = outgoing.recv().await {
+            if proto_tx.send(to_proto(message)).await.is_err() {
+                return;
+            }
+        }
+    });
+    let mut incoming = client
+        .track(ReceiverStream::new(proto_rx))
+        .await?
+        .into_inner();
+    let (received_tx, receive) = mpsc::channel(CHANNEL);
+    tokio::spawn(async move {
+        let closed = loop {
+            // A caller that dropped its receiver is gone: stop reading, which resets the stream.
+            let next = tokio::select! {
+                next = incoming.message() => next,
+                _ = received_tx.closed() => return,
+            };
+            match next {
+                Ok(Some(message)) => {
+                    if let Some(json) = from_proto(message) {
+                        if received_tx.send(Received::Message(json)).await.is_err() {
+                            return;
+                        }
+                    }
+                }
+                Ok(None) => break "stream ended (OK)".to_owned(),
+                Err(status) => break format!("stream ended: {status}"),
+            }
+        };
+        let _ = received_tx.send(Received::Closed(closed)).await;
+    });
+    Ok(Connection { send, receive })
+}
+
+async fn connect_ws(
+    url: &str,
+    encoding: WsEncoding,
+    start: Inbound,
+) -> Result<Connection, TransportError> {
+    let (socket, _response) = tokio_tungstenite::connect_async(url).await?;
+    let (mut sink, mut stream) = socket.split();
+    let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
+    let encode = move |message: Inbound| match encoding {
+        WsEncoding::Json => Message::Text(
+            serde_json::to_string(&to_json(message))
+                .expect("client messages serialise")
+                .into(),
+        ),
+        WsEncoding::Protobuf => Message::Binary(to_proto(message).encode_to_vec().into()),
+    };
+    sink.send(encode(start)).await?;
+    tokio::spawn(async move {
+        while let Some(message) = outgoing.recv().await {
+            if sink.send(encode(message)).await.is_err() {
+                return;
+            }
+        }
+        // Keep the socket open (the sink is dropped here, not closed) so the server can
+        // finish sending the poses of the last ticks.
+    });
+    let (received_tx, receive) = mpsc::channel(CHANNEL);
+    tokio::spawn(async move {
+        let closed = loop {
+            // A caller that dropped its receiver is gone: stop reading, which drops the socket.
+            let next = tokio::select! {
+                next = stream.next() => next,
+                _ = received_tx.closed() => return,
+            };
+            let message = match next {
+                None => break "socket ended".to_owned(),
+                Some(Err(e)) => break format!("socket failed: {e}"),
+                Some(Ok(message)) => message,
+            };
+            let decoded = match message {
+                Message::Text(text) => serde_json::from_str::<JsonServerMessage>(text.as_str()).ok(),
+                Message::Binary(bytes) => pb::ServerMessage::decode(bytes.as_ref())
+                    .ok()
+                    .and_then(from_proto),
+                Message::Close(frame) => {
+                    break match frame {
+                        Some(f) => format!("closed {} {}", u16::from(f.code), f.reason.as_str()),
+                        None => "closed".to_owned(),
+                    }
+                }
+                _ => None,
+            };
+            if let Some(json) = decoded {
+                if received_tx.send(Received::Message(json)).await.is_err() {
+                    return;
+                }
+            }
+        };
+        let _ = received_tx.send(Received::Closed(closed)).await;
+    });
+    Ok(Connection { send, receive })
+}

@@ -1,0 +1,157 @@
+//! Cross-session batching policy: which ready sessions go into the next model call. Pure
+//! bookkeeping (no tasks, no clocks of its own) so the rules are unit-tested directly.
+//!
+//! A batch holds at most one request per session; a backlogged session sends its pending ticks
+//! as one multi-frame chunk, and all requests in a batch share the chunk length T.
+
+use std::collections::VecDeque;
+use std::time::Duration;
+
+use tokio::time::Instant;
+
+use crate::service::store::SessionId;
+
+#[derive(Debug, Clone, Copy)]
+pub struct BatchPolicy {
+    pub max_batch: usize,
+    pub max_wait: Duration,
+    pub max_chunk: usize,
+}
+
+impl BatchPolicy {
+    /// Chunk length for a session with `pending` ready ticks: the largest power of two not
+    /// above `min(pending, max_chunk)`. Few distinct lengths keep catching-up sessions in
+    /// shared batches instead of one model call per backlog size.
+    pub fn chunk_len(&self, pending: usize) -> usize {
+        let cap = pending.min(self.max_chunk).max(1);
+        1 << (usize::BITS - 1 - cap.leading_zeros())
+    }
+}
+
+/// One model call to make: these sessions, `frames` ticks each.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BatchPlan {
+    pub frames: usize,
+    pub sessions: Vec<SessionId>,
+}
+
+/// Sessions with ready ticks that are not in a model call, oldest first.
+#[derive(Debug, Default)]
+pub struct ReadyQueue {
+    queue: VecDeque<(SessionId, Instant)>,
+}
+
+impl ReadyQueue {
+    /// Queues a session whose oldest pending tick became ready at `since`. The caller queues a
+    /// session at most once (when it has ticks and no model call in flight).
+    pub fn push(&mut self, id: SessionId, since: Instant) {
+        self.queue.push_back((id, since));
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.queue.is_empty()
+    }
+
+    /// When the oldest queued tick has waited `max_wait`.
+    pub fn deadline(&self, policy: &BatchPolicy) -> Option<Instant> {
+        self.queue.front().map(|(_, since)| *since + policy.max_wait)
+    }
+
+    /// Whether a model call should start now: a full batch is waiting, or the oldest tick has
+    /// waited long enough.
+    pub fn is_due(&self, now: Instant, policy: &BatchPolicy) -> bool {
+        self.queue.len() >= policy.max_batch || self.deadline(policy).is_some_and(|d| d <= now)
+    }
+
+    /// Takes the next batch: the oldest session fixes T, then the oldest sessions sharing that
+    /// chunk length join it up to `max_batch`. `pending` gives a queued session's ready ticks,
+    /// or None for a session that has gone (its entry is dropped).
+    pub fn next_batch(
+        &mut self,
+        policy: &BatchPolicy,
+        pending: impl Fn(SessionId) -> Option<usize>,
+    ) -> Option<BatchPlan> {
+        self.queue
+            .retain(|(id, _)| pending(*id).is_some_and(|ticks| ticks > 0));
+        let (first, _) = *self.queue.front()?;
+        let frames = policy.chunk_len(pending(first)?);
+        let mut sessions = Vec::with_capacity(policy.max_batch.min(self.queue.len()));
+        self.queue.retain(|(id, _)| {
+            let joins = sessions.len() < policy.max_batch
+                && pending(*id).is_some_and(|p| policy.chunk_len(p) == frames);
+            if joins {
+                sessions.push(*id);
+            }
+            !joins
+        });
+        Some(BatchPlan { frames, sessions })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashMap;
+
+    fn policy() -> BatchPolicy {
+        BatchPolicy {
+            max_batch: 3,
+            max_wait: Duration::from_millis(2),
+            max_chunk: 8,
+        }
+    }
+
+    #[test]
+    fn chunk_lengths_are_capped_powers_of_two() {
+        let p = policy();
+        let lens: Vec<usize> = [1, 2, 3, 4, 7, 8, 9, 100].map(|n| p.chunk_len(n)).into();
+        assert_eq!(lens, [1, 2, 2, 4, 4, 8, 8, 8]);
+    }
+
+    #[test]
+    fn due_when_full_or_waited() {
+        let p = policy();
+        let t0 = Instant::now();
+        let mut q = ReadyQueue::default();
+        assert!(!q.is_due(t0, &p));
+        q.push(SessionId(1), t0);
+        assert!(!q.is_due(t0, &p));
+        assert!(q.is_due(t0 + Duration::from_millis(2), &p));
+        q.push(SessionId(2), t0);
+        q.push(SessionId(3), t0);
+        assert!(q.is_due(t0, &p));
+    }
+
+    #[test]
+    fn batches_group_by_chunk_length_oldest_first() {
+        let p = policy();
+        let t0 = Instant::now();
+        let pending: HashMap<SessionId, usize> = [(1, 1), (2, 5), (3, 1), (4, 1), (5, 1), (6, 4)]
+            .into_iter()
+            .map(|(id, n)| (SessionId(id), n))
+            .collect();
+        let mut q = ReadyQueue::default();
+        for id in 1..=6 {
+            q.push(SessionId(id), t0);
+        }
+        let lookup = |id: SessionId| pending.get(&id).copied();
+        let first = q.next_batch(&p, lookup).unwrap();
+        assert_eq!(first.frames, 1);
+        assert_eq!(first.sessions, [SessionId(1), SessionId(3), SessionId(4)]);
+        let second = q.next_batch(&p, lookup).unwrap();
+        assert_eq!(second.frames, 4);
+        assert_eq!(second.sessions, [SessionId(2), SessionId(6)]);
+        let third = q.next_batch(&p, lookup).unwrap();
+        assert_eq!(third.sessions, [SessionId(5)]);
+        assert!(q.next_batch(&p, lookup).is_none());
+    }
+
+    #[test]
+    fn gone_sessions_are_dropped() {
+        let p = policy();
+        let mut q = ReadyQueue::default();
+        q.push(SessionId(7), Instant::now());
+        assert!(q.next_batch(&p, |_| None).is_none());
+        assert!(q.is_empty());
+    }
+}

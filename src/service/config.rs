@@ -1,0 +1,183 @@
+//! Server configuration: every knob is a `hmdposer serve` flag with an `HMDPOSER_*` environment
+//! variable, parsed once into a `Config` the rest of the service reads.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
+#[derive(Debug, Clone, clap::Args)]
+pub struct ServeArgs {
+    /// Address of the gRPC endpoint (service hmdposer.v1.PoseTracker, health, reflection).
+    #[arg(long, env = "HMDPOSER_GRPC_ADDR", default_value = "0.0.0.0:50051")]
+    pub grpc_addr: SocketAddr,
+
+    /// Address of the HTTP endpoint: WebSocket /v1/track, /metrics, /healthz, /readyz, /v1/model.
+    #[arg(long, env = "HMDPOSER_HTTP_ADDR", default_value = "0.0.0.0:8080")]
+    pub http_addr: SocketAddr,
+
+    /// Model directory (model.onnx + manifest.json, optionally body.npz). Required until the
+    /// embedded default model ships.
+    #[arg(long, env = "HMDPOSER_MODEL_DIR")]
+    pub model_dir: Option<PathBuf>,
+
+    /// Body model file for forward kinematics (SMPL-H model.npz or an open body .npz).
+    /// Default: body.npz inside the model directory.
+    #[arg(long, env = "HMDPOSER_BODY_MODEL")]
+    pub body_model: Option<PathBuf>,
+
+    /// Most sessions served at once; further sessions are refused (RESOURCE_EXHAUSTED / 1013).
+    #[arg(long, env = "HMDPOSER_MAX_SESSIONS", default_value_t = 256)]
+    pub max_sessions: usize,
+
+    /// Most sessions stepped in one model call.
+    #[arg(long, env = "HMDPOSER_MAX_BATCH", default_value_t = 64)]
+    pub max_batch: usize,
+
+    /// Longest a ready tick waits for more sessions to join its batch, in milliseconds.
+    #[arg(long, env = "HMDPOSER_MAX_WAIT_MS", default_value_t = 2.0)]
+    pub max_wait_ms: f64,
+
+    /// Model worker threads (each runs single-threaded tract). Default: number of CPU cores.
+    #[arg(long, env = "HMDPOSER_WORKERS")]
+    pub workers: Option<usize>,
+
+    /// Longest most ticks a backlogged session catches up with in one model call.
+    #[arg(long, env = "HMDPOSER_MAX_CHUNK", default_value_t = 8)]
+    pub max_chunk: usize,
+
+    /// New sessions are refused while this many ready ticks wait for a model call (the batcher
+    /// is saturated). Default: 4 x max_batch x workers.
+    #[arg(long, env = "HMDPOSER_MAX_QUEUED_TICKS")]
+    pub max_queued_ticks: Option<usize>,
+
+    /// Sessions without a frame for this long are closed, in seconds.
+    #[arg(long, env = "HMDPOSER_IDLE_TIMEOUT_S", default_value_t = 30.0)]
+    pub idle_timeout_s: f64,
+
+    /// WebSocket ping interval in seconds; a socket silent for three intervals is dropped.
+    #[arg(long, env = "HMDPOSER_WS_PING_S", default_value_t = 10.0)]
+    pub ws_ping_s: f64,
+
+    /// Origins allowed by CORS on the HTTP endpoint, comma-separated; "*" allows any.
+    /// Default: none (same-origin only).
+    #[arg(long, env = "HMDPOSER_CORS_ORIGINS", value_delimiter = ',')]
+    pub cors_origins: Vec<String>,
+
+    /// Longest a graceful shutdown waits for sessions to flush, in seconds.
+    #[arg(long, env = "HMDPOSER_DRAIN_TIMEOUT_S", default_value_t = 5.0)]
+    pub drain_timeout_s: f64,
+
+    /// Log line format.
+    #[arg(long, env = "HMDPOSER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogFormat {
+    Text,
+    Json,
+}
+
+/// The validated server configuration.
+#[derive(Debug, Clone)]
+pub struct Config {
+    pub model_dir: PathBuf,
+    pub body_model: PathBuf,
+    pub limits: Limits,
+    pub ws_ping: Duration,
+    pub cors_origins: Vec<String>,
+    pub drain_timeout: Duration,
+}
+
+/// The session-store and batcher knobs.
+#[derive(Debug, Clone)]
+pub struct Limits {
+    pub max_sessions: usize,
+    pub max_batch: usize,
+    pub max_wait: Duration,
+    pub workers: usize,
+    pub max_chunk: usize,
+    pub max_queued_ticks: usize,
+    pub idle_timeout: Duration,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error(
+        "--model-dir (HMDPOSER_MODEL_DIR) is required: no default model is embedded in this \
+         build yet; point it at a directory with model.onnx and manifest.json"
+    )]
+    NoModelDir,
+    #[error(
+        "--body-model (HMDPOSER_BODY_MODEL) is required: {0} has no body.npz; pass an SMPL-H \
+         model.npz or an open body .npz"
+    )]
+    NoBodyModel(PathBuf),
+    #[error("--{flag}: {message}")]
+    Invalid { flag: &'static str, message: String },
+}
+
+fn duration(flag: &'static str, seconds: f64, min: f64) -> Result<Duration, ConfigError> {
+    if seconds.is_finite() && seconds >= min {
+        Ok(Duration::from_secs_f64(seconds))
+    } else {
+        Err(ConfigError::Invalid {
+            flag,
+            message: format!("must be a finite number >= {min}, got {seconds}"),
+        })
+    }
+}
+
+fn at_least_one(flag: &'static str, value: usize) -> Result<usize, ConfigError> {
+    if value >= 1 {
+        Ok(value)
+    } else {
+        Err(ConfigError::Invalid {
+            flag,
+            message: "must be at least 1".into(),
+        })
+    }
+}
+
+impl ServeArgs {
+    /// Validates the flags into a `Config` (files are opened later, by `run`).
+    pub fn to_config(&self) -> Result<Config, ConfigError> {
+        let model_dir = self.model_dir.clone().ok_or(ConfigError::NoModelDir)?;
+        let body_model = match &self.body_model {
+            Some(path) => path.clone(),
+            None => {
+                let shipped = model_dir.join("body.npz");
+                if !shipped.is_file() {
+                    return Err(ConfigError::NoBodyModel(model_dir));
+                }
+                shipped
+            }
+        };
+        let workers = match self.workers {
+            Some(n) => at_least_one("workers", n)?,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        let max_batch = at_least_one("max-batch", self.max_batch)?;
+        let limits = Limits {
+            max_sessions: at_least_one("max-sessions", self.max_sessions)?,
+            max_batch,
+            max_wait: duration("max-wait-ms", self.max_wait_ms / 1000.0, 0.0)?,
+            workers,
+            max_chunk: at_least_one("max-chunk", self.max_chunk)?,
+            max_queued_ticks: at_least_one(
+                "max-queued-ticks",
+                self.max_queued_ticks.unwrap_or(4 * max_batch * workers),
+            )?,
+            idle_timeout: duration("idle-timeout-s", self.idle_timeout_s, 0.01)?,
+        };
+        Ok(Config {
+            model_dir,
+            body_model,
+            limits,
+            ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
+            cors_origins: self.cors_origins.clone(),
+            drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
+        })
+    }
+}

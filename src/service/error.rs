@@ -1,0 +1,143 @@
+//! The service layer's one error type, mapped once to gRPC statuses, WebSocket close codes and
+//! in-band `Error` messages so both front ends report a problem the same way.
+
+use crate::service::proto as pb;
+
+/// Why the service rejected a message, refused a session or closed one.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ServiceError {
+    /// A frame failed validation; the session continues unchanged.
+    #[error("invalid frame: {message}")]
+    InvalidFrame {
+        message: String,
+        field: Option<String>,
+    },
+    /// A message could not be decoded or is out of place; the session continues.
+    #[error("invalid message: {message}")]
+    InvalidMessage {
+        message: String,
+        field: Option<String>,
+    },
+    /// The session parameters are unusable; the session is not opened.
+    #[error("invalid session start: {message}")]
+    InvalidStart {
+        message: String,
+        field: Option<String>,
+    },
+    /// The server is at capacity; the client should try again later.
+    #[error("server at capacity: {0}")]
+    Overloaded(String),
+    /// The client does not read its poses fast enough; the session is closed.
+    #[error("client does not keep up with its poses ({0} unsent)")]
+    SlowConsumer(usize),
+    /// The server is shutting down and accepts no new sessions.
+    #[error("server is shutting down")]
+    ShuttingDown,
+    /// Something failed inside the server; the session is closed.
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+/// WebSocket close codes (RFC 6455 section 7.4.1).
+pub mod close_code {
+    pub const NORMAL: u16 = 1000;
+    pub const GOING_AWAY: u16 = 1001;
+    pub const POLICY: u16 = 1008;
+    pub const INTERNAL: u16 = 1011;
+    pub const TRY_AGAIN_LATER: u16 = 1013;
+}
+
+impl ServiceError {
+    pub fn invalid_message(message: impl Into<String>) -> Self {
+        ServiceError::InvalidMessage {
+            message: message.into(),
+            field: None,
+        }
+    }
+
+    pub fn invalid_start(field: &str, message: impl Into<String>) -> Self {
+        ServiceError::InvalidStart {
+            message: message.into(),
+            field: Some(field.to_owned()),
+        }
+    }
+
+    /// Whether the session survives this error (it only rejected one message).
+    pub fn is_recoverable(&self) -> bool {
+        matches!(
+            self,
+            ServiceError::InvalidFrame { .. } | ServiceError::InvalidMessage { .. }
+        )
+    }
+
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            ServiceError::InvalidFrame { field, .. }
+            | ServiceError::InvalidMessage { field, .. }
+            | ServiceError::InvalidStart { field, .. } => field.as_deref(),
+            _ => None,
+        }
+    }
+
+    pub fn code(&self) -> pb::ErrorCode {
+        match self {
+            ServiceError::InvalidFrame { .. } => pb::ErrorCode::InvalidFrame,
+            ServiceError::InvalidMessage { .. } => pb::ErrorCode::InvalidMessage,
+            ServiceError::InvalidStart { .. } => pb::ErrorCode::InvalidStart,
+            ServiceError::Overloaded(_) | ServiceError::ShuttingDown => {
+                pb::ErrorCode::ResourceExhausted
+            }
+            ServiceError::SlowConsumer(_) => pb::ErrorCode::SlowConsumer,
+            ServiceError::Internal(_) => pb::ErrorCode::Internal,
+        }
+    }
+
+    /// Label value for the rejected/refused/closed metrics.
+    pub fn reason(&self) -> &'static str {
+        match self {
+            ServiceError::InvalidFrame { .. } => "invalid_frame",
+            ServiceError::InvalidMessage { .. } => "invalid_message",
+            ServiceError::InvalidStart { .. } => "invalid_start",
+            ServiceError::Overloaded(_) => "overloaded",
+            ServiceError::SlowConsumer(_) => "slow_consumer",
+            ServiceError::ShuttingDown => "shutting_down",
+            ServiceError::Internal(_) => "internal",
+        }
+    }
+
+    /// The gRPC status a stream ends with when this error closes or refuses it.
+    pub fn to_status(&self) -> tonic::Status {
+        let message = self.to_string();
+        match self {
+            ServiceError::InvalidFrame { .. }
+            | ServiceError::InvalidMessage { .. }
+            | ServiceError::InvalidStart { .. } => tonic::Status::invalid_argument(message),
+            ServiceError::Overloaded(_) => tonic::Status::resource_exhausted(message),
+            ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
+            ServiceError::ShuttingDown => tonic::Status::unavailable(message),
+            ServiceError::Internal(_) => tonic::Status::internal(message),
+        }
+    }
+
+    /// The WebSocket close code a socket ends with when this error closes or refuses it.
+    pub fn close_code(&self) -> u16 {
+        match self {
+            ServiceError::InvalidFrame { .. }
+            | ServiceError::InvalidMessage { .. }
+            | ServiceError::InvalidStart { .. }
+            | ServiceError::SlowConsumer(_) => close_code::POLICY,
+            ServiceError::Overloaded(_) => close_code::TRY_AGAIN_LATER,
+            ServiceError::ShuttingDown => close_code::GOING_AWAY,
+            ServiceError::Internal(_) => close_code::INTERNAL,
+        }
+    }
+}
+
+/// Close reasons are limited to 123 bytes by RFC 6455; cut on a character boundary.
+pub fn close_reason(text: &str) -> String {
+    let mut end = text.len().min(123);
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    text[..end].to_owned()
+}

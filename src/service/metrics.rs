@@ -1,0 +1,183 @@
+//! Prometheus metrics of the service (text exposition at `/metrics`): sessions, frames, model
+//! ticks, batching, latency. docs/api.md lists them.
+
+use prometheus_client::encoding::text::encode;
+use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::counter::Counter;
+use prometheus_client::metrics::family::Family;
+use prometheus_client::metrics::gauge::Gauge;
+use prometheus_client::metrics::histogram::{exponential_buckets, Histogram};
+use prometheus_client::metrics::info::Info;
+use prometheus_client::registry::Registry;
+
+use crate::service::wire::ModelInfo;
+
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct Reason {
+    pub reason: String,
+}
+
+impl Reason {
+    pub fn of(reason: &str) -> Self {
+        Reason {
+            reason: reason.to_owned(),
+        }
+    }
+}
+
+/// Every metric the service updates; cheap to share (`Arc`), all updates are atomic.
+pub struct Metrics {
+    registry: Registry,
+    pub sessions_live: Gauge,
+    pub sessions_opened: Counter,
+    pub sessions_refused: Family<Reason, Counter>,
+    pub sessions_closed: Family<Reason, Counter>,
+    pub frames_received: Counter,
+    pub frames_processed: Counter,
+    pub frames_rejected: Family<Reason, Counter>,
+    pub model_ticks: Counter,
+    pub queued_ticks: Gauge,
+    pub workers_ready: Gauge,
+    pub batch_sessions: Histogram,
+    pub batch_frames: Histogram,
+    pub queue_wait_seconds: Histogram,
+    pub inference_seconds: Histogram,
+    pub latency_seconds: Histogram,
+    pub session_tick_rate_hz: Histogram,
+}
+
+fn latency_buckets() -> impl Iterator<Item = f64> {
+    // 50 us .. ~3.3 s: a tick budget is 16.7 ms, so the interesting range is well covered.
+    exponential_buckets(50e-6, 2.0, 17)
+}
+
+impl Metrics {
+    pub fn new(model: &ModelInfo) -> Self {
+        let mut registry = Registry::default();
+        let metrics = Metrics {
+            registry: Registry::default(),
+            sessions_live: Gauge::default(),
+            sessions_opened: Counter::default(),
+            sessions_refused: Family::default(),
+            sessions_closed: Family::default(),
+            frames_received: Counter::default(),
+            frames_processed: Counter::default(),
+            frames_rejected: Family::default(),
+            model_ticks: Counter::default(),
+            queued_ticks: Gauge::default(),
+            workers_ready: Gauge::default(),
+            batch_sessions: Histogram::new(exponential_buckets(1.0, 2.0, 10)),
+            batch_frames: Histogram::new(exponential_buckets(1.0, 2.0, 7)),
+            queue_wait_seconds: Histogram::new(latency_buckets()),
+            inference_seconds: Histogram::new(latency_buckets()),
+            latency_seconds: Histogram::new(latency_buckets()),
+            session_tick_rate_hz: Histogram::new(
+                [1.0, 10.0, 30.0, 50.0, 55.0, 58.0, 59.5, 60.5, 62.0, 65.0, 90.0].into_iter(),
+            ),
+        };
+        let m = &metrics;
+        registry.register(
+            "hmdposer_sessions_live",
+            "Sessions open now",
+            m.sessions_live.clone(),
+        );
+        registry.register(
+            "hmdposer_sessions_opened",
+            "Sessions accepted",
+            m.sessions_opened.clone(),
+        );
+        registry.register(
+            "hmdposer_sessions_refused",
+            "Sessions refused, by reason",
+            m.sessions_refused.clone(),
+        );
+        registry.register(
+            "hmdposer_sessions_closed",
+            "Sessions closed, by reason",
+            m.sessions_closed.clone(),
+        );
+        registry.register(
+            "hmdposer_frames_received",
+            "Frames received from clients",
+            m.frames_received.clone(),
+        );
+        registry.register(
+            "hmdposer_frames_processed",
+            "Frames accepted into a session",
+            m.frames_processed.clone(),
+        );
+        registry.register(
+            "hmdposer_frames_rejected",
+            "Frames or messages rejected, by reason",
+            m.frames_rejected.clone(),
+        );
+        registry.register(
+            "hmdposer_model_ticks",
+            "Session ticks stepped through the model",
+            m.model_ticks.clone(),
+        );
+        registry.register(
+            "hmdposer_queued_ticks",
+            "Ready ticks waiting for a model call",
+            m.queued_ticks.clone(),
+        );
+        registry.register(
+            "hmdposer_workers_ready",
+            "Model worker threads that completed their warm-up step",
+            m.workers_ready.clone(),
+        );
+        registry.register(
+            "hmdposer_batch_sessions",
+            "Sessions per model call",
+            m.batch_sessions.clone(),
+        );
+        registry.register(
+            "hmdposer_batch_frames",
+            "Ticks per session in one model call (catch-up chunk length)",
+            m.batch_frames.clone(),
+        );
+        registry.register(
+            "hmdposer_queue_wait_seconds",
+            "From a tick becoming ready to its model call starting",
+            m.queue_wait_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_inference_seconds",
+            "Duration of one model call",
+            m.inference_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_latency_seconds",
+            "From the frame completing a tick arriving to its pose being sent",
+            m.latency_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_session_tick_rate_hz",
+            "Mean pose rate of each session over its life, observed when it closes",
+            m.session_tick_rate_hz.clone(),
+        );
+        registry.register(
+            "hmdposer_model",
+            "The loaded model",
+            Info::new(vec![
+                ("architecture".to_owned(), model.architecture.clone()),
+                ("feature_layout".to_owned(), model.feature_layout.clone()),
+                ("hidden_size".to_owned(), model.hidden_size.to_string()),
+                ("provenance".to_owned(), model.provenance.clone()),
+                ("onnx_sha256".to_owned(), model.onnx_sha256.clone()),
+                ("body".to_owned(), model.body.file.clone()),
+            ]),
+        );
+        Metrics {
+            registry,
+            ..metrics
+        }
+    }
+
+    /// The Prometheus text exposition of every metric.
+    pub fn render(&self) -> String {
+        let mut text = String::new();
+        encode(&mut text, &self.registry).expect("writing to a String cannot fail");
+        text
+    }
+}

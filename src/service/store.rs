@@ -1,0 +1,702 @@
+//! The session store: one tokio task owns every live session, the ready queue and the idle
+//! workers. Front ends talk to it through a cloneable `StoreHandle` (commands with oneshot
+//! replies); model workers report back on an event channel. Owning everything in one task is
+//! what makes the rules simple: a session is freed in exactly one place (`retire`), a session's
+//! messages leave in the order they are produced, and a session is never in two batches.
+
+use std::collections::{HashMap, VecDeque};
+use std::fmt;
+use std::sync::Arc;
+
+use tokio::sync::{mpsc, oneshot};
+use tokio::time::{Duration, Instant};
+use tracing::{info, warn, Span};
+
+use crate::body::BodyModel;
+use crate::frame::Frame;
+use crate::model::{Model, StepOutput};
+use crate::service::batcher::{BatchPolicy, ReadyQueue};
+use crate::service::config::Limits;
+use crate::service::error::ServiceError;
+use crate::service::metrics::{Metrics, Reason};
+use crate::service::wire::{
+    Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage,
+    StartParams, Timings, BETAS_LEN,
+};
+use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
+use crate::service::{engine, Readiness};
+use crate::session::Session;
+
+/// Messages a session may have queued for its client before it counts as a slow consumer.
+pub const OUTBOUND_CAPACITY: usize = 512;
+/// Commands queued from front ends before they wait (backpressure onto the sockets).
+const COMMAND_CAPACITY: usize = 1024;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SessionId(pub u64);
+
+impl fmt::Display for SessionId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "s{:06}", self.0)
+    }
+}
+
+/// Requests from the front ends.
+#[derive(Debug)]
+pub enum Command {
+    Open {
+        params: StartParams,
+        out: mpsc::Sender<Outbound>,
+        reply: oneshot::Sender<Result<SessionId, ServiceError>>,
+    },
+    Frame {
+        id: SessionId,
+        frame: Box<Frame>,
+        received: Instant,
+    },
+    /// A client message the front end could not use; reported to the client in order.
+    Reject {
+        id: SessionId,
+        error: ServiceError,
+    },
+    /// The client finished: flush complete ticks, then close.
+    End { id: SessionId },
+    /// The client is gone: free the session now.
+    Disconnected { id: SessionId },
+    /// Shutting down: notify every session, flush, close; `done` fires when none is left.
+    Drain { done: oneshot::Sender<()> },
+}
+
+/// Reports from the model workers.
+#[derive(Debug)]
+pub enum Event {
+    WorkerReady(usize),
+    WorkerFailed(usize, String),
+    JobDone(Box<JobDone>),
+}
+
+/// The front ends' way into the store.
+#[derive(Clone)]
+pub struct StoreHandle {
+    commands: mpsc::Sender<Command>,
+    // Unbounded so that a disconnect can be reported from `Drop` and is never lost.
+    control: mpsc::UnboundedSender<Command>,
+}
+
+impl StoreHandle {
+    /// Opens a session; `Outbound::Accepted` is the first message on `out`.
+    pub async fn open(
+        &self,
+        params: StartParams,
+        out: mpsc::Sender<Outbound>,
+    ) -> Result<SessionId, ServiceError> {
+        let (reply, answer) = oneshot::channel();
+        let stopped = || ServiceError::ShuttingDown;
+        self.commands
+            .send(Command::Open { params, out, reply })
+            .await
+            .map_err(|_| stopped())?;
+        answer.await.map_err(|_| stopped())?
+    }
+
+    /// Forwards one decoded (or undecodable) client message of session `id`, in order.
+    pub async fn forward(&self, id: SessionId, message: Result<Inbound, ServiceError>) {
+        let command = match message {
+            Ok(Inbound::Frame(frame)) => Command::Frame {
+                id,
+                frame,
+                received: Instant::now(),
+            },
+            Ok(Inbound::End) => Command::End { id },
+            Ok(Inbound::Start(_)) => Command::Reject {
+                id,
+                error: ServiceError::invalid_message("the session is already started"),
+            },
+            Err(error) => Command::Reject { id, error },
+        };
+        // A closed store means shutdown; the session's output stream ends on its own.
+        let _ = self.commands.send(command).await;
+    }
+
+    pub fn disconnected(&self, id: SessionId) {
+        let _ = self.control.send(Command::Disconnected { id });
+    }
+
+    /// A guard that reports the session disconnected when dropped (a cancelled or finished
+    /// front end); harmless after the session already closed.
+    pub fn guard(&self, id: SessionId) -> SessionGuard {
+        SessionGuard {
+            id,
+            store: self.clone(),
+        }
+    }
+
+    /// Drains every session; returns when none is left (or the store has stopped).
+    pub async fn drain(&self) {
+        let (done, finished) = oneshot::channel();
+        if self.control.send(Command::Drain { done }).is_ok() {
+            let _ = finished.await;
+        }
+    }
+}
+
+pub struct SessionGuard {
+    id: SessionId,
+    store: StoreHandle,
+}
+
+impl Drop for SessionGuard {
+    fn drop(&mut self) {
+        self.store.disconnected(self.id);
+    }
+}
+
+/// Everything the store needs to run.
+pub struct StoreParts {
+    pub limits: Limits,
+    pub model: Arc<Model>,
+    pub model_info: Arc<ModelInfo>,
+    pub body: Arc<BodyModel>,
+    pub metrics: Arc<Metrics>,
+    pub readiness: Arc<Readiness>,
+}
+
+/// Starts the worker threads and the store task.
+pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
+    let (events_tx, events) = mpsc::unbounded_channel();
+    let state_len = engine::state_len(&parts.model);
+    let pool = WorkerPool::start(
+        Arc::clone(&parts.model),
+        parts.limits.workers,
+        state_len,
+        events_tx,
+    )?;
+    let (commands_tx, commands) = mpsc::channel(COMMAND_CAPACITY);
+    let (control_tx, control) = mpsc::unbounded_channel();
+    let policy = BatchPolicy {
+        max_batch: parts.limits.max_batch,
+        max_wait: parts.limits.max_wait,
+        max_chunk: parts.limits.max_chunk,
+    };
+    let store = Store {
+        policy,
+        sessions: HashMap::new(),
+        ready: ReadyQueue::default(),
+        idle_workers: Vec::new(),
+        failed_workers: 0,
+        pool: Some(pool),
+        state_len,
+        next_id: 0,
+        queued_ticks: 0,
+        draining: None,
+        parts,
+    };
+    let task = tokio::spawn(store.run(commands, control, events));
+    Ok((
+        StoreHandle {
+            commands: commands_tx,
+            control: control_tx,
+        },
+        task,
+    ))
+}
+
+/// A live session as the store keeps it.
+struct Live {
+    params: StartParams,
+    /// None until the first frame when the scenario is to be inferred from it.
+    session: Option<Session>,
+    out: mpsc::Sender<Outbound>,
+    span: Span,
+    /// When each pending tick became ready, oldest first.
+    ready_at: VecDeque<Instant>,
+    in_flight: bool,
+    queued: bool,
+    ending: bool,
+    opened: Instant,
+    last_frame: Instant,
+    ticks_sent: u64,
+}
+
+impl Live {
+    fn pending(&self) -> usize {
+        self.session.as_ref().map_or(0, Session::pending_ticks)
+    }
+
+    /// Queues `message`, keeping one slot free for the final `Close`.
+    fn send(&self, message: Outbound) -> Result<(), Retire> {
+        if self.out.capacity() <= 1 {
+            return Err(if self.out.is_closed() {
+                Retire::Gone
+            } else {
+                Retire::Error(ServiceError::SlowConsumer(OUTBOUND_CAPACITY))
+            });
+        }
+        self.out.try_send(message).map_err(|_| Retire::Gone)
+    }
+}
+
+/// Why a session is freed.
+#[derive(Debug)]
+enum Retire {
+    Finished,
+    Idle,
+    Draining,
+    Gone,
+    Error(ServiceError),
+}
+
+impl Retire {
+    fn reason(&self) -> &'static str {
+        match self {
+            Retire::Finished => "ended",
+            Retire::Idle => "idle_timeout",
+            Retire::Draining => "draining",
+            Retire::Gone => "disconnected",
+            Retire::Error(e) => e.reason(),
+        }
+    }
+}
+
+struct Store {
+    parts: StoreParts,
+    policy: BatchPolicy,
+    sessions: HashMap<SessionId, Live>,
+    ready: ReadyQueue,
+    idle_workers: Vec<usize>,
+    failed_workers: usize,
+    pool: Option<WorkerPool>,
+    state_len: usize,
+    next_id: u64,
+    /// Ready ticks of all sessions not yet handed to a worker.
+    queued_ticks: usize,
+    draining: Option<Vec<oneshot::Sender<()>>>,
+}
+
+impl Store {
+    async fn run(
+        mut self,
+        mut commands: mpsc::Receiver<Command>,
+        mut control: mpsc::UnboundedReceiver<Command>,
+        mut events: mpsc::UnboundedReceiver<Event>,
+    ) {
+        let reap_every = (self.parts.limits.idle_timeout / 4).max(Duration::from_millis(10));
+        let mut reaper = tokio::time::interval(reap_every);
+        reaper.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let (mut commands_open, mut control_open) = (true, true);
+        while commands_open || control_open {
+            let deadline = (!self.idle_workers.is_empty())
+                .then(|| self.ready.deadline(&self.policy))
+                .flatten();
+            tokio::select! {
+                biased;
+                Some(event) = events.recv() => self.on_event(event),
+                command = control.recv(), if control_open => match command {
+                    Some(command) => self.on_command(command),
+                    None => control_open = false,
+                },
+                command = commands.recv(), if commands_open => match command {
+                    Some(command) => self.on_command(command),
+                    None => commands_open = false,
+                },
+                _ = tokio::time::sleep_until(deadline.unwrap_or_else(Instant::now)),
+                    if deadline.is_some() => {}
+                _ = reaper.tick() => self.reap(),
+            }
+            self.dispatch();
+            self.finish_drain();
+        }
+        // Joining the worker threads blocks until their current call ends.
+        if let Some(pool) = self.pool.take() {
+            let _ = tokio::task::spawn_blocking(move || drop(pool)).await;
+        }
+    }
+
+    fn on_command(&mut self, command: Command) {
+        match command {
+            Command::Open { params, out, reply } => self.open(params, out, reply),
+            Command::Frame {
+                id,
+                frame,
+                received,
+            } => self.on_frame(id, &frame, received),
+            Command::Reject { id, error } => self.reject_frame(id, error),
+            Command::End { id } => {
+                if let Some(live) = self.sessions.get_mut(&id) {
+                    live.ending = true;
+                    self.finish_if_done(id);
+                }
+            }
+            Command::Disconnected { id } => self.retire(id, Retire::Gone),
+            Command::Drain { done } => self.drain(done),
+        }
+    }
+
+    fn refusal(&self) -> Option<ServiceError> {
+        let limits = &self.parts.limits;
+        if self.draining.is_some() {
+            Some(ServiceError::ShuttingDown)
+        } else if self.failed_workers == limits.workers {
+            Some(ServiceError::Internal("no model worker could start".into()))
+        } else if self.sessions.len() >= limits.max_sessions {
+            Some(ServiceError::Overloaded(format!(
+                "{} sessions open, the maximum",
+                limits.max_sessions
+            )))
+        } else if self.queued_ticks >= limits.max_queued_ticks {
+            Some(ServiceError::Overloaded(format!(
+                "{} ticks wait for the model, the batcher is saturated",
+                self.queued_ticks
+            )))
+        } else {
+            None
+        }
+    }
+
+    fn open(
+        &mut self,
+        params: StartParams,
+        out: mpsc::Sender<Outbound>,
+        reply: oneshot::Sender<Result<SessionId, ServiceError>>,
+    ) {
+        if let Some(refusal) = self.refusal() {
+            self.parts
+                .metrics
+                .sessions_refused
+                .get_or_create(&Reason::of(refusal.reason()))
+                .inc();
+            let _ = reply.send(Err(refusal));
+            return;
+        }
+        let id = SessionId(self.next_id);
+        self.next_id += 1;
+        let session = params
+            .scenario
+            .map(|scenario| engine::new_session(&params, scenario, self.state_len));
+        let span = tracing::info_span!("session", id = %id, client = %params.client_session_id);
+        let now = Instant::now();
+        let accepted = Outbound::Accepted(Accepted {
+            session_id: id.to_string(),
+            client_session_id: params.client_session_id.clone(),
+            scenario: params.scenario,
+            model: Arc::clone(&self.parts.model_info),
+        });
+        let live = Live {
+            params,
+            session,
+            out,
+            span,
+            ready_at: VecDeque::new(),
+            in_flight: false,
+            queued: false,
+            ending: false,
+            opened: now,
+            last_frame: now,
+            ticks_sent: 0,
+        };
+        live.span.in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
+        self.parts.metrics.sessions_live.inc();
+        self.parts.metrics.sessions_opened.inc();
+        self.sessions.insert(id, live);
+        self.send_or_retire(id, accepted);
+        if reply.send(Ok(id)).is_err() {
+            self.retire(id, Retire::Gone);
+        }
+    }
+
+    fn on_frame(&mut self, id: SessionId, frame: &Frame, received: Instant) {
+        let metrics = Arc::clone(&self.parts.metrics);
+        let Some(live) = self.sessions.get_mut(&id) else {
+            return;
+        };
+        metrics.frames_received.inc();
+        live.last_frame = received;
+        if live.ending {
+            let error = ServiceError::invalid_message("frame after end");
+            return self.reject_frame(id, error);
+        }
+        if live.session.is_none() {
+            match engine::infer_scenario(&live.params, frame) {
+                Ok(scenario) => {
+                    live.session = Some(engine::new_session(&live.params, scenario, self.state_len));
+                }
+                Err(error) => return self.reject_frame(id, error),
+            }
+        }
+        let session = live.session.as_mut().expect("created above");
+        match session.push(frame) {
+            Ok(ready) => {
+                metrics.frames_processed.inc();
+                live.ready_at.extend(std::iter::repeat_n(received, ready));
+                self.queued_ticks += ready;
+                metrics.queued_ticks.set(self.queued_ticks as i64);
+                if ready > 0 && !live.in_flight && !live.queued {
+                    live.queued = true;
+                    self.ready.push(id, received);
+                }
+            }
+            Err(e) => self.reject_frame(id, engine::frame_error(e)),
+        }
+    }
+
+    fn reject_frame(&mut self, id: SessionId, error: ServiceError) {
+        self.parts
+            .metrics
+            .frames_rejected
+            .get_or_create(&Reason::of(error.reason()))
+            .inc();
+        self.send_or_retire(id, Outbound::Error(error));
+    }
+
+    fn drain(&mut self, done: oneshot::Sender<()>) {
+        self.draining.get_or_insert_with(Vec::new).push(done);
+        self.parts.readiness.set_draining();
+        let ids: Vec<SessionId> = self.sessions.keys().copied().collect();
+        for id in ids {
+            let notice = Outbound::Notice(
+                NoticeKind::Draining,
+                "server shutting down: flushing complete ticks, then closing".into(),
+            );
+            self.send_or_retire(id, notice);
+            if let Some(live) = self.sessions.get_mut(&id) {
+                live.ending = true;
+                self.finish_if_done(id);
+            }
+        }
+    }
+
+    fn finish_drain(&mut self) {
+        if self.sessions.is_empty() {
+            if let Some(waiters) = self.draining.as_mut() {
+                for done in waiters.drain(..) {
+                    let _ = done.send(());
+                }
+            }
+        }
+    }
+
+    fn reap(&mut self) {
+        let timeout = self.parts.limits.idle_timeout;
+        let now = Instant::now();
+        let idle: Vec<SessionId> = self
+            .sessions
+            .iter()
+            .filter(|(_, live)| !live.ending && now.duration_since(live.last_frame) >= timeout)
+            .map(|(id, _)| *id)
+            .collect();
+        for id in idle {
+            let notice = Outbound::Notice(
+                NoticeKind::IdleTimeout,
+                format!("no frame for {:.1} s: closing", timeout.as_secs_f64()),
+            );
+            self.send_or_retire(id, notice);
+            self.retire(id, Retire::Idle);
+        }
+    }
+
+    /// Sends the ready batches while a worker is idle.
+    fn dispatch(&mut self) {
+        let now = Instant::now();
+        // Draining sessions flush at once instead of waiting for batch partners.
+        let flush = self.draining.is_some();
+        while let Some(&worker) = self.idle_workers.last() {
+            if !flush && !self.ready.is_due(now, &self.policy) {
+                break;
+            }
+            let sessions = &self.sessions;
+            let Some(plan) = self
+                .ready
+                .next_batch(&self.policy, |id| sessions.get(&id).map(Live::pending))
+            else {
+                break;
+            };
+            let mut items = Vec::with_capacity(plan.sessions.len());
+            for id in &plan.sessions {
+                let live = self.sessions.get_mut(id).expect("planned sessions are live");
+                let session = live.session.as_mut().expect("sessions with ticks exist");
+                let (features, metas) = session.take_ticks(plan.frames);
+                let ready_at: Vec<Instant> = live.ready_at.drain(..metas.len()).collect();
+                for at in &ready_at {
+                    let wait = now.duration_since(*at).as_secs_f64();
+                    self.parts.metrics.queue_wait_seconds.observe(wait);
+                }
+                self.queued_ticks -= metas.len();
+                live.queued = false;
+                live.in_flight = true;
+                items.push(JobItem {
+                    session: *id,
+                    features,
+                    state: session.take_state(),
+                    metas,
+                    ready_at,
+                });
+            }
+            let metrics = &self.parts.metrics;
+            metrics.queued_ticks.set(self.queued_ticks as i64);
+            metrics.batch_sessions.observe(items.len() as f64);
+            metrics.batch_frames.observe(plan.frames as f64);
+            let job = Job {
+                frames: plan.frames,
+                items,
+                dispatched: now,
+            };
+            self.idle_workers.pop();
+            let pool = self.pool.as_ref().expect("the pool lives as long as the loop");
+            if let Err(job) = pool.submit(worker, job) {
+                warn!(worker, "model worker stopped; its batch fails");
+                self.failed_workers += 1;
+                self.fail_job(job, "model worker stopped".into());
+            }
+        }
+    }
+
+    fn on_event(&mut self, event: Event) {
+        match event {
+            Event::WorkerReady(worker) => {
+                info!(worker, "model worker ready");
+                self.idle_workers.push(worker);
+                self.parts.metrics.workers_ready.inc();
+                self.parts.readiness.worker_ready();
+            }
+            Event::WorkerFailed(worker, message) => {
+                warn!(worker, %message, "model worker failed its warm-up step");
+                self.failed_workers += 1;
+            }
+            Event::JobDone(done) => self.on_job_done(*done),
+        }
+    }
+
+    fn on_job_done(&mut self, done: JobDone) {
+        self.idle_workers.push(done.worker);
+        let metrics = Arc::clone(&self.parts.metrics);
+        metrics
+            .inference_seconds
+            .observe(done.inference.as_secs_f64());
+        let outputs = match done.outputs {
+            Ok(outputs) => outputs,
+            Err(message) => {
+                warn!(%message, "model call failed");
+                return self.fail_job(done.job, message);
+            }
+        };
+        let inference_us = done.inference.as_micros() as u64;
+        for (item, output) in done.job.items.into_iter().zip(outputs) {
+            metrics.model_ticks.inc_by(item.metas.len() as u64);
+            self.deliver(item, output, done.job.dispatched, inference_us);
+        }
+    }
+
+    fn fail_job(&mut self, job: Job, message: String) {
+        for item in job.items {
+            self.retire(item.session, Retire::Error(ServiceError::Internal(message.clone())));
+        }
+    }
+
+    /// Applies one session's model output (kinematics) and sends its poses in tick order.
+    fn deliver(
+        &mut self,
+        item: JobItem,
+        mut output: StepOutput,
+        dispatched: Instant,
+        inference_us: u64,
+    ) {
+        let id = item.session;
+        // A session retired while its batch ran is simply not found.
+        let Some(live) = self.sessions.get_mut(&id) else {
+            return;
+        };
+        live.in_flight = false;
+        if let Some(betas) = &live.params.fixed_betas {
+            for tick in output.betas.chunks_exact_mut(BETAS_LEN) {
+                tick.copy_from_slice(betas);
+            }
+        }
+        let session = live.session.as_mut().expect("a stepped session exists");
+        session.put_state(item.state);
+        let poses = session.apply(&item.metas, &output, &self.parts.body);
+        let now = Instant::now();
+        for (pose, ready_at) in poses.into_iter().zip(item.ready_at) {
+            let total = now.duration_since(ready_at);
+            let timings = Timings {
+                queue_us: dispatched.duration_since(ready_at).as_micros() as u64,
+                inference_us,
+                total_us: total.as_micros() as u64,
+            };
+            let message = Outbound::Pose(Box::new(PoseMessage {
+                pose,
+                parts: live.params.output.clone(),
+                timings,
+            }));
+            if let Err(retire) = live.send(message) {
+                return self.retire(id, retire);
+            }
+            live.ticks_sent += 1;
+            self.parts
+                .metrics
+                .latency_seconds
+                .observe(total.as_secs_f64());
+        }
+        if let Some(&oldest) = live.ready_at.front() {
+            live.queued = true;
+            self.ready.push(id, oldest);
+        }
+        self.finish_if_done(id);
+    }
+
+    fn send_or_retire(&mut self, id: SessionId, message: Outbound) {
+        if let Some(live) = self.sessions.get(&id) {
+            if let Err(retire) = live.send(message) {
+                self.retire(id, retire);
+            }
+        }
+    }
+
+    /// Closes an ending session once its last complete tick has been sent.
+    fn finish_if_done(&mut self, id: SessionId) {
+        let Some(live) = self.sessions.get(&id) else {
+            return;
+        };
+        if live.ending && !live.in_flight && live.pending() == 0 {
+            let why = if self.draining.is_some() {
+                Retire::Draining
+            } else {
+                Retire::Finished
+            };
+            self.retire(id, why);
+        }
+    }
+
+    /// Frees a session: the only place one leaves the store, so a session closed twice (a
+    /// client gone while it is being reaped) is freed once.
+    fn retire(&mut self, id: SessionId, why: Retire) {
+        let Some(live) = self.sessions.remove(&id) else {
+            return;
+        };
+        self.queued_ticks -= live.ready_at.len();
+        let metrics = &self.parts.metrics;
+        metrics.queued_ticks.set(self.queued_ticks as i64);
+        metrics.sessions_live.dec();
+        metrics
+            .sessions_closed
+            .get_or_create(&Reason::of(why.reason()))
+            .inc();
+        let lived = live.last_frame.duration_since(live.opened).as_secs_f64();
+        if live.ticks_sent > 1 && lived > 0.0 {
+            metrics
+                .session_tick_rate_hz
+                .observe(live.ticks_sent as f64 / lived);
+        }
+        live.span.in_scope(|| {
+            info!(reason = why.reason(), ticks = live.ticks_sent, "session closed")
+        });
+        let closing = match why {
+            Retire::Gone => return,
+            Retire::Finished => Closing::Normal("session ended".into()),
+            Retire::Idle => Closing::Normal("idle timeout".into()),
+            Retire::Draining => Closing::Draining,
+            Retire::Error(e) => Closing::Error(e),
+        };
+        // The slot kept free by `Live::send` makes room for this last message.
+        let _ = live.out.try_send(Outbound::Close(closing));
+    }
+}

@@ -1,0 +1,346 @@
+//! The JSON mirror of the protobuf messages (text WebSocket frames; docs/api.md and
+//! docs/ws-schema.json describe it) <-> the service's wire-neutral types.
+
+use super::*;
+use crate::service::proto as pb;
+
+
+/// A client text message: exactly one key, like the protobuf oneof.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JsonClientMessage {
+    Start(JsonStart),
+    /// The same object as one line of a JSONL recording.
+    Frame(Box<Frame>),
+    End {},
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JsonStart {
+    /// "hmd" | "hmd-2imu" | "hmd-3imu"; absent: inferred from the first frame.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<String>,
+    /// "openxr" (default) | "unity" | "zup".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input_convention: Option<String>,
+    /// "specific-force" (default) | "world-linear".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration_input: Option<String>,
+    pub expected_input_rate_hz: f64,
+    pub output: JsonOutput,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub fixed_betas: Vec<f32>,
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub client_session_id: String,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JsonOutput {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub convention: Option<String>,
+    pub pose6d: bool,
+    pub global_rotations: bool,
+    pub joint_positions: bool,
+    pub betas: bool,
+}
+
+fn named<T>(
+    name: Option<&str>,
+    parse: fn(&str) -> Option<T>,
+    field: &str,
+    choices: &str,
+) -> Result<Option<T>, ServiceError> {
+    name.map(|n| {
+        parse(n).ok_or_else(|| {
+            ServiceError::invalid_start(field, format!("unknown value {n:?}; one of {choices}"))
+        })
+    })
+    .transpose()
+}
+
+const CONVENTIONS: &str = "\"openxr\", \"unity\", \"zup\"";
+
+pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
+    let scenario = named(
+        s.scenario.as_deref(),
+        parse_scenario,
+        "start.scenario",
+        "\"hmd\", \"hmd-2imu\", \"hmd-3imu\"",
+    )?;
+    let input_convention = named(
+        s.input_convention.as_deref(),
+        parse_convention,
+        "start.input_convention",
+        CONVENTIONS,
+    )?
+    .unwrap_or_default();
+    let acceleration_input = named(
+        s.acceleration_input.as_deref(),
+        parse_acceleration,
+        "start.acceleration_input",
+        "\"specific-force\", \"world-linear\"",
+    )?
+    .unwrap_or_default();
+    let output = OutputSpec {
+        convention: named(
+            s.output.convention.as_deref(),
+            parse_convention,
+            "start.output.convention",
+            CONVENTIONS,
+        )?,
+        pose6d: s.output.pose6d,
+        global_rotations: s.output.global_rotations,
+        joint_positions: s.output.joint_positions,
+        betas: s.output.betas,
+    };
+    validate_start(RawStart {
+        scenario,
+        input_convention,
+        acceleration_input,
+        expected_input_rate_hz: s.expected_input_rate_hz,
+        output,
+        fixed_betas: s.fixed_betas,
+        client_session_id: s.client_session_id,
+    })
+}
+
+pub fn start_to_json(p: &StartParams) -> JsonStart {
+    JsonStart {
+        scenario: p.scenario.map(|s| scenario_name(s).to_owned()),
+        input_convention: Some(convention_name(p.input_convention).to_owned()),
+        acceleration_input: Some(acceleration_name(p.acceleration_input).to_owned()),
+        expected_input_rate_hz: p.expected_input_rate_hz,
+        output: JsonOutput {
+            convention: p.output.convention.map(|c| convention_name(c).to_owned()),
+            pose6d: p.output.pose6d,
+            global_rotations: p.output.global_rotations,
+            joint_positions: p.output.joint_positions,
+            betas: p.output.betas,
+        },
+        fixed_betas: p.fixed_betas.clone().unwrap_or_default(),
+        client_session_id: p.client_session_id.clone(),
+    }
+}
+
+/// Decodes one JSON text message; serde's message names the offending field and position.
+pub fn inbound_from_json(text: &str) -> Result<Inbound, ServiceError> {
+    let message: JsonClientMessage = serde_json::from_str(text)
+        .map_err(|e| ServiceError::invalid_message(format!("bad JSON message: {e}")))?;
+    match message {
+        JsonClientMessage::Start(s) => start_from_json(s).map(Inbound::Start),
+        JsonClientMessage::Frame(f) => Ok(Inbound::Frame(f)),
+        JsonClientMessage::End {} => Ok(Inbound::End),
+    }
+}
+
+/// A server text message: exactly one key, like the protobuf oneof.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JsonServerMessage {
+    Accepted(JsonAccepted),
+    Pose(JsonPose),
+    Error(JsonError),
+    Notice(JsonNotice),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JsonAccepted {
+    pub session_id: String,
+    pub client_session_id: String,
+    /// Absent until inferred from the first frame.
+    pub scenario: Option<String>,
+    pub model: ModelInfo,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JsonPose {
+    pub tick_index: u64,
+    pub tick_time_s: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input_seq: Option<u64>,
+    pub local_quats: Vec<[f32; 4]>,
+    pub root_position: [f32; 3],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose6d: Option<Vec<f32>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub global_quats: Option<Vec<[f32; 4]>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joints: Option<Vec<[f32; 3]>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub betas: Option<Vec<f32>>,
+    pub timings: Timings,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JsonError {
+    /// Snake-case `ErrorCode` without its prefix, for example "invalid_frame".
+    pub code: String,
+    pub message: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JsonNotice {
+    pub kind: NoticeKind,
+    pub message: String,
+}
+
+fn non_empty<T: Clone>(v: &[T]) -> Option<Vec<T>> {
+    (!v.is_empty()).then(|| v.to_vec())
+}
+
+pub fn pose_to_json(p: &PoseMessage) -> JsonPose {
+    let pose = &p.pose.pose;
+    let parts = &p.parts;
+    JsonPose {
+        tick_index: p.pose.tick,
+        tick_time_s: p.pose.time_s,
+        input_seq: p.pose.covers_seq,
+        local_quats: pose.local_quats.to_vec(),
+        root_position: pose.root_position,
+        pose6d: pose.pose6d.filter(|_| parts.pose6d).map(|v| v.to_vec()),
+        global_quats: parts.global_rotations.then(|| pose.global_quats.to_vec()),
+        joints: parts.joint_positions.then(|| pose.joints.to_vec()),
+        betas: parts.betas.then(|| pose.betas.to_vec()),
+        timings: p.timings,
+    }
+}
+
+/// Decodes a protobuf pose into the JSON mirror (the client prints every transport the same).
+pub fn pose_json_from_proto(p: pb::PoseUpdate) -> JsonPose {
+    fn rows<const N: usize>(v: &[f32]) -> Vec<[f32; N]> {
+        v.chunks_exact(N)
+            .map(|c| std::array::from_fn(|i| c[i]))
+            .collect()
+    }
+    let root = &p.root_position;
+    JsonPose {
+        tick_index: p.tick_index,
+        tick_time_s: p.tick_time_s,
+        input_seq: p.input_seq,
+        local_quats: rows(&p.local_quats),
+        root_position: std::array::from_fn(|i| root.get(i).copied().unwrap_or(0.0)),
+        pose6d: non_empty(&p.pose6d),
+        global_quats: non_empty(&rows(&p.global_quats)),
+        joints: non_empty(&rows(&p.joints)),
+        betas: non_empty(&p.betas),
+        timings: p
+            .timings
+            .map(|t| Timings {
+                queue_us: t.queue_us,
+                inference_us: t.inference_us,
+                total_us: t.total_us,
+            })
+            .unwrap_or_default(),
+    }
+}
+
+pub fn error_to_json(e: &ServiceError) -> JsonError {
+    let code = e.code().as_str_name();
+    JsonError {
+        code: code
+            .strip_prefix("ERROR_CODE_")
+            .unwrap_or(code)
+            .to_ascii_lowercase(),
+        message: e.to_string(),
+        field: e.field().map(str::to_owned),
+    }
+}
+
+/// Encodes a server message as JSON; `Close` yields None (see `outbound_to_proto`).
+pub fn outbound_to_json(o: &Outbound) -> Option<JsonServerMessage> {
+    Some(match o {
+        Outbound::Accepted(a) => JsonServerMessage::Accepted(JsonAccepted {
+            session_id: a.session_id.clone(),
+            client_session_id: a.client_session_id.clone(),
+            scenario: a.scenario.map(|s| scenario_name(s).to_owned()),
+            model: (*a.model).clone(),
+        }),
+        Outbound::Pose(p) => JsonServerMessage::Pose(pose_to_json(p)),
+        Outbound::Error(e) => JsonServerMessage::Error(error_to_json(e)),
+        Outbound::Notice(kind, message) => JsonServerMessage::Notice(JsonNotice {
+            kind: *kind,
+            message: message.clone(),
+        }),
+        Outbound::Close(_) => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn field_of(text: &str) -> Option<String> {
+        inbound_from_json(text)
+            .err()
+            .and_then(|e| e.field().map(str::to_owned))
+    }
+
+    #[test]
+    fn documented_client_messages_decode() {
+        let start = r#"{"start": {"scenario": "hmd", "input_convention": "openxr",
+            "expected_input_rate_hz": 90, "output": {"joint_positions": true, "betas": false},
+            "client_session_id": "quest-7"}}"#;
+        let Ok(Inbound::Start(params)) = inbound_from_json(start) else {
+            panic!("start does not decode");
+        };
+        assert_eq!(params.scenario, Some(Scenario::Hmd));
+        assert!(params.output.joint_positions && !params.output.betas);
+        assert_eq!(params.client_session_id, "quest-7");
+        let frame = r#"{"frame": {"time_s": 12.011, "seq": 1081,
+            "head": {"position": [0.02, 1.62, 0.01], "orientation": [0, 0.12, 0, 0.993], "tracked": true},
+            "left_hand": {"position": [-0.25, 1.05, -0.3], "orientation": [-0.2, 0, 0, 0.98], "tracked": true},
+            "right_hand": {"position": [0.26, 1.02, -0.28], "orientation": [0.1, 0, 0, 0.995], "tracked": true}}}"#;
+        let Ok(Inbound::Frame(frame)) = inbound_from_json(frame) else {
+            panic!("frame does not decode");
+        };
+        assert_eq!(frame.seq, Some(1081));
+        assert!(matches!(inbound_from_json(r#"{"end": {}}"#), Ok(Inbound::End)));
+    }
+
+    #[test]
+    fn bad_start_values_name_their_field() {
+        let unknown = r#"{"start": {"scenario": "hmd-9imu"}}"#;
+        assert_eq!(field_of(unknown).as_deref(), Some("start.scenario"));
+        let convention = r#"{"start": {"output": {"convention": "y-down"}}}"#;
+        let acceleration = r#"{"start": {"acceleration_input": "gravity"}}"#;
+        assert_eq!(field_of(acceleration).as_deref(), Some("start.acceleration_input"));
+        assert_eq!(field_of(convention).as_deref(), Some("start.output.convention"));
+        let betas = r#"{"start": {"fixed_betas": [1, 2, 3]}}"#;
+        assert_eq!(field_of(betas).as_deref(), Some("start.fixed_betas"));
+    }
+
+    #[test]
+    fn malformed_json_is_an_invalid_message_saying_where() {
+        let error = inbound_from_json(r#"{"frame": 3"#).unwrap_err();
+        assert_eq!(error.code(), pb::ErrorCode::InvalidMessage);
+        assert!(error.to_string().contains("column"), "{error}");
+        let unknown = inbound_from_json(r#"{"calibrate": {}}"#).unwrap_err();
+        assert!(unknown.to_string().contains("calibrate"), "{unknown}");
+    }
+
+    #[test]
+    fn start_round_trips_through_json() {
+        let params = StartParams {
+            scenario: Some(Scenario::Hmd2Imu),
+            input_convention: Convention::Unity,
+            acceleration_input: AccelerationInput::WorldLinear,
+            expected_input_rate_hz: 72.0,
+            output: OutputSpec {
+                convention: Some(Convention::ZUp),
+                pose6d: true,
+                ..OutputSpec::default()
+            },
+            fixed_betas: Some(vec![0.5; BETAS_LEN]),
+            client_session_id: "x".into(),
+        };
+        let text = serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();
+        let Ok(Inbound::Start(back)) = inbound_from_json(&text) else {
+            panic!("{text} does not decode");
+        };
+        assert_eq!(back, params);
+    }
+}

@@ -1,0 +1,390 @@
+//! Protobuf messages (gRPC, binary WebSocket frames) <-> the service's wire-neutral types.
+
+use super::*;
+use crate::frame::{ImuSample, TrackedPose};
+use crate::service::proto as pb;
+
+
+fn scenario_from_proto(value: i32) -> Result<Option<Scenario>, ServiceError> {
+    match pb::Scenario::try_from(value) {
+        Ok(pb::Scenario::Unspecified) => Ok(None),
+        Ok(pb::Scenario::Hmd) => Ok(Some(Scenario::Hmd)),
+        Ok(pb::Scenario::Hmd2imu) => Ok(Some(Scenario::Hmd2Imu)),
+        Ok(pb::Scenario::Hmd3imu) => Ok(Some(Scenario::Hmd3Imu)),
+        Err(_) => Err(ServiceError::invalid_start(
+            "start.scenario",
+            format!("unknown scenario {value}"),
+        )),
+    }
+}
+
+pub fn scenario_to_proto(scenario: Option<Scenario>) -> pb::Scenario {
+    match scenario {
+        None => pb::Scenario::Unspecified,
+        Some(Scenario::Hmd) => pb::Scenario::Hmd,
+        Some(Scenario::Hmd2Imu) => pb::Scenario::Hmd2imu,
+        Some(Scenario::Hmd3Imu) => pb::Scenario::Hmd3imu,
+    }
+}
+
+fn convention_from_proto(value: i32, field: &str) -> Result<Option<Convention>, ServiceError> {
+    match pb::Convention::try_from(value) {
+        Ok(pb::Convention::Unspecified) => Ok(None),
+        Ok(pb::Convention::Openxr) => Ok(Some(Convention::OpenXr)),
+        Ok(pb::Convention::Unity) => Ok(Some(Convention::Unity)),
+        Ok(pb::Convention::ZUp) => Ok(Some(Convention::ZUp)),
+        Err(_) => Err(ServiceError::invalid_start(
+            field,
+            format!("unknown convention {value}"),
+        )),
+    }
+}
+
+pub fn convention_to_proto(convention: Option<Convention>) -> pb::Convention {
+    match convention {
+        None => pb::Convention::Unspecified,
+        Some(Convention::OpenXr) => pb::Convention::Openxr,
+        Some(Convention::Unity) => pb::Convention::Unity,
+        Some(Convention::ZUp) => pb::Convention::ZUp,
+    }
+}
+
+fn acceleration_from_proto(value: i32) -> Result<AccelerationInput, ServiceError> {
+    match pb::AccelerationInput::try_from(value) {
+        Ok(pb::AccelerationInput::Unspecified | pb::AccelerationInput::SpecificForce) => {
+            Ok(AccelerationInput::SpecificForce)
+        }
+        Ok(pb::AccelerationInput::WorldLinear) => Ok(AccelerationInput::WorldLinear),
+        Err(_) => Err(ServiceError::invalid_start(
+            "start.acceleration_input",
+            format!("unknown acceleration input {value}"),
+        )),
+    }
+}
+
+fn acceleration_to_proto(input: AccelerationInput) -> pb::AccelerationInput {
+    match input {
+        AccelerationInput::SpecificForce => pb::AccelerationInput::SpecificForce,
+        AccelerationInput::WorldLinear => pb::AccelerationInput::WorldLinear,
+    }
+}
+
+/// Decodes one protobuf client message.
+pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, ServiceError> {
+    match message.message {
+        None => Err(ServiceError::invalid_message(
+            "empty ClientMessage: set start, frame or end",
+        )),
+        Some(pb::client_message::Message::Start(start)) => {
+            let output = start.output.unwrap_or_default();
+            let output = OutputSpec {
+                convention: convention_from_proto(output.convention, "start.output.convention")?,
+                pose6d: output.pose6d,
+                global_rotations: output.global_rotations,
+                joint_positions: output.joint_positions,
+                betas: output.betas,
+            };
+            validate_start(RawStart {
+                scenario: scenario_from_proto(start.scenario)?,
+                input_convention: convention_from_proto(
+                    start.input_convention,
+                    "start.input_convention",
+                )?
+                .unwrap_or_default(),
+                acceleration_input: acceleration_from_proto(start.acceleration_input)?,
+                expected_input_rate_hz: start.expected_input_rate_hz,
+                output,
+                fixed_betas: start.fixed_betas,
+                client_session_id: start.client_session_id,
+            })
+            .map(Inbound::Start)
+        }
+        Some(pb::client_message::Message::Frame(frame)) => {
+            frame_from_proto(frame).map(|f| Inbound::Frame(Box::new(f)))
+        }
+        Some(pb::client_message::Message::End(_)) => Ok(Inbound::End),
+    }
+}
+
+fn missing(field: String) -> ServiceError {
+    ServiceError::InvalidFrame {
+        message: format!("{field} is missing"),
+        field: Some(field),
+    }
+}
+
+fn vec3(v: Option<pb::Vec3>, device: &str, part: &str) -> Result<[f32; 3], ServiceError> {
+    v.map(|v| [v.x, v.y, v.z])
+        .ok_or_else(|| missing(format!("{device}.{part}")))
+}
+
+fn quat(q: Option<pb::Quat>, device: &str) -> Result<[f32; 4], ServiceError> {
+    q.map(|q| [q.x, q.y, q.z, q.w])
+        .ok_or_else(|| missing(format!("{device}.orientation")))
+}
+
+/// An absent device stays absent (the core decides whether it may be); a present one must be
+/// complete.
+fn device_from_proto(
+    d: Option<pb::DevicePose>,
+    device: &str,
+) -> Result<Option<TrackedPose>, ServiceError> {
+    d.map(|d| {
+        Ok(TrackedPose {
+            position: vec3(d.position, device, "position")?,
+            orientation: quat(d.orientation, device)?,
+            tracked: d.tracked.unwrap_or(true),
+        })
+    })
+    .transpose()
+}
+
+fn imu_from_proto(i: Option<pb::Imu>, device: &str) -> Result<Option<ImuSample>, ServiceError> {
+    i.map(|i| {
+        Ok(ImuSample {
+            orientation: quat(i.orientation, device)?,
+            acceleration: vec3(i.acceleration, device, "acceleration")?,
+        })
+    })
+    .transpose()
+}
+
+pub fn frame_from_proto(f: pb::Frame) -> Result<Frame, ServiceError> {
+    Ok(Frame {
+        time_s: f.time_s,
+        seq: f.seq,
+        head: device_from_proto(f.head, "head")?,
+        left_hand: device_from_proto(f.left_hand, "left_hand")?,
+        right_hand: device_from_proto(f.right_hand, "right_hand")?,
+        left_leg_imu: imu_from_proto(f.left_leg_imu, "left_leg_imu")?,
+        right_leg_imu: imu_from_proto(f.right_leg_imu, "right_leg_imu")?,
+        pelvis_imu: imu_from_proto(f.pelvis_imu, "pelvis_imu")?,
+    })
+}
+
+fn vec3_to_proto([x, y, z]: [f32; 3]) -> pb::Vec3 {
+    pb::Vec3 { x, y, z }
+}
+
+fn quat_to_proto([x, y, z, w]: [f32; 4]) -> pb::Quat {
+    pb::Quat { x, y, z, w }
+}
+
+fn device_to_proto(d: &TrackedPose) -> pb::DevicePose {
+    pb::DevicePose {
+        position: Some(vec3_to_proto(d.position)),
+        orientation: Some(quat_to_proto(d.orientation)),
+        tracked: (!d.tracked).then_some(false),
+    }
+}
+
+fn imu_to_proto(i: &ImuSample) -> pb::Imu {
+    pb::Imu {
+        orientation: Some(quat_to_proto(i.orientation)),
+        acceleration: Some(vec3_to_proto(i.acceleration)),
+    }
+}
+
+/// Encodes a core frame (the client side of the protobuf transports).
+pub fn frame_to_proto(f: &Frame) -> pb::Frame {
+    pb::Frame {
+        time_s: f.time_s,
+        seq: f.seq,
+        head: f.head.as_ref().map(device_to_proto),
+        left_hand: f.left_hand.as_ref().map(device_to_proto),
+        right_hand: f.right_hand.as_ref().map(device_to_proto),
+        left_leg_imu: f.left_leg_imu.as_ref().map(imu_to_proto),
+        right_leg_imu: f.right_leg_imu.as_ref().map(imu_to_proto),
+        pelvis_imu: f.pelvis_imu.as_ref().map(imu_to_proto),
+    }
+}
+
+/// Encodes start parameters (the client side of the protobuf transports).
+pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
+    pb::SessionStart {
+        scenario: scenario_to_proto(p.scenario) as i32,
+        input_convention: convention_to_proto(Some(p.input_convention)) as i32,
+        expected_input_rate_hz: p.expected_input_rate_hz,
+        output: Some(pb::OutputSelection {
+            convention: convention_to_proto(p.output.convention) as i32,
+            pose6d: p.output.pose6d,
+            global_rotations: p.output.global_rotations,
+            joint_positions: p.output.joint_positions,
+            betas: p.output.betas,
+        }),
+        fixed_betas: p.fixed_betas.clone().unwrap_or_default(),
+        client_session_id: p.client_session_id.clone(),
+        acceleration_input: acceleration_to_proto(p.acceleration_input) as i32,
+    }
+}
+
+pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
+    pb::ModelInfo {
+        architecture: m.architecture.clone(),
+        feature_layout: m.feature_layout.clone(),
+        frame_rate_hz: m.frame_rate_hz,
+        hidden_size: m.hidden_size,
+        scenarios: m
+            .scenarios
+            .iter()
+            .map(|s| scenario_to_proto(Some(*s)) as i32)
+            .collect(),
+        provenance: m.provenance.clone(),
+        onnx_sha256: m.onnx_sha256.clone(),
+        body: Some(pb::BodyInfo {
+            file: m.body.file.clone(),
+            provenance: m.body.provenance.clone(),
+            joint_count: m.body.joint_count,
+            joint_names: m.body.joint_names.clone(),
+            parents: m.body.parents.clone(),
+        }),
+    }
+}
+
+pub fn error_to_proto(e: &ServiceError) -> pb::Error {
+    pb::Error {
+        code: e.code() as i32,
+        message: e.to_string(),
+        field: e.field().unwrap_or_default().to_owned(),
+    }
+}
+
+fn flat<const N: usize>(rows: &[[f32; N]]) -> Vec<f32> {
+    rows.iter().flatten().copied().collect()
+}
+
+pub fn pose_to_proto(p: &PoseMessage) -> pb::PoseUpdate {
+    let pose = &p.pose.pose;
+    let parts = &p.parts;
+    let pose6d = pose.pose6d.filter(|_| parts.pose6d);
+    pb::PoseUpdate {
+        tick_index: p.pose.tick,
+        tick_time_s: p.pose.time_s,
+        input_seq: p.pose.covers_seq,
+        local_quats: flat(&pose.local_quats),
+        root_position: pose.root_position.to_vec(),
+        pose6d: pose6d.map(|v| v.to_vec()).unwrap_or_default(),
+        global_quats: if parts.global_rotations {
+            flat(&pose.global_quats)
+        } else {
+            Vec::new()
+        },
+        joints: if parts.joint_positions {
+            flat(&pose.joints)
+        } else {
+            Vec::new()
+        },
+        betas: if parts.betas {
+            pose.betas.to_vec()
+        } else {
+            Vec::new()
+        },
+        timings: Some(pb::Timings {
+            queue_us: p.timings.queue_us,
+            inference_us: p.timings.inference_us,
+            total_us: p.timings.total_us,
+        }),
+    }
+}
+
+/// Encodes a server message; `Close` has no message of its own (each transport ends its stream
+/// its own way) and yields None.
+pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
+    use pb::server_message::Message;
+    let message = match o {
+        Outbound::Accepted(a) => Message::Accepted(pb::SessionAccepted {
+            session_id: a.session_id.clone(),
+            client_session_id: a.client_session_id.clone(),
+            scenario: scenario_to_proto(a.scenario) as i32,
+            model: Some(model_info_to_proto(&a.model)),
+        }),
+        Outbound::Pose(p) => Message::Pose(pose_to_proto(p)),
+        Outbound::Error(e) => Message::Error(error_to_proto(e)),
+        Outbound::Notice(kind, message) => Message::Notice(pb::Notice {
+            kind: match kind {
+                NoticeKind::Draining => pb::NoticeKind::Draining,
+                NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
+            } as i32,
+            message: message.clone(),
+        }),
+        Outbound::Close(_) => return None,
+    };
+    Some(pb::ServerMessage {
+        message: Some(message),
+    })
+}
+
+
+/// The JSON mirror's name of a protobuf scenario value (None: unspecified or unknown).
+pub fn scenario_from_proto_name(value: i32) -> Option<String> {
+    scenario_from_proto(value)
+        .ok()
+        .flatten()
+        .map(|s| scenario_name(s).to_owned())
+}
+
+pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
+    let body = m.body.unwrap_or_default();
+    ModelInfo {
+        architecture: m.architecture,
+        feature_layout: m.feature_layout,
+        frame_rate_hz: m.frame_rate_hz,
+        hidden_size: m.hidden_size,
+        scenarios: m
+            .scenarios
+            .into_iter()
+            .filter_map(|s| scenario_from_proto(s).ok().flatten())
+            .collect(),
+        provenance: m.provenance,
+        onnx_sha256: m.onnx_sha256,
+        body: BodyInfo {
+            file: body.file,
+            provenance: body.provenance,
+            joint_count: body.joint_count,
+            joint_names: body.joint_names,
+            parents: body.parents,
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::client::demo::demo_frames;
+
+    #[test]
+    fn frames_round_trip_through_protobuf() {
+        let mut frame = demo_frames(0.1, 90.0).remove(3);
+        frame.pelvis_imu = Some(ImuSample {
+            orientation: [0.0, 0.0, 0.0, 1.0],
+            acceleration: [0.1, -9.0, 0.3],
+        });
+        let back = frame_from_proto(frame_to_proto(&frame)).unwrap();
+        assert_eq!(serde_json::to_value(&back).unwrap(), serde_json::to_value(&frame).unwrap());
+    }
+
+    #[test]
+    fn missing_parts_name_their_field() {
+        let mut frame = frame_to_proto(&demo_frames(0.1, 90.0)[0]);
+        frame.left_hand.as_mut().unwrap().orientation = None;
+        frame.right_hand = None;
+        let error = frame_from_proto(frame).unwrap_err();
+        assert_eq!(error.field(), Some("left_hand.orientation"));
+        assert_eq!(error.code(), pb::ErrorCode::InvalidFrame);
+        let empty = inbound_from_proto(pb::ClientMessage { message: None }).unwrap_err();
+        assert_eq!(empty.code(), pb::ErrorCode::InvalidMessage);
+    }
+
+    #[test]
+    fn unknown_enum_values_are_refused() {
+        let start = pb::SessionStart {
+            scenario: 17,
+            ..Default::default()
+        };
+        let message = pb::ClientMessage {
+            message: Some(pb::client_message::Message::Start(start)),
+        };
+        let error = inbound_from_proto(message).unwrap_err();
+        assert_eq!(error.field(), Some("start.scenario"));
+    }
+}

@@ -1,0 +1,152 @@
+//! Model worker threads: plain OS threads, one `ModelWorker` each (tract is synchronous and
+//! CPU-bound, so it never runs on the async runtime). The store hands a batch to an idle worker
+//! and gets it back, states updated, on its event channel.
+
+use std::sync::mpsc as std_mpsc;
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+use tokio::sync::mpsc;
+use tokio::time::Instant;
+
+use crate::model::{LstmState, Model, StepOutput, StepRequest};
+use crate::service::store::{Event, SessionId};
+use crate::session::TickMeta;
+
+/// One session's part of a batch: its ticks' features and its LSTM state, moved out of the
+/// session for the duration of the call.
+#[derive(Debug)]
+pub struct JobItem {
+    pub session: SessionId,
+    pub features: Vec<f32>,
+    pub state: LstmState,
+    pub metas: Vec<TickMeta>,
+    /// When each tick became ready (for queue-wait and latency metrics).
+    pub ready_at: Vec<Instant>,
+}
+
+/// A model call for several sessions, `frames` ticks each.
+#[derive(Debug)]
+pub struct Job {
+    pub frames: usize,
+    pub items: Vec<JobItem>,
+    pub dispatched: Instant,
+}
+
+/// A finished model call; `outputs[i]` belongs to `job.items[i]`.
+#[derive(Debug)]
+pub struct JobDone {
+    pub worker: usize,
+    pub job: Job,
+    pub outputs: Result<Vec<StepOutput>, String>,
+    pub inference: Duration,
+}
+
+/// The running worker threads.
+pub struct WorkerPool {
+    senders: Vec<std_mpsc::Sender<Job>>,
+    threads: Vec<JoinHandle<()>>,
+}
+
+impl WorkerPool {
+    /// Starts `count` threads. Each first steps one zero-state tick (a real model call, so a
+    /// broken model fails readiness, not a client) and reports `Event::WorkerReady` or
+    /// `Event::WorkerFailed`; then it serves jobs until the pool is dropped.
+    pub fn start(
+        model: Arc<Model>,
+        count: usize,
+        state_len: usize,
+        events: mpsc::UnboundedSender<Event>,
+    ) -> std::io::Result<Self> {
+        let mut senders = Vec::with_capacity(count);
+        let mut threads = Vec::with_capacity(count);
+        for index in 0..count {
+            let (tx, rx) = std_mpsc::channel::<Job>();
+            let model = Arc::clone(&model);
+            let events = events.clone();
+            let thread = std::thread::Builder::new()
+                .name(format!("hmdposer-model-{index}"))
+                .spawn(move || serve_jobs(index, &model, state_len, rx, events))?;
+            senders.push(tx);
+            threads.push(thread);
+        }
+        Ok(WorkerPool { senders, threads })
+    }
+
+    pub fn len(&self) -> usize {
+        self.senders.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.senders.is_empty()
+    }
+
+    /// Hands a job to worker `index`, which the caller knows to be idle. Returns the job when
+    /// that worker has stopped.
+    pub fn submit(&self, index: usize, job: Job) -> Result<(), Job> {
+        self.senders[index].send(job).map_err(|e| e.0)
+    }
+}
+
+impl Drop for WorkerPool {
+    fn drop(&mut self) {
+        // Closing the channels ends each thread after its current job.
+        self.senders.clear();
+        for thread in self.threads.drain(..) {
+            let _ = thread.join();
+        }
+    }
+}
+
+fn serve_jobs(
+    index: usize,
+    model: &Model,
+    state_len: usize,
+    jobs: std_mpsc::Receiver<Job>,
+    events: mpsc::UnboundedSender<Event>,
+) {
+    let _span = tracing::info_span!("model_worker", worker = index).entered();
+    let mut worker = model.worker();
+    let mut state = LstmState::zeros(state_len);
+    let features = vec![0.0f32; crate::features::FEATURE_LEN];
+    let warm_up = worker.step(
+        1,
+        &mut [StepRequest {
+            features: &features,
+            state: &mut state,
+        }],
+    );
+    let ready = match warm_up {
+        Ok(_) => Event::WorkerReady(index),
+        Err(e) => Event::WorkerFailed(index, e.to_string()),
+    };
+    let failed = matches!(ready, Event::WorkerFailed(..));
+    if events.send(ready).is_err() || failed {
+        return;
+    }
+    while let Ok(mut job) = jobs.recv() {
+        let started = Instant::now();
+        let mut requests: Vec<StepRequest> = job
+            .items
+            .iter_mut()
+            .map(|item| StepRequest {
+                features: &item.features,
+                state: &mut item.state,
+            })
+            .collect();
+        let outputs = worker
+            .step(job.frames, &mut requests)
+            .map_err(|e| e.to_string());
+        drop(requests);
+        let done = JobDone {
+            worker: index,
+            job,
+            outputs,
+            inference: started.elapsed(),
+        };
+        if events.send(Event::JobDone(Box::new(done))).is_err() {
+            return;
+        }
+    }
+}

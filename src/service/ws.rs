@@ -1,0 +1,180 @@
+//! The WebSocket front end at `/v1/track`: the same session protocol as gRPC, as JSON text
+//! frames or protobuf binary frames (the client's first message decides), with ping keepalive
+//! and close codes that say why a session ended.
+
+use std::time::Duration;
+
+use axum::extract::ws::{CloseFrame, Message, WebSocket, WebSocketUpgrade};
+use axum::extract::State;
+use axum::response::Response;
+use futures_util::stream::{SplitSink, SplitStream};
+use futures_util::{SinkExt, StreamExt};
+use prost::Message as _;
+use tokio::sync::mpsc;
+
+use crate::service::error::{close_code, close_reason, ServiceError};
+use crate::service::http::AppState;
+use crate::service::proto as pb;
+use crate::service::store::{SessionGuard, OUTBOUND_CAPACITY};
+use crate::service::wire::{self, Closing, Inbound, Outbound};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Encoding {
+    Json,
+    Protobuf,
+}
+
+type Sink = SplitSink<WebSocket, Message>;
+
+pub async fn track(upgrade: WebSocketUpgrade, State(app): State<AppState>) -> Response {
+    upgrade.on_upgrade(move |socket| serve_socket(socket, app))
+}
+
+fn decode(encoding: Encoding, message: Message) -> Option<Result<Inbound, ServiceError>> {
+    match (encoding, message) {
+        (Encoding::Json, Message::Text(text)) => Some(wire::inbound_from_json(text.as_str())),
+        (Encoding::Protobuf, Message::Binary(bytes)) => Some(
+            pb::ClientMessage::decode(bytes.as_ref())
+                .map_err(|e| ServiceError::invalid_message(format!("bad protobuf message: {e}")))
+                .and_then(wire::inbound_from_proto),
+        ),
+        (Encoding::Json, Message::Binary(_)) => Some(Err(ServiceError::invalid_message(
+            "binary frame on a JSON session (the first message chose text)",
+        ))),
+        (Encoding::Protobuf, Message::Text(_)) => Some(Err(ServiceError::invalid_message(
+            "text frame on a protobuf session (the first message chose binary)",
+        ))),
+        // axum answers pings itself; pongs only prove the client is alive.
+        _ => None,
+    }
+}
+
+/// The next data frame, skipping control frames; None when the client closed or vanished.
+async fn next_data(stream: &mut SplitStream<WebSocket>, silence: Duration) -> Option<Message> {
+    loop {
+        let message = tokio::time::timeout(silence, stream.next()).await.ok()??.ok()?;
+        match message {
+            Message::Text(_) | Message::Binary(_) => return Some(message),
+            Message::Close(_) => return None,
+            Message::Ping(_) | Message::Pong(_) => {}
+        }
+    }
+}
+
+async fn close(mut sink: Sink, code: u16, reason: &str) {
+    let frame = CloseFrame {
+        code,
+        reason: close_reason(reason).into(),
+    };
+    let _ = sink.send(Message::Close(Some(frame))).await;
+}
+
+async fn serve_socket(socket: WebSocket, app: AppState) {
+    let (mut sink, mut stream) = socket.split();
+    let silence = app.ws_ping * 3;
+    let Some(first) = next_data(&mut stream, silence).await else {
+        return;
+    };
+    let encoding = match first {
+        Message::Text(_) => Encoding::Json,
+        _ => Encoding::Protobuf,
+    };
+    let params = match decode(encoding, first) {
+        Some(Ok(Inbound::Start(params))) => params,
+        Some(Ok(_)) => {
+            let error = ServiceError::invalid_message("the first message must be start");
+            return refuse(sink, encoding, error).await;
+        }
+        Some(Err(error)) => return refuse(sink, encoding, error).await,
+        None => return,
+    };
+    let (out, outbound) = mpsc::channel(OUTBOUND_CAPACITY);
+    let id = match app.store.open(params, out).await {
+        Ok(id) => id,
+        Err(error) => return refuse(sink, encoding, error).await,
+    };
+    let writer = tokio::spawn(write_socket(
+        sink,
+        outbound,
+        encoding,
+        app.ws_ping,
+        app.store.guard(id),
+    ));
+    while let Some(message) = next_data(&mut stream, silence).await {
+        if let Some(decoded) = decode(encoding, message) {
+            app.store.forward(id, decoded).await;
+        }
+    }
+    app.store.disconnected(id);
+    let _ = writer.await;
+}
+
+/// Ends a socket that never became a session: the error in-band, then the close code.
+async fn refuse(mut sink: Sink, encoding: Encoding, error: ServiceError) {
+    if send(&mut sink, encoding, &Outbound::Error(error.clone()))
+        .await
+        .is_ok()
+    {
+        close(sink, error.close_code(), &error.to_string()).await;
+    }
+}
+
+async fn send(sink: &mut Sink, encoding: Encoding, message: &Outbound) -> Result<(), axum::Error> {
+    let frame = match encoding {
+        Encoding::Json => {
+            let Some(json) = wire::outbound_to_json(message) else {
+                return Ok(());
+            };
+            let text = serde_json::to_string(&json).expect("server messages serialise");
+            Message::Text(text.into())
+        }
+        Encoding::Protobuf => {
+            let Some(proto) = wire::outbound_to_proto(message) else {
+                return Ok(());
+            };
+            Message::Binary(proto.encode_to_vec().into())
+        }
+    };
+    sink.send(frame).await
+}
+
+/// Writes the session's messages and keepalive pings until the session closes, then sends the
+/// close frame. Holding the guard means a writer that dies frees the session.
+async fn write_socket(
+    mut sink: Sink,
+    mut outbound: mpsc::Receiver<Outbound>,
+    encoding: Encoding,
+    ping_every: Duration,
+    _guard: SessionGuard,
+) {
+    let mut ping = tokio::time::interval(ping_every);
+    ping.tick().await;
+    loop {
+        tokio::select! {
+            message = outbound.recv() => match message {
+                None => return close(sink, close_code::NORMAL, "session closed").await,
+                Some(Outbound::Close(closing)) => {
+                    let (code, reason) = match closing {
+                        Closing::Normal(reason) => (close_code::NORMAL, reason),
+                        Closing::Draining => (close_code::GOING_AWAY, "server shutting down".into()),
+                        Closing::Error(error) => {
+                            let _ = send(&mut sink, encoding, &Outbound::Error(error.clone())).await;
+                            (error.close_code(), error.to_string())
+                        }
+                    };
+                    return close(sink, code, &reason).await;
+                }
+                Some(message) => {
+                    if send(&mut sink, encoding, &message).await.is_err() {
+                        return;
+                    }
+                }
+            },
+            _ = ping.tick() => {
+                if sink.send(Message::Ping(Vec::new().into())).await.is_err() {
+                    return;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,288 @@
+//! Shared by the whole-server tests: an in-process server on port 0 with the tiny fixture
+//! model, frame generation, the replay reference (Session + ModelWorker driven directly) and a
+//! minimal HTTP GET for /metrics.
+#![allow(dead_code)]
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use hmdposer::body::BodyModel;
+use hmdposer::client::demo::demo_frames;
+use hmdposer::client::transport::{self, Connection, Received, WsEncoding};
+use hmdposer::frame::Frame;
+use hmdposer::model::{Model, StepRequest};
+use hmdposer::service::config::{Config, Limits};
+use hmdposer::service::engine;
+use hmdposer::service::wire::{Inbound, JsonPose, JsonServerMessage, OutputSpec, StartParams};
+use hmdposer::session::PoseOut;
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::TcpListener;
+use tokio::sync::oneshot;
+
+pub fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures")
+}
+
+pub fn model_dir() -> PathBuf {
+    fixtures().join("model-tiny")
+}
+
+pub fn body_model() -> PathBuf {
+    fixtures().join("kinematics/smplh_model.npz")
+}
+
+pub fn limits() -> Limits {
+    Limits {
+        max_sessions: 128,
+        max_batch: 64,
+        max_wait: Duration::from_millis(2),
+        workers: 1,
+        max_chunk: 8,
+        max_queued_ticks: 1 << 20,
+        idle_timeout: Duration::from_secs(30),
+    }
+}
+
+pub struct TestServer {
+    pub grpc: SocketAddr,
+    pub http: SocketAddr,
+    stop: Option<oneshot::Sender<()>>,
+    task: tokio::task::JoinHandle<()>,
+}
+
+impl TestServer {
+    pub async fn start(limits: Limits) -> TestServer {
+        let config = Config {
+            model_dir: model_dir(),
+            body_model: body_model(),
+            limits,
+            ws_ping: Duration::from_secs(10),
+            cors_origins: vec![],
+            drain_timeout: Duration::from_secs(2),
+        };
+        let grpc = TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let http = TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let (grpc_addr, http_addr) = (grpc.local_addr().unwrap(), http.local_addr().unwrap());
+        let (stop, stopped) = oneshot::channel::<()>();
+        let task = tokio::spawn(async move {
+            hmdposer::service::run(config, grpc, http, async {
+                let _ = stopped.await;
+            })
+            .await
+            .expect("server runs");
+        });
+        let server = TestServer {
+            grpc: grpc_addr,
+            http: http_addr,
+            stop: Some(stop),
+            task,
+        };
+        server.wait_ready().await;
+        server
+    }
+
+    async fn wait_ready(&self) {
+        for _ in 0..500 {
+            if let Ok((200, _)) = http_get(self.http, "/readyz").await {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        panic!("server not ready after 10 s");
+    }
+
+    pub fn grpc_url(&self) -> String {
+        format!("grpc://{}", self.grpc)
+    }
+
+    pub fn ws_url(&self) -> String {
+        format!("ws://{}/v1/track", self.http)
+    }
+
+    pub async fn metrics(&self) -> String {
+        http_get(self.http, "/metrics").await.unwrap().1
+    }
+
+    /// Polls /metrics until `metric` (a full sample name with labels) reads `value`.
+    pub async fn wait_metric(&self, metric: &str, value: f64) {
+        let mut last = None;
+        for _ in 0..250 {
+            last = metric_value(&self.metrics().await, metric);
+            if last == Some(value) {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        panic!("{metric} stayed at {last:?}, expected {value}");
+    }
+
+    /// Polls /metrics until `metric` reads at least `value`.
+    pub async fn wait_metric_at_least(&self, metric: &str, value: f64) {
+        let mut last = None;
+        for _ in 0..250 {
+            last = metric_value(&self.metrics().await, metric);
+            if last.is_some_and(|v| v >= value) {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        panic!("{metric} stayed at {last:?}, expected at least {value}");
+    }
+
+    /// Shuts the server down gracefully and waits for `run` to return.
+    pub async fn stop(mut self) {
+        let _ = self.stop.take().unwrap().send(());
+        tokio::time::timeout(Duration::from_secs(15), &mut self.task)
+            .await
+            .expect("server stops")
+            .unwrap();
+    }
+}
+
+/// A bare HTTP/1.0 GET (the tests need no HTTP client dependency for it).
+pub async fn http_get(addr: SocketAddr, path: &str) -> std::io::Result<(u16, String)> {
+    let mut stream = tokio::net::TcpStream::connect(addr).await?;
+    let request = format!("GET {path} HTTP/1.0\r\nHost: {addr}\r\n\r\n");
+    stream.write_all(request.as_bytes()).await?;
+    let mut response = String::new();
+    stream.read_to_string(&mut response).await?;
+    let status = response
+        .split_whitespace()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let body = response
+        .split_once("\r\n\r\n")
+        .map(|(_, b)| b.to_owned())
+        .unwrap_or_default();
+    Ok((status, body))
+}
+
+/// The value of one sample line of a Prometheus text exposition.
+pub fn metric_value(text: &str, sample: &str) -> Option<f64> {
+    text.lines()
+        .find_map(|line| line.strip_prefix(sample)?.strip_prefix(' ')?.trim().parse().ok())
+}
+
+/// `count` frames of the demo motion at 90 Hz.
+pub fn frames_90hz(count: usize) -> Vec<Frame> {
+    let frames = demo_frames(count as f64 / 90.0, 90.0);
+    assert_eq!(frames.len(), count);
+    frames
+}
+
+pub fn start_params() -> StartParams {
+    StartParams {
+        scenario: None,
+        input_convention: hmdposer::convention::Convention::OpenXr,
+        acceleration_input: Default::default(),
+        expected_input_rate_hz: 90.0,
+        output: OutputSpec {
+            joint_positions: true,
+            global_rotations: true,
+            betas: true,
+            ..OutputSpec::default()
+        },
+        fixed_betas: None,
+        client_session_id: "test".into(),
+    }
+}
+
+/// What replay produces for `frames`: one session, one tick per model step, no server.
+pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
+    let model = Model::load(&model_dir()).expect("fixture model loads");
+    let body = BodyModel::load(&body_model()).expect("fixture body loads");
+    let mut worker = model.worker();
+    let scenario = params
+        .scenario
+        .unwrap_or_else(|| engine::infer_scenario(params, &frames[0]).expect("valid frame"));
+    let mut session = engine::new_session(params, scenario, engine::state_len(&model));
+    let mut poses = Vec::new();
+    for frame in frames {
+        session.push(frame).expect("valid frame");
+        while session.pending_ticks() > 0 {
+            let (features, metas) = session.take_ticks(1);
+            let mut state = session.take_state();
+            let outputs = worker
+                .step(
+                    1,
+                    &mut [StepRequest {
+                        features: &features,
+                        state: &mut state,
+                    }],
+                )
+                .expect("model step");
+            session.put_state(state);
+            poses.extend(session.apply(&metas, &outputs[0], &body));
+        }
+    }
+    poses
+}
+
+/// Opens a session over `url`, sends every frame (unpaced) and `End`, collects the poses.
+pub async fn stream_session(
+    url: &str,
+    encoding: WsEncoding,
+    params: StartParams,
+    frames: &[Frame],
+) -> (Vec<JsonPose>, Vec<JsonServerMessage>, String) {
+    let Connection { send, mut receive } =
+        transport::connect(url, encoding, Inbound::Start(params))
+            .await
+            .expect("connects");
+    let frames = frames.to_vec();
+    tokio::spawn(async move {
+        for frame in frames {
+            send.send(Inbound::Frame(Box::new(frame))).await.unwrap();
+        }
+        send.send(Inbound::End).await.unwrap();
+    });
+    let mut poses = Vec::new();
+    let mut others = Vec::new();
+    loop {
+        let received = tokio::time::timeout(Duration::from_secs(30), receive.recv())
+            .await
+            .expect("server answers")
+            .expect("stream open");
+        match received {
+            Received::Message(JsonServerMessage::Pose(p)) => poses.push(p),
+            Received::Message(other) => others.push(other),
+            Received::Closed(how) => return (poses, others, how),
+        }
+    }
+}
+
+fn close(a: &[f32], b: &[f32], what: &str, tick: u64) {
+    assert_eq!(a.len(), b.len(), "{what} length at tick {tick}");
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-5,
+            "{what}[{i}] at tick {tick}: server {x} vs replay {y}"
+        );
+    }
+}
+
+/// Server poses equal replay's, tick for tick, within 1e-5.
+pub fn assert_matches_replay(server: &[JsonPose], replay: &[PoseOut]) {
+    assert_eq!(server.len(), replay.len(), "one pose per tick");
+    for (tick, (s, r)) in server.iter().zip(replay).enumerate() {
+        assert_eq!(s.tick_index, tick as u64, "ticks in order");
+        assert_eq!(s.tick_index, r.tick);
+        assert_eq!(s.input_seq, r.covers_seq);
+        assert!((s.tick_time_s - r.time_s).abs() < 1e-9);
+        let flat = |v: &[[f32; 4]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+        let flat3 = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+        let local = flat(&s.local_quats[..]);
+        close(&local, &flat(&r.pose.local_quats[..]), "local_quats", r.tick);
+        close(&s.root_position, &r.pose.root_position, "root_position", r.tick);
+        let joints = s.joints.clone().unwrap_or_default();
+        close(&flat3(&joints[..]), &flat3(&r.pose.joints[..]), "joints", r.tick);
+        close(
+            &s.betas.clone().unwrap_or_default(),
+            &r.pose.betas,
+            "betas",
+            r.tick,
+        );
+    }
+}
