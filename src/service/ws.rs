@@ -70,7 +70,7 @@ async fn close(mut sink: Sink, code: u16, reason: &str) {
 }
 
 async fn serve_socket(socket: WebSocket, app: AppState) {
-    let (mut sink, mut stream) = socket.split();
+    let (sink, mut stream) = socket.split();
     let silence = app.ws_ping * 3;
     let Some(first) = next_data(&mut stream, silence).await else {
         return;
