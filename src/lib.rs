@@ -19,6 +19,7 @@
 //! it.
 
 pub mod body;
+pub mod client;
 pub mod convention;
 pub mod features;
 pub mod frame;
@@ -29,4 +30,5 @@ pub mod pose;
 pub mod replay;
 pub mod resample;
 pub mod rotation;
+pub mod service;
 pub mod session;

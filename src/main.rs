@@ -28,6 +28,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run the streaming pose service (gRPC + WebSocket + metrics).
+    Serve(hmdposer::service::ServeArgs),
+    /// Stream a recording or a demo motion to a server and print the poses.
+    Client(hmdposer::client::ClientArgs),
     /// Replay features or a recorded session offline through the serving path.
     Replay(ReplayArgs),
     /// Forward kinematics alone: local 6D pose + betas -> 22 joint positions.
@@ -114,9 +118,19 @@ struct KinematicsArgs {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::Serve(args) => Ok(runtime()?.block_on(hmdposer::service::serve(args))?),
+        Command::Client(args) => {
+            runtime()?.block_on(hmdposer::client::run(args))?;
+            Ok(())
+        }
         Command::Replay(args) => run_replay(args),
         Command::Kinematics(args) => run_kinematics(args),
     }
+}
+
+/// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
+fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread().enable_all().build()
 }
 
 fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
