@@ -130,7 +130,9 @@ fn main() -> Result<()> {
 
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
 fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
-    tokio::runtime::Builder::new_multi_thread().enable_all().build()
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
 }
 
 fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {

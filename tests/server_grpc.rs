@@ -15,9 +15,17 @@ async fn grpc_session_matches_replay() {
     let server = TestServer::start(limits()).await;
     let frames = frames_90hz(270);
     let params = start_params();
-    let (poses, others, closed) =
-        stream_session(&server.grpc_url(), WsEncoding::Json, params.clone(), &frames).await;
-    assert!(matches!(others[0], JsonServerMessage::Accepted(_)), "{others:?}");
+    let (poses, others, closed) = stream_session(
+        &server.grpc_url(),
+        WsEncoding::Json,
+        params.clone(),
+        &frames,
+    )
+    .await;
+    assert!(
+        matches!(others[0], JsonServerMessage::Accepted(_)),
+        "{others:?}"
+    );
     assert_eq!(others.len(), 1, "nothing but the acceptance: {others:?}");
     assert!(closed.contains("OK"), "{closed}");
     // 270 frames at 90 Hz span 2.99 s: 180 ticks at 60 Hz.
@@ -40,9 +48,13 @@ async fn model_info_health_and_reflection() {
     assert_eq!(info.frame_rate_hz, 60.0);
     assert_eq!(info.body.unwrap().joint_count, 22);
 
-    let mut health = tonic_health::pb::health_client::HealthClient::connect(endpoint.clone())
+    // The generated health and reflection clients come without a `connect` helper.
+    let channel = tonic::transport::Endpoint::from_shared(endpoint)
+        .unwrap()
+        .connect()
         .await
         .unwrap();
+    let mut health = tonic_health::pb::health_client::HealthClient::new(channel.clone());
     for service in ["", "hmdposer.v1.PoseTracker"] {
         let status = health
             .check(tonic_health::pb::HealthCheckRequest {
@@ -52,13 +64,16 @@ async fn model_info_health_and_reflection() {
             .unwrap()
             .into_inner()
             .status;
-        assert_eq!(status, tonic_health::pb::health_check_response::ServingStatus::Serving as i32);
+        assert_eq!(
+            status,
+            tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+        );
     }
 
     use tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient;
     use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
     use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
-    let mut reflection = ServerReflectionClient::connect(endpoint).await.unwrap();
+    let mut reflection = ServerReflectionClient::new(channel);
     let request = tonic_reflection::pb::v1::ServerReflectionRequest {
         host: String::new(),
         message_request: Some(MessageRequest::ListServices(String::new())),
@@ -73,8 +88,14 @@ async fn model_info_health_and_reflection() {
         panic!("unexpected reflection answer {answer:?}");
     };
     let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
-    assert!(names.contains(&"hmdposer.v1.PoseTracker".to_owned()), "{names:?}");
-    assert!(names.contains(&"grpc.health.v1.Health".to_owned()), "{names:?}");
+    assert!(
+        names.contains(&"hmdposer.v1.PoseTracker".to_owned()),
+        "{names:?}"
+    );
+    assert!(
+        names.contains(&"grpc.health.v1.Health".to_owned()),
+        "{names:?}"
+    );
     server.stop().await;
 }
 
@@ -86,7 +107,9 @@ async fn grpc_rejects_bad_messages_and_continues() {
         .unwrap();
     use pb::client_message::Message as M;
     let frames = frames_90hz(30);
-    let mut headless = wire::frame_to_proto(&frames[5]);
+    // Between frames 10 and 11, so only the missing head is wrong with it.
+    let mut headless = wire::frame_to_proto(&frames[10]);
+    headless.time_s += 0.5 / 90.0;
     headless.head = None;
     let mut messages = vec![pb::ClientMessage {
         message: Some(M::Start(wire::start_to_proto(&start_params()))),
@@ -98,7 +121,7 @@ async fn grpc_rejects_bad_messages_and_continues() {
         if i == 10 {
             messages.push(pb::ClientMessage { message: None });
             messages.push(pb::ClientMessage {
-                message: Some(M::Frame(headless.clone())),
+                message: Some(M::Frame(headless)),
             });
         }
     }

@@ -44,7 +44,9 @@ async fn open_grpc(
 }
 
 async fn ws_close_code(server: &TestServer) -> Option<u16> {
-    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url()).await.unwrap();
+    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url())
+        .await
+        .unwrap();
     let start = JsonClientMessage::Start(wire::start_to_json(&start_params()));
     let start = Message::Text(serde_json::to_string(&start).unwrap().into());
     socket.send(start).await.unwrap();
@@ -61,12 +63,19 @@ async fn idle_sessions_are_reaped_with_a_notice() {
     let mut limits = limits();
     limits.idle_timeout = Duration::from_millis(300);
     let server = TestServer::start(limits).await;
-    let mut connection =
-        transport::connect(&server.ws_url(), WsEncoding::Json, Inbound::Start(start_params()))
+    let mut connection = transport::connect(
+        &server.ws_url(),
+        WsEncoding::Json,
+        Inbound::Start(start_params()),
+    )
+    .await
+    .unwrap();
+    for frame in frames_90hz(9) {
+        connection
+            .send
+            .send(Inbound::Frame(Box::new(frame)))
             .await
             .unwrap();
-    for frame in frames_90hz(9) {
-        connection.send.send(Inbound::Frame(Box::new(frame))).await.unwrap();
     }
     let mut notice = None;
     let closed = loop {
@@ -80,7 +89,10 @@ async fn idle_sessions_are_reaped_with_a_notice() {
     assert!(closed.starts_with("closed 1000"), "{closed}");
     server.wait_metric("hmdposer_sessions_live", 0.0).await;
     server
-        .wait_metric("hmdposer_sessions_closed_total{reason=\"idle_timeout\"}", 1.0)
+        .wait_metric(
+            "hmdposer_sessions_closed_total{reason=\"idle_timeout\"}",
+            1.0,
+        )
         .await;
     server.stop().await;
 }
@@ -96,7 +108,10 @@ async fn sessions_beyond_the_limit_are_refused() {
     assert_eq!(refused.code(), tonic::Code::ResourceExhausted, "{refused}");
     assert_eq!(ws_close_code(&server).await, Some(1013));
     server
-        .wait_metric("hmdposer_sessions_refused_total{reason=\"overloaded\"}", 2.0)
+        .wait_metric(
+            "hmdposer_sessions_refused_total{reason=\"overloaded\"}",
+            2.0,
+        )
         .await;
     drop((first, second));
     server.wait_metric("hmdposer_sessions_live", 0.0).await;
@@ -122,7 +137,9 @@ async fn a_saturated_batcher_refuses_new_sessions() {
         .await
         .unwrap();
     }
-    server.wait_metric_at_least("hmdposer_queued_ticks", 10.0).await;
+    server
+        .wait_metric_at_least("hmdposer_queued_ticks", 10.0)
+        .await;
     let refused = open_grpc(&server).await.unwrap_err();
     assert_eq!(refused.code(), tonic::Code::ResourceExhausted);
     assert!(refused.message().contains("saturated"), "{refused}");
@@ -140,11 +157,17 @@ async fn vanished_clients_leak_nothing() {
             server.ws_url()
         };
         clients.push(tokio::spawn(async move {
-            let connection = transport::connect(&url, WsEncoding::Protobuf, Inbound::Start(start_params()))
-                .await
-                .unwrap();
+            let connection =
+                transport::connect(&url, WsEncoding::Protobuf, Inbound::Start(start_params()))
+                    .await
+                    .unwrap();
             for frame in frames_90hz(300) {
-                if connection.send.send(Inbound::Frame(Box::new(frame))).await.is_err() {
+                if connection
+                    .send
+                    .send(Inbound::Frame(Box::new(frame)))
+                    .await
+                    .is_err()
+                {
                     break;
                 }
             }
@@ -164,12 +187,19 @@ async fn vanished_clients_leak_nothing() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn shutdown_drains_sessions_with_a_notice() {
     let server = TestServer::start(limits()).await;
-    let mut connection =
-        transport::connect(&server.ws_url(), WsEncoding::Json, Inbound::Start(start_params()))
+    let mut connection = transport::connect(
+        &server.ws_url(),
+        WsEncoding::Json,
+        Inbound::Start(start_params()),
+    )
+    .await
+    .unwrap();
+    for frame in frames_90hz(20) {
+        connection
+            .send
+            .send(Inbound::Frame(Box::new(frame)))
             .await
             .unwrap();
-    for frame in frames_90hz(20) {
-        connection.send.send(Inbound::Frame(Box::new(frame))).await.unwrap();
     }
     tokio::time::sleep(Duration::from_millis(200)).await;
     let stopping = tokio::spawn(server.stop());

@@ -20,7 +20,10 @@ async fn json_and_binary_sessions_match_replay() {
     for encoding in [WsEncoding::Json, WsEncoding::Protobuf] {
         let (poses, others, closed) =
             stream_session(&server.ws_url(), encoding, params.clone(), &frames).await;
-        assert!(matches!(others[0], JsonServerMessage::Accepted(_)), "{others:?}");
+        assert!(
+            matches!(others[0], JsonServerMessage::Accepted(_)),
+            "{others:?}"
+        );
         assert!(closed.starts_with("closed 1000"), "{encoding:?}: {closed}");
         assert_matches_replay(&poses, &expected);
     }
@@ -47,7 +50,9 @@ async fn next_json(
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn malformed_messages_get_errors_and_the_session_continues() {
     let server = TestServer::start(limits()).await;
-    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url()).await.unwrap();
+    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url())
+        .await
+        .unwrap();
     let start = JsonClientMessage::Start(wire::start_to_json(&start_params()));
     socket.send(text(&start)).await.unwrap();
     assert!(matches!(
@@ -61,7 +66,10 @@ async fn malformed_messages_get_errors_and_the_session_continues() {
             .await
             .unwrap();
         if i == 10 {
-            socket.send(Message::Text("{\"frame\": 3".into())).await.unwrap();
+            socket
+                .send(Message::Text("{\"frame\": 3".into()))
+                .await
+                .unwrap();
             socket
                 .send(Message::Binary(vec![1u8, 2, 3].into()))
                 .await
@@ -76,10 +84,7 @@ async fn malformed_messages_get_errors_and_the_session_continues() {
                 .unwrap();
         }
     }
-    socket
-        .send(text(&JsonClientMessage::End {}))
-        .await
-        .unwrap();
+    socket.send(text(&JsonClientMessage::End {})).await.unwrap();
     let mut errors = Vec::new();
     let mut ticks = Vec::new();
     while let Some(message) = next_json(&mut socket).await {
@@ -93,9 +98,17 @@ async fn malformed_messages_get_errors_and_the_session_continues() {
     assert_eq!(errors[0].code, "invalid_message");
     assert!(errors[0].message.contains("JSON"), "{}", errors[0].message);
     assert_eq!(errors[1].code, "invalid_message");
-    assert!(errors[1].message.contains("binary"), "{}", errors[1].message);
+    assert!(
+        errors[1].message.contains("binary"),
+        "{}",
+        errors[1].message
+    );
     assert_eq!(errors[2].code, "invalid_frame");
-    assert!(errors[2].field.as_deref().unwrap_or("").starts_with("head"), "{:?}", errors[2]);
+    assert!(
+        errors[2].field.as_deref().unwrap_or("").starts_with("head"),
+        "{:?}",
+        errors[2]
+    );
     let expected: Vec<u64> = (0..ticks.len() as u64).collect();
     assert_eq!(ticks, expected);
     assert!(ticks.len() >= 19);
@@ -106,7 +119,9 @@ async fn malformed_messages_get_errors_and_the_session_continues() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn first_message_must_be_start_close_1008() {
     let server = TestServer::start(limits()).await;
-    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url()).await.unwrap();
+    let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url())
+        .await
+        .unwrap();
     socket.send(text(&JsonClientMessage::End {})).await.unwrap();
     let mut code = None;
     while let Some(Ok(message)) = socket.next().await {

@@ -12,7 +12,8 @@ use tokio::time::Instant;
 
 use crate::frame::Frame;
 use crate::service::wire::{
-    self, parse_acceleration, parse_convention, parse_scenario, Inbound, JsonServerMessage, OutputSpec, StartParams,
+    self, parse_acceleration, parse_convention, parse_scenario, Inbound, JsonServerMessage,
+    OutputSpec, StartParams,
 };
 use transport::{Received, WsEncoding};
 
@@ -156,7 +157,10 @@ impl ClientArgs {
                 }
                 Ok(demo::demo_frames(seconds, self.rate_hz))
             }
-            (None, _) => Err(arg_error("demo", "give --frames FILE or --demo SECONDS > 0")),
+            (None, _) => Err(arg_error(
+                "demo",
+                "give --frames FILE or --demo SECONDS > 0",
+            )),
         }
     }
 }
@@ -189,7 +193,10 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
         )),
         None => Box::new(std::io::stdout()),
     };
-    let out_path = args.out.clone().unwrap_or_else(|| PathBuf::from("<stdout>"));
+    let out_path = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("<stdout>"));
     let write_error = |source| ClientError::Io {
         path: out_path.clone(),
         source,

@@ -12,6 +12,8 @@ use crate::service::proto::pose_tracker_client::PoseTrackerClient;
 use crate::service::wire::{self, Inbound, JsonClientMessage, JsonError, JsonServerMessage};
 
 /// What the client hears from the server, whatever the transport.
+// Each value is moved once through a channel; boxing would cost an allocation per pose.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Received {
     Message(JsonServerMessage),
@@ -77,7 +79,11 @@ fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
         M::Pose(p) => JsonServerMessage::Pose(wire::pose_json_from_proto(p)),
         M::Error(e) => JsonServerMessage::Error(JsonError {
             code: pb::ErrorCode::try_from(e.code)
-                .map(|c| c.as_str_name().trim_start_matches("ERROR_CODE_").to_lowercase())
+                .map(|c| {
+                    c.as_str_name()
+                        .trim_start_matches("ERROR_CODE_")
+                        .to_lowercase()
+                })
                 .unwrap_or_else(|_| e.code.to_string()),
             message: e.message,
             field: (!e.field.is_empty()).then_some(e.field),
@@ -191,7 +197,9 @@ async fn connect_ws(
                 Some(Ok(message)) => message,
             };
             let decoded = match message {
-                Message::Text(text) => serde_json::from_str::<JsonServerMessage>(text.as_str()).ok(),
+                Message::Text(text) => {
+                    serde_json::from_str::<JsonServerMessage>(text.as_str()).ok()
+                }
                 Message::Binary(bytes) => pb::ServerMessage::decode(bytes.as_ref())
                     .ok()
                     .and_then(from_proto),

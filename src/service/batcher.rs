@@ -54,7 +54,9 @@ impl ReadyQueue {
 
     /// When the oldest queued tick has waited `max_wait`.
     pub fn deadline(&self, policy: &BatchPolicy) -> Option<Instant> {
-        self.queue.front().map(|(_, since)| *since + policy.max_wait)
+        self.queue
+            .front()
+            .map(|(_, since)| *since + policy.max_wait)
     }
 
     /// Whether a model call should start now: a full batch is waiting, or the oldest tick has

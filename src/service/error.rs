@@ -92,9 +92,7 @@ impl ServiceError {
             ServiceError::InvalidStart { .. } => pb::ErrorCode::InvalidStart,
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)
-            | ServiceError::ShuttingDown => {
-                pb::ErrorCode::ResourceExhausted
-            }
+            | ServiceError::ShuttingDown => pb::ErrorCode::ResourceExhausted,
             ServiceError::SlowConsumer(_) => pb::ErrorCode::SlowConsumer,
             ServiceError::Internal(_) => pb::ErrorCode::Internal,
         }

@@ -77,7 +77,10 @@ async fn metrics(State(app): State<AppState>) -> impl IntoResponse {
 async fn readyz(State(app): State<AppState>) -> impl IntoResponse {
     match app.readiness.not_ready_reason() {
         None => (StatusCode::OK, "ready\n".to_owned()),
-        Some(reason) => (StatusCode::SERVICE_UNAVAILABLE, format!("not ready: {reason}\n")),
+        Some(reason) => (
+            StatusCode::SERVICE_UNAVAILABLE,
+            format!("not ready: {reason}\n"),
+        ),
     }
 }
 

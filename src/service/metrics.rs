@@ -71,9 +71,9 @@ impl Metrics {
             queue_wait_seconds: Histogram::new(latency_buckets()),
             inference_seconds: Histogram::new(latency_buckets()),
             latency_seconds: Histogram::new(latency_buckets()),
-            session_tick_rate_hz: Histogram::new(
-                [1.0, 10.0, 30.0, 50.0, 55.0, 58.0, 59.5, 60.5, 62.0, 65.0, 90.0].into_iter(),
-            ),
+            session_tick_rate_hz: Histogram::new([
+                1.0, 10.0, 30.0, 50.0, 55.0, 58.0, 59.5, 60.5, 62.0, 65.0, 90.0,
+            ]),
         };
         let m = &metrics;
         registry.register(

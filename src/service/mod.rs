@@ -38,8 +38,14 @@ pub struct Readiness {
     changed: watch::Sender<bool>,
 }
 
+impl Default for Readiness {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Readiness {
-    fn new() -> Self {
+    pub fn new() -> Self {
         Readiness {
             workers_ready: AtomicUsize::new(0),
             draining: AtomicBool::new(false),

@@ -21,8 +21,7 @@ use crate::service::config::Limits;
 use crate::service::error::ServiceError;
 use crate::service::metrics::{Metrics, Reason};
 use crate::service::wire::{
-    Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage,
-    StartParams, Timings,
+    Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage, StartParams, Timings,
 };
 use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
 use crate::service::{engine, Readiness};
@@ -56,10 +55,7 @@ pub enum Command {
         received: Instant,
     },
     /// A client message the front end could not use; reported to the client in order.
-    Reject {
-        id: SessionId,
-        error: ServiceError,
-    },
+    Reject { id: SessionId, error: ServiceError },
     /// The client finished: flush complete ticks, then close.
     End { id: SessionId },
     /// The client is gone: free the session now.
@@ -396,7 +392,8 @@ impl Store {
             last_frame: now,
             ticks_sent: 0,
         };
-        live.span.in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
+        live.span
+            .in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
         self.parts.metrics.sessions_live.inc();
         self.parts.metrics.sessions_opened.inc();
         self.sessions.insert(id, live);
@@ -505,7 +502,10 @@ impl Store {
             };
             let mut items = Vec::with_capacity(plan.sessions.len());
             for id in &plan.sessions {
-                let live = self.sessions.get_mut(id).expect("planned sessions are live");
+                let live = self
+                    .sessions
+                    .get_mut(id)
+                    .expect("planned sessions are live");
                 let session = &mut live.session;
                 let mut features = Vec::with_capacity(plan.frames * FEATURE_LEN);
                 let metas = session.take_ticks(plan.frames, &mut features);
@@ -535,7 +535,10 @@ impl Store {
                 dispatched: now,
             };
             self.idle_workers.pop();
-            let pool = self.pool.as_ref().expect("the pool lives as long as the loop");
+            let pool = self
+                .pool
+                .as_ref()
+                .expect("the pool lives as long as the loop");
             if let Err(job) = pool.submit(worker, job) {
                 warn!(worker, "model worker stopped; its batch fails");
                 self.failed_workers += 1;
@@ -582,7 +585,10 @@ impl Store {
 
     fn fail_job(&mut self, job: Job, message: String) {
         for item in job.items {
-            self.retire(item.session, Retire::Error(ServiceError::Internal(message.clone())));
+            self.retire(
+                item.session,
+                Retire::Error(ServiceError::Internal(message.clone())),
+            );
         }
     }
 
@@ -684,7 +690,11 @@ impl Store {
                 .observe(live.ticks_sent as f64 / lived);
         }
         live.span.in_scope(|| {
-            info!(reason = why.reason(), ticks = live.ticks_sent, "session closed")
+            info!(
+                reason = why.reason(),
+                ticks = live.ticks_sent,
+                "session closed"
+            )
         });
         let closing = match why {
             Retire::Gone => return,

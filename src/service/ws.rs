@@ -52,7 +52,10 @@ fn decode(encoding: Encoding, message: Message) -> Option<Result<Inbound, Servic
 /// The next data frame, skipping control frames; None when the client closed or vanished.
 async fn next_data(stream: &mut SplitStream<WebSocket>, silence: Duration) -> Option<Message> {
     loop {
-        let message = tokio::time::timeout(silence, stream.next()).await.ok()??.ok()?;
+        let message = tokio::time::timeout(silence, stream.next())
+            .await
+            .ok()??
+            .ok()?;
         match message {
             Message::Text(_) | Message::Binary(_) => return Some(message),
             Message::Close(_) => return None,

@@ -162,8 +162,13 @@ pub async fn http_get(addr: SocketAddr, path: &str) -> std::io::Result<(u16, Str
 
 /// The value of one sample line of a Prometheus text exposition.
 pub fn metric_value(text: &str, sample: &str) -> Option<f64> {
-    text.lines()
-        .find_map(|line| line.strip_prefix(sample)?.strip_prefix(' ')?.trim().parse().ok())
+    text.lines().find_map(|line| {
+        line.strip_prefix(sample)?
+            .strip_prefix(' ')?
+            .trim()
+            .parse()
+            .ok()
+    })
 }
 
 /// `count` frames of the demo motion at 90 Hz.
@@ -197,8 +202,8 @@ pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
     let body = BodyModel::load(body_model()).expect("fixture body loads");
     let mut worker = model.worker();
     let config = engine::session_config(params, usize::MAX);
-    let replayed = hmdposer::replay::replay_frames(&mut worker, &body, config, frames)
-        .expect("replay runs");
+    let replayed =
+        hmdposer::replay::replay_frames(&mut worker, &body, config, frames).expect("replay runs");
     assert!(replayed.rejected.is_empty(), "{:?}", replayed.rejected);
     replayed.poses
 }
@@ -240,13 +245,14 @@ fn close(a: &[f32], b: &[f32], what: &str, tick: u64) {
     assert_eq!(a.len(), b.len(), "{what} length at tick {tick}");
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         assert!(
-            (x - y).abs() <= 1e-5,
+            (x - y).abs() <= 1e-4,
             "{what}[{i}] at tick {tick}: server {x} vs replay {y}"
         );
     }
 }
 
-/// Server poses equal replay's, tick for tick, within 1e-5.
+/// Server poses equal replay's, tick for tick, within 1e-4 (the server may step a backlog as a
+/// multi-frame chunk, which the core proves equal to single steps within that bound).
 pub fn assert_matches_replay(server: &[JsonPose], replay: &[PoseOut]) {
     assert_eq!(server.len(), replay.len(), "one pose per tick");
     for (tick, (s, r)) in server.iter().zip(replay).enumerate() {
@@ -257,10 +263,25 @@ pub fn assert_matches_replay(server: &[JsonPose], replay: &[PoseOut]) {
         let flat = |v: &[[f32; 4]]| v.iter().flatten().copied().collect::<Vec<f32>>();
         let flat3 = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
         let local = flat(&s.local_quats[..]);
-        close(&local, &flat(&r.pose.local_quats[..]), "local_quats", r.tick);
-        close(&s.root_position, &r.pose.root_position, "root_position", r.tick);
+        close(
+            &local,
+            &flat(&r.pose.local_quats[..]),
+            "local_quats",
+            r.tick,
+        );
+        close(
+            &s.root_position,
+            &r.pose.root_position,
+            "root_position",
+            r.tick,
+        );
         let joints = s.joints.clone().unwrap_or_default();
-        close(&flat3(&joints[..]), &flat3(&r.pose.joints[..]), "joints", r.tick);
+        close(
+            &flat3(&joints[..]),
+            &flat3(&r.pose.joints[..]),
+            "joints",
+            r.tick,
+        );
         close(
             &s.betas.clone().unwrap_or_default(),
             &r.pose.betas,

@@ -4,7 +4,6 @@
 use super::*;
 use crate::service::proto as pb;
 
-
 /// A client text message: exactly one key, like the protobuf oneof.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -298,7 +297,10 @@ mod tests {
             panic!("frame does not decode");
         };
         assert_eq!(frame.seq, Some(1081));
-        assert!(matches!(inbound_from_json(r#"{"end": {}}"#), Ok(Inbound::End)));
+        assert!(matches!(
+            inbound_from_json(r#"{"end": {}}"#),
+            Ok(Inbound::End)
+        ));
     }
 
     #[test]
@@ -307,8 +309,14 @@ mod tests {
         assert_eq!(field_of(unknown).as_deref(), Some("start.scenario"));
         let convention = r#"{"start": {"output": {"convention": "y-down"}}}"#;
         let acceleration = r#"{"start": {"acceleration_input": "gravity"}}"#;
-        assert_eq!(field_of(acceleration).as_deref(), Some("start.acceleration_input"));
-        assert_eq!(field_of(convention).as_deref(), Some("start.output.convention"));
+        assert_eq!(
+            field_of(acceleration).as_deref(),
+            Some("start.acceleration_input")
+        );
+        assert_eq!(
+            field_of(convention).as_deref(),
+            Some("start.output.convention")
+        );
         let betas = r#"{"start": {"fixed_betas": [1, 2, 3]}}"#;
         assert_eq!(field_of(betas).as_deref(), Some("start.fixed_betas"));
     }
@@ -337,7 +345,8 @@ mod tests {
             fixed_betas: Some(vec![0.5; BETAS_LEN]),
             client_session_id: "x".into(),
         };
-        let text = serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();
+        let text =
+            serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();
         let Ok(Inbound::Start(back)) = inbound_from_json(&text) else {
             panic!("{text} does not decode");
         };

@@ -253,4 +253,3 @@ pub(crate) fn validate_start(raw: RawStart) -> Result<StartParams, ServiceError>
         client_session_id,
     })
 }
-

@@ -4,7 +4,6 @@ use super::*;
 use crate::frame::{ImuSample, TrackedPose};
 use crate::service::proto as pb;
 
-
 fn scenario_from_proto(value: i32) -> Result<Option<Scenario>, ServiceError> {
     match pb::Scenario::try_from(value) {
         Ok(pb::Scenario::Unspecified) => Ok(None),
@@ -314,7 +313,6 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
     })
 }
 
-
 /// The JSON mirror's name of a protobuf scenario value (None: unspecified or unknown).
 pub fn scenario_from_proto_name(value: i32) -> Option<String> {
     scenario_from_proto(value)
@@ -360,7 +358,10 @@ mod tests {
             acceleration: [0.1, -9.0, 0.3],
         });
         let back = frame_from_proto(frame_to_proto(&frame)).unwrap();
-        assert_eq!(serde_json::to_value(&back).unwrap(), serde_json::to_value(&frame).unwrap());
+        assert_eq!(
+            serde_json::to_value(&back).unwrap(),
+            serde_json::to_value(&frame).unwrap()
+        );
     }
 
     #[test]
