@@ -10,7 +10,7 @@ use hmdposer::body::BodyModel;
 use hmdposer::convention::Convention;
 use hmdposer::features::{Scenario, FEATURE_LEN};
 use hmdposer::kinematics::{forward_kinematics, POSE6D_LEN};
-use hmdposer::model::Model;
+use hmdposer::model::{self, Model};
 use hmdposer::npy::{read_npy, write_npy, NdArray};
 use hmdposer::replay;
 use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
@@ -73,9 +73,9 @@ impl From<ConventionArg> for Convention {
 #[derive(clap::Args)]
 #[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames"]))]
 struct ReplayArgs {
-    /// Model directory (model.onnx + manifest.json).
+    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
     #[arg(long)]
-    model: PathBuf,
+    model: Option<PathBuf>,
     /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
     #[arg(long)]
     body_model: Option<PathBuf>,
@@ -119,18 +119,30 @@ fn main() -> Result<()> {
     }
 }
 
+/// The model directory given, or the embedded default model.
+fn load_model(dir: Option<&Path>) -> Result<Model> {
+    match dir {
+        Some(dir) => Model::load(dir).with_context(|| format!("loading model {}", dir.display())),
+        None => model::default_model().context("loading the embedded default model"),
+    }
+}
+
 fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
-    let path = match explicit {
-        Some(p) => p.to_path_buf(),
-        None => model.dir().body_model_path().context(
+    if let Some(path) = explicit {
+        return BodyModel::load(path)
+            .with_context(|| format!("loading body model {}", path.display()));
+    }
+    model
+        .dir()
+        .shipped_body()
+        .with_context(|| format!("loading the body model of {}", model.dir().label()))?
+        .context(
             "the model directory ships no body.npz: pass --body-model (e.g. your SMPL-H model.npz)",
-        )?,
-    };
-    BodyModel::load(&path).with_context(|| format!("loading body model {}", path.display()))
+        )
 }
 
 fn run_replay(args: ReplayArgs) -> Result<()> {
-    let model = Model::load(&args.model)?;
+    let model = load_model(args.model.as_deref())?;
     let body = load_body(args.body_model.as_deref(), &model)?;
     let mut worker = model.worker();
     let scenario = args.scenario.map(Scenario::from);

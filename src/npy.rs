@@ -3,7 +3,7 @@
 //! transposed to C order on read so callers only ever see row-major data.
 
 use std::fs::File;
-use std::io::{self, BufReader, Read};
+use std::io::{self, BufReader, Cursor, Read, Seek};
 use std::path::{Path, PathBuf};
 
 use npyz::{DType, NpyFile, Order, TypeChar, WriterBuilder};
@@ -224,17 +224,40 @@ pub fn read_npy<T: Element>(path: impl AsRef<Path>) -> Result<NdArray<T>, NpyErr
     })
 }
 
-/// An opened `.npz` archive (stored or deflated members both work).
-pub struct Npz {
+/// Anything an archive can be read from: a file, or bytes already in memory.
+trait ArchiveSource: Read + Seek + Send {}
+impl<T: Read + Seek + Send> ArchiveSource for T {}
+
+/// An opened `.npz` archive (stored or deflated members both work), from a file or from bytes
+/// borrowed for `'a` (e.g. a body model embedded in the binary).
+pub struct Npz<'a> {
+    /// The file, or the label standing in for it in error messages.
     path: PathBuf,
-    archive: npyz::npz::NpzArchive<BufReader<File>>,
+    archive: npyz::npz::NpzArchive<Box<dyn ArchiveSource + 'a>>,
 }
 
-impl Npz {
+impl Npz<'static> {
     pub fn open(path: impl AsRef<Path>) -> Result<Self, NpyError> {
         let path = path.as_ref().to_path_buf();
-        let archive = npyz::npz::NpzArchive::open(&path).map_err(io_err(&path))?;
+        let file = File::open(&path).map_err(io_err(&path))?;
+        Self::from_source(path, Box::new(BufReader::new(file)))
+    }
+}
+
+impl<'a> Npz<'a> {
+    /// Reads an archive held in memory; `label` names it in errors as a path would.
+    pub fn from_bytes(bytes: &'a [u8], label: impl Into<PathBuf>) -> Result<Self, NpyError> {
+        Self::from_source(label.into(), Box::new(Cursor::new(bytes)))
+    }
+
+    fn from_source(path: PathBuf, source: Box<dyn ArchiveSource + 'a>) -> Result<Self, NpyError> {
+        let archive = npyz::npz::NpzArchive::new(source).map_err(io_err(&path))?;
         Ok(Self { path, archive })
+    }
+
+    /// The file, or the label given to `from_bytes`.
+    pub fn path(&self) -> &Path {
+        &self.path
     }
 
     pub fn names(&self) -> Vec<String> {
@@ -359,6 +382,12 @@ mod tests {
             Err(NpyError::Missing { .. })
         ));
         assert!(x.expect_shape("x", &[Some(2), None, Some(4)]).is_ok());
+        let bytes = std::fs::read(dir.join("b.npz")).unwrap();
+        let mut in_memory = Npz::from_bytes(&bytes, "<bytes>").unwrap();
+        assert_eq!(in_memory.read::<f32>("x").unwrap().data, data);
+        assert!(Npz::from_bytes(&bytes[..bytes.len() / 2], "<half>")
+            .err()
+            .is_some_and(|e| e.to_string().starts_with("<half>: ")));
         assert!(x.expect_shape("x", &[Some(3), None, Some(4)]).is_err());
         std::fs::remove_dir_all(&dir).ok();
     }

@@ -147,16 +147,13 @@ impl BodyModel {
 
     /// Loads either format, chosen by the keys the archive holds.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, BodyModelError> {
-        let path = path.as_ref();
-        let npz = Npz::open(path)?;
-        if npz.contains("format") || npz.contains("joint_shapedirs") {
-            Self::from_open_body_npz(path)
-        } else if npz.contains("v_template") || npz.contains("J_regressor") {
-            Self::from_smplh_npz(path)
-        } else {
-            let found = npz.names().join(", ");
-            Err(BodyModelError::UnrecognisedKeys { found }.in_file(path))
-        }
+        Self::from_either(&mut Npz::open(path)?)
+    }
+
+    /// `load` for an archive held in memory (e.g. embedded in the binary); `label` names it in
+    /// error messages where a path would.
+    pub fn from_npz_bytes(bytes: &[u8], label: &str) -> Result<Self, BodyModelError> {
+        Self::from_either(&mut Npz::from_bytes(bytes, label)?)
     }
 
     /// Loads a SMPL-H (or SMPL) `model.npz` as human_body_prior reads it: J0 and S are the
@@ -164,16 +161,26 @@ impl BodyModel {
     /// than 16 shape directions get zero directions for the missing betas (those betas then
     /// have no effect); extra directions are ignored, as with `num_betas = 16`.
     pub fn from_smplh_npz(path: impl AsRef<Path>) -> Result<Self, BodyModelError> {
-        let path = path.as_ref();
         let mut npz = Npz::open(path)?;
-        smplh::read(&mut npz).map_err(|e| e.in_file(path))
+        smplh::read(&mut npz).map_err(|e| e.in_file(npz.path()))
     }
 
     /// Loads the project's open body file (see docs/body-models.md).
     pub fn from_open_body_npz(path: impl AsRef<Path>) -> Result<Self, BodyModelError> {
-        let path = path.as_ref();
         let mut npz = Npz::open(path)?;
-        open_body::read(&mut npz).map_err(|e| e.in_file(path))
+        open_body::read(&mut npz).map_err(|e| e.in_file(npz.path()))
+    }
+
+    fn from_either(npz: &mut Npz) -> Result<Self, BodyModelError> {
+        let read = if npz.contains("format") || npz.contains("joint_shapedirs") {
+            open_body::read(npz)
+        } else if npz.contains("v_template") || npz.contains("J_regressor") {
+            smplh::read(npz)
+        } else {
+            let found = npz.names().join(", ");
+            Err(BodyModelError::UnrecognisedKeys { found })
+        };
+        read.map_err(|e| e.in_file(npz.path()))
     }
 
     /// Writes this body as an open body file.

@@ -409,3 +409,26 @@ fn rest_joints_are_linear_in_shape() {
     let betas64 = betas.map(f64::from);
     assert_eq!(body.rest_joints(&betas64), body.rest_joints(&betas));
 }
+
+#[test]
+fn bytes_load_like_the_file_for_both_formats() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for file in [
+        "tests/fixtures/kinematics/smplh_model.npz",
+        "models/default/body.npz",
+    ] {
+        let path = root.join(file);
+        let bytes = std::fs::read(&path).unwrap();
+        let from_bytes = BodyModel::from_npz_bytes(&bytes, "<test bytes>").unwrap();
+        assert_eq!(from_bytes, BodyModel::load(&path).unwrap(), "{file}");
+    }
+}
+
+#[test]
+fn corrupted_bytes_are_refused_naming_the_label() {
+    let bytes =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/default/body.npz"))
+            .unwrap();
+    let err = BodyModel::from_npz_bytes(&bytes[..bytes.len() / 3], "<cut body>").unwrap_err();
+    assert!(err.to_string().starts_with("<cut body>: "), "{err}");
+}

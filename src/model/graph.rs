@@ -19,12 +19,14 @@ pub(crate) fn load(dir: &ModelDir) -> Result<SymbolicGraph, ModelError> {
         path: path.clone(),
         message: format!("{stage}: {e:#}"),
     };
+    let bytes = dir.onnx_bytes()?;
     // value_info only restates shapes tract infers itself, and exporters emit entries tract
     // misreads (seen with the dynamo exporter), so it is ignored.
     let inference = tract_onnx::onnx()
         .with_ignore_value_info(true)
-        .model_for_path(&path)
+        .model_for_read(&mut std::io::Cursor::new(&bytes[..]))
         .map_err(|e| onnx_error("parsing", e))?;
+    drop(bytes);
 
     let manifest = dir.manifest();
     let input_names = inference

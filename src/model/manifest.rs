@@ -1,6 +1,7 @@
 //! `manifest.json` of a model directory ("hmdposer-model/1"): parsed, then checked against the
 //! contract and the files beside it, so the runtime never has to guess a size or a layout.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::fs;
@@ -8,6 +9,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
+
+use crate::body::{BodyModel, BodyModelError};
 
 use super::{
     ModelError, BETAS_PER_FRAME, FEATURES_PER_FRAME, FRAME_RATE_HZ, NUM_LSTM, POSE6D_PER_FRAME,
@@ -109,10 +112,28 @@ pub enum ProvenanceSource {
 
 /// A model directory whose manifest has been checked against the contract and whose
 /// `model.onnx` matches the recorded checksum. The graph itself is checked by `Model::load`.
+/// The "directory" is either on disk or a set of in-memory parts (the embedded default model).
 #[derive(Debug, Clone)]
 pub struct ModelDir {
-    root: PathBuf,
+    source: Source,
     manifest: Manifest,
+}
+
+/// The files of a model directory held in memory, as `include_bytes!` provides them.
+#[derive(Debug, Clone)]
+pub struct ModelParts {
+    /// Stands in for the directory path in error messages, e.g. `<embedded default>`.
+    pub label: String,
+    pub manifest_json: Cow<'static, str>,
+    pub onnx: Cow<'static, [u8]>,
+    /// The body model file the manifest's `body_model.file` names, if it names one.
+    pub body: Option<Cow<'static, [u8]>>,
+}
+
+#[derive(Debug, Clone)]
+enum Source {
+    Directory(PathBuf),
+    Memory(ModelParts),
 }
 
 impl ModelDir {
@@ -123,40 +144,96 @@ impl ModelDir {
             path: manifest_path.clone(),
             source,
         })?;
+        Self::checked(Source::Directory(root), &text)
+    }
+
+    /// A model directory from in-memory files, checked exactly as `open` checks a directory.
+    pub fn from_parts(parts: ModelParts) -> Result<Self, ModelError> {
+        let text = parts.manifest_json.clone();
+        Self::checked(Source::Memory(parts), &text)
+    }
+
+    fn checked(source: Source, manifest_text: &str) -> Result<Self, ModelError> {
+        let manifest_path = source.file_path(MANIFEST_FILE);
         let manifest: Manifest =
-            serde_json::from_str(&text).map_err(|source| ModelError::ManifestSyntax {
-                path: manifest_path.clone(),
+            serde_json::from_str(manifest_text).map_err(|source| ModelError::ManifestSyntax {
+                path: manifest_path,
                 source,
             })?;
-        let dir = Self { root, manifest };
+        let dir = Self { source, manifest };
         dir.check_contract()?;
         dir.check_files()?;
         Ok(dir)
     }
 
-    pub fn root(&self) -> &Path {
-        &self.root
+    /// The directory on disk; `None` for an in-memory model.
+    pub fn root(&self) -> Option<&Path> {
+        match &self.source {
+            Source::Directory(root) => Some(root),
+            Source::Memory(_) => None,
+        }
+    }
+
+    /// The directory path, or the in-memory label: what error messages call this model.
+    pub fn label(&self) -> String {
+        match &self.source {
+            Source::Directory(root) => root.display().to_string(),
+            Source::Memory(parts) => parts.label.clone(),
+        }
     }
 
     pub fn manifest(&self) -> &Manifest {
         &self.manifest
     }
 
+    /// Where the manifest is, or `<label>/manifest.json` for an in-memory model.
     pub fn manifest_path(&self) -> PathBuf {
-        self.root.join(MANIFEST_FILE)
+        self.source.file_path(MANIFEST_FILE)
     }
 
+    /// Where the graph is, or `<label>/model.onnx` for an in-memory model.
     pub fn onnx_path(&self) -> PathBuf {
-        self.root.join(ONNX_FILE)
+        self.source.file_path(ONNX_FILE)
     }
 
-    /// The body model file shipped with the model, if the manifest names one.
+    /// The ONNX file's bytes: read from disk, or borrowed from memory.
+    pub fn onnx_bytes(&self) -> Result<Cow<'_, [u8]>, ModelError> {
+        match &self.source {
+            Source::Directory(_) => {
+                let path = self.onnx_path();
+                fs::read(&path)
+                    .map(Cow::Owned)
+                    .map_err(|source| ModelError::Io { path, source })
+            }
+            Source::Memory(parts) => Ok(Cow::Borrowed(&parts.onnx)),
+        }
+    }
+
+    /// The body model file shipped with the model, if the manifest names one (in-memory
+    /// models report `<label>/<file>`).
     pub fn body_model_path(&self) -> Option<PathBuf> {
         self.manifest
             .body_model
             .file
             .as_ref()
-            .map(|f| self.root.join(f))
+            .map(|f| self.source.file_path(f))
+    }
+
+    /// Loads the body model shipped with the model; `Ok(None)` when the manifest names none.
+    pub fn shipped_body(&self) -> Result<Option<BodyModel>, BodyModelError> {
+        let Some(path) = self.body_model_path() else {
+            return Ok(None);
+        };
+        match &self.source {
+            Source::Directory(_) => BodyModel::load(path).map(Some),
+            Source::Memory(parts) => match &parts.body {
+                Some(bytes) => {
+                    BodyModel::from_npz_bytes(bytes, &path.display().to_string()).map(Some)
+                }
+                // check_files refuses a manifest naming a body that is not among the parts.
+                None => Ok(None),
+            },
+        }
     }
 
     pub(crate) fn invalid(
@@ -282,11 +359,7 @@ impl ModelDir {
     }
 
     fn check_files(&self) -> Result<(), ModelError> {
-        let onnx = self.onnx_path();
-        let bytes = fs::read(&onnx).map_err(|source| ModelError::Io {
-            path: onnx.clone(),
-            source,
-        })?;
+        let bytes = self.onnx_bytes()?;
         let actual = hex::encode(Sha256::digest(&bytes));
         if !actual.eq_ignore_ascii_case(&self.manifest.onnx_sha256) {
             return Err(self.invalid(
@@ -294,7 +367,7 @@ impl ModelDir {
                 format!(
                     "is {} but {} hashes to {actual}",
                     self.manifest.onnx_sha256,
-                    onnx.display()
+                    self.onnx_path().display()
                 ),
             ));
         }
@@ -308,7 +381,11 @@ impl ModelDir {
                     format!("is \"{file}\", expected a file name inside the model directory"),
                 ));
             }
-            if !self.root.join(file).is_file() {
+            let present = match &self.source {
+                Source::Directory(root) => root.join(file).is_file(),
+                Source::Memory(parts) => parts.body.is_some(),
+            };
+            if !present {
                 return Err(self.invalid(
                     "body_model.file",
                     format!("names \"{file}\", which is not in the directory"),
@@ -318,6 +395,16 @@ impl ModelDir {
             return Err(self.invalid("body_model.file", "is required for kind \"open-body\""));
         }
         Ok(())
+    }
+}
+
+impl Source {
+    /// A file of the model, as a path for reading or (in memory) for messages.
+    fn file_path(&self, file: &str) -> PathBuf {
+        match self {
+            Source::Directory(root) => root.join(file),
+            Source::Memory(parts) => PathBuf::from(format!("{}/{file}", parts.label)),
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 //! The HMD-Poser network as the server runs it: a model directory (manifest + ONNX) loaded and
 //! optimised once with tract, stepped for a batch of sessions with their carried LSTM state.
 
+mod embedded;
 mod graph;
 mod manifest;
 mod runtime;
@@ -8,8 +9,9 @@ mod worker;
 
 use std::path::PathBuf;
 
+pub use embedded::{default_body, default_model, default_model_dir, DEFAULT_MODEL_LABEL};
 pub use manifest::{
-    BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, NetworkConfig, Provenance,
+    BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, ModelParts, NetworkConfig, Provenance,
     ProvenanceSource, StateSpec, TensorSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,
 };
 pub use runtime::{batch_bucket, Model};

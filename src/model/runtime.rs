@@ -46,7 +46,7 @@ struct Inner {
 impl std::fmt::Debug for Model {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Model")
-            .field("dir", &self.inner.dir.root())
+            .field("dir", &self.inner.dir.label())
             .field("hidden_size", &self.hidden_size())
             .field("plans", &self.cached_plans())
             .finish()

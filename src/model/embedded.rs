@@ -1,0 +1,45 @@
+//! The default open model (models/default) compiled into the binary, so `hmdposer serve` and
+//! `replay` work from any directory with nothing to download. Loaded from memory, no temp files.
+
+use std::borrow::Cow;
+
+use crate::body::{BodyModel, BodyModelError};
+
+use super::{Model, ModelDir, ModelError, ModelParts};
+
+/// What errors and `/info` call the embedded model in place of a directory path.
+pub const DEFAULT_MODEL_LABEL: &str = "<embedded default>";
+
+const MANIFEST: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/models/default/manifest.json"
+));
+const ONNX: &[u8] = include_bytes!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/models/default/model.onnx"
+));
+const BODY: &[u8] = include_bytes!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/models/default/body.npz"
+));
+
+/// The embedded model's files, checked as `ModelDir::open` checks a directory (manifest
+/// contract, ONNX checksum); its manifest describes it (provenance, `onnx_sha256`).
+pub fn default_model_dir() -> Result<ModelDir, ModelError> {
+    ModelDir::from_parts(ModelParts {
+        label: DEFAULT_MODEL_LABEL.to_string(),
+        manifest_json: Cow::Borrowed(MANIFEST),
+        onnx: Cow::Borrowed(ONNX),
+        body: Some(Cow::Borrowed(BODY)),
+    })
+}
+
+/// The embedded model, loaded and typed like `Model::load("models/default")`.
+pub fn default_model() -> Result<Model, ModelError> {
+    Model::from_dir(default_model_dir()?)
+}
+
+/// The open body shipped with the embedded model (`models/default/body.npz`).
+pub fn default_body() -> Result<BodyModel, BodyModelError> {
+    BodyModel::from_npz_bytes(BODY, &format!("{DEFAULT_MODEL_LABEL}/body.npz"))
+}
