@@ -6,12 +6,13 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 
-use hmdposer::body::BodyModel;
+use hmdposer::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use hmdposer::convention::Convention;
 use hmdposer::features::{Scenario, FEATURE_LEN};
-use hmdposer::kinematics::{forward_kinematics, POSE6D_LEN};
+use hmdposer::kinematics::POSE6D_LEN;
 use hmdposer::model::{self, Model};
 use hmdposer::npy::{read_npy, write_npy, NdArray};
+use hmdposer::pose::Pose;
 use hmdposer::replay;
 use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
 
@@ -193,39 +194,26 @@ fn run_kinematics(args: KinematicsArgs) -> Result<()> {
         .with_context(|| format!("loading body model {}", args.body_model.display()))?;
     let pose: NdArray<f32> = read_npy(&args.pose)?;
     let betas: NdArray<f32> = read_npy(&args.betas)?;
-    if pose.shape.len() != 2 || pose.shape[1] != POSE6D_LEN {
-        bail!(
-            "{}: expected T x {POSE6D_LEN}, found {:?}",
-            args.pose.display(),
-            pose.shape
-        );
-    }
+    pose.expect_shape(&args.pose.display().to_string(), &[None, Some(POSE6D_LEN)])?;
     let frames = pose.shape[0];
     let per_frame_betas = match betas.shape.as_slice() {
-        [16] | [1, 16] => false,
-        [t, 16] if *t == frames => true,
+        [NUM_BETAS] | [1, NUM_BETAS] => false,
+        [t, NUM_BETAS] if *t == frames => true,
         other => bail!(
-            "{}: expected {frames} x 16 or 16, found {other:?}",
+            "{}: expected {frames} x {NUM_BETAS} or {NUM_BETAS}, found {other:?}",
             args.betas.display()
         ),
     };
-    let mut joints = Vec::with_capacity(frames * 22 * 3);
-    for t in 0..frames {
-        let p: &[f32; POSE6D_LEN] = pose.data[t * POSE6D_LEN..(t + 1) * POSE6D_LEN].try_into()?;
-        let b0 = if per_frame_betas { t * 16 } else { 0 };
-        let b: &[f32; 16] = betas.data[b0..b0 + 16].try_into()?;
-        if p.iter().chain(b).any(|v| !v.is_finite()) {
-            bail!("frame {t}: pose or betas hold a non-finite value");
-        }
-        let skeleton = forward_kinematics(&body, p, b, None);
-        joints.extend(
-            skeleton
-                .joints
-                .iter()
-                .flat_map(|j| j.to_array().map(|v| v as f32)),
-        );
+    let mut joints: Vec<f32> = Vec::with_capacity(frames * NUM_JOINTS * 3);
+    for (t, pose6d) in pose.data.chunks_exact(POSE6D_LEN).enumerate() {
+        let b0 = if per_frame_betas { t * NUM_BETAS } else { 0 };
+        let betas = &betas.data[b0..b0 + NUM_BETAS];
+        // Lengths and finiteness are the library's checks, as for a network output.
+        let posed = Pose::from_model_output(&body, pose6d, betas, None)
+            .with_context(|| format!("frame {t}"))?;
+        joints.extend(posed.joints.iter().flatten());
     }
-    write_npy(&args.out, &[frames, 22, 3], &joints)?;
+    write_npy(&args.out, &[frames, NUM_JOINTS, 3], &joints)?;
     eprintln!("{frames} frames -> {}", args.out.display());
     Ok(())
 }

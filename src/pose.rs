@@ -1,12 +1,14 @@
 //! Pose output for one model tick: local and global rotations, joints, betas and root
-//! position, f32, in the model's world (session.rs converts to the client's convention).
+//! position, f32, in the model's world or a client's convention (converted in f64, then
+//! packed once).
 
 use glam::{DMat3, DVec3};
 use serde::{Serialize, Serializer};
 
 use crate::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
+use crate::convention::Convention;
 use crate::kinematics::{forward_kinematics, Skeleton, POSE6D_LEN};
-use crate::rotation::quat_from_mat;
+use crate::rotation::{canonical, quat_from_mat};
 
 /// What a client receives per tick.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -43,12 +45,25 @@ pub enum PoseError {
 impl Pose {
     /// Runs FK on one network output (`pose6d`: 132 values, `betas`: 16) and, given the
     /// measured head position, anchors joint 15 to it. Rejects wrong lengths and non-finite
-    /// values rather than emitting a pose built from them.
+    /// values rather than emitting a pose built from them. The pose is in the model's world.
     pub fn from_model_output(
         body: &BodyModel,
         pose6d: &[f32],
         betas: &[f32],
         head_anchor: Option<DVec3>,
+    ) -> Result<Pose, PoseError> {
+        Self::from_model_output_in(body, pose6d, betas, head_anchor, Convention::ZUp)
+    }
+
+    /// `from_model_output` with the world-frame parts (joints, root position, global
+    /// rotations) expressed in `convention`; local rotations and `pose6d` are relative to the
+    /// parent joint and need no conversion. `head_anchor` is in the model's world.
+    pub fn from_model_output_in(
+        body: &BodyModel,
+        pose6d: &[f32],
+        betas: &[f32],
+        head_anchor: Option<DVec3>,
+        convention: Convention,
     ) -> Result<Pose, PoseError> {
         let pose6d: &[f32; POSE6D_LEN] = fixed("pose6d", pose6d)?;
         let betas: &[f32; NUM_BETAS] = fixed("betas", betas)?;
@@ -56,22 +71,43 @@ impl Pose {
             finite("head_anchor", head.to_array())?;
         }
         let skeleton = forward_kinematics(body, pose6d, betas, head_anchor);
-        Ok(Self::from_skeleton(&skeleton, Some(*pose6d), *betas))
+        Ok(Self::from_skeleton_in(
+            &skeleton,
+            Some(*pose6d),
+            *betas,
+            convention,
+        ))
     }
 
-    /// Packs an already posed skeleton.
+    /// Packs an already posed skeleton, in the model's world.
     pub fn from_skeleton(
         skeleton: &Skeleton,
         pose6d: Option<[f32; POSE6D_LEN]>,
         betas: [f32; NUM_BETAS],
     ) -> Pose {
+        Self::from_skeleton_in(skeleton, pose6d, betas, Convention::ZUp)
+    }
+
+    /// Packs an already posed skeleton with its world-frame parts in `convention`, converting
+    /// the f64 values before the single rounding to f32.
+    pub fn from_skeleton_in(
+        skeleton: &Skeleton,
+        pose6d: Option<[f32; POSE6D_LEN]>,
+        betas: [f32; NUM_BETAS],
+        convention: Convention,
+    ) -> Pose {
+        let position = |p: DVec3| convention.vector_from_model(p).as_vec3().to_array();
+        let global = |m: &DMat3| {
+            let q = convention.joint_rotation_from_model(quat_from_mat(m));
+            canonical(q).as_quat().to_array()
+        };
         Pose {
             local_quats: skeleton.local.map(|m| quat_xyzw(&m)),
             pose6d,
-            global_quats: skeleton.global.map(|m| quat_xyzw(&m)),
-            joints: skeleton.joints.map(|j| j.as_vec3().to_array()),
+            global_quats: skeleton.global.map(|m| global(&m)),
+            joints: skeleton.joints.map(position),
             betas,
-            root_position: skeleton.root_position().as_vec3().to_array(),
+            root_position: position(skeleton.root_position()),
         }
     }
 }
@@ -158,6 +194,43 @@ mod tests {
         let [x, y, z, w] = pose.local_quats[0];
         assert!(w >= 0.0 && x.abs() < 1e-6 && y.abs() < 1e-6);
         assert!((z.abs() - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+    }
+
+    #[test]
+    fn convention_applies_to_world_parts_only() {
+        let mut pose6d = identity_pose();
+        let m = DMat3::from_euler(glam::EulerRot::ZYX, 0.3, -0.5, 1.1);
+        for (o, v) in pose6d[..6].iter_mut().zip(crate::rotation::mat_to_6d(&m)) {
+            *o = v as f32;
+        }
+        let head = Some(DVec3::new(0.2, 0.4, 1.6));
+        let betas = [0.0; NUM_BETAS];
+        let model = Pose::from_model_output(&body(), &pose6d, &betas, head).unwrap();
+        for convention in [Convention::OpenXr, Convention::Unity] {
+            let pose =
+                Pose::from_model_output_in(&body(), &pose6d, &betas, head, convention).unwrap();
+            assert_eq!(pose.local_quats, model.local_quats);
+            assert_eq!(pose.pose6d, model.pose6d);
+            for (j, m) in pose.joints.iter().zip(&model.joints) {
+                let m = DVec3::from_array(m.map(f64::from));
+                let expected = convention.vector_from_model(m).as_vec3().to_array();
+                for (a, e) in j.iter().zip(expected) {
+                    assert!(
+                        (a - e).abs() < 1e-6,
+                        "{convention:?}: {j:?} vs {expected:?}"
+                    );
+                }
+            }
+            let [x, y, z, w] = model.global_quats[3].map(f64::from);
+            let expected = crate::rotation::canonical(
+                convention.joint_rotation_from_model(glam::DQuat::from_xyzw(x, y, z, w)),
+            );
+            let got = pose.global_quats[3].map(f64::from);
+            assert!(got[3] >= 0.0);
+            assert!((glam::DQuat::from_array(got).dot(expected) - 1.0).abs() < 1e-6);
+        }
+        let zup = Pose::from_model_output_in(&body(), &pose6d, &betas, head, Convention::ZUp);
+        assert_eq!(zup.unwrap(), model);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use std::collections::VecDeque;
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 
 use crate::body::BodyModel;
 use crate::convention::Convention;
@@ -305,13 +305,18 @@ impl Session {
                     self.betas
                         .copy_from_slice(&out.betas[t * BETAS_LEN..(t + 1) * BETAS_LEN]);
                 }
-                let pose =
-                    Pose::from_model_output(body, pose6d, &self.betas, Some(meta.head_position))?;
+                let pose = Pose::from_model_output_in(
+                    body,
+                    pose6d,
+                    &self.betas,
+                    Some(meta.head_position),
+                    convention,
+                )?;
                 Ok(PoseOut {
                     tick: meta.index,
                     time_s: meta.time_s,
                     covers_seq: meta.covers_seq,
-                    pose: to_convention(pose, convention),
+                    pose,
                 })
             })
             .collect()
@@ -332,23 +337,4 @@ fn require_imus(frame: &ValidFrame, scenario: Scenario) -> Result<(), SessionErr
         return missing("pelvis_imu");
     }
     Ok(())
-}
-
-/// Converts the world-frame parts of `pose` into `convention`. Every field stays filled: the
-/// front ends encode only what `OutputSelection` asks for.
-fn to_convention(mut pose: Pose, convention: Convention) -> Pose {
-    let vector = |v: [f32; 3]| {
-        let v = convention.vector_from_model(DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64));
-        [v.x as f32, v.y as f32, v.z as f32]
-    };
-    for j in pose.joints.iter_mut() {
-        *j = vector(*j);
-    }
-    pose.root_position = vector(pose.root_position);
-    for q in pose.global_quats.iter_mut() {
-        let r = DQuat::from_xyzw(q[0] as f64, q[1] as f64, q[2] as f64, q[3] as f64);
-        let r = crate::rotation::canonical(convention.joint_rotation_from_model(r));
-        *q = [r.x as f32, r.y as f32, r.z as f32, r.w as f32];
-    }
-    pose
 }

@@ -214,6 +214,46 @@ fn batched_sessions_equal_each_session_alone() {
     );
 }
 
+/// Regression for tract 0.23 keeping a multi-frame plan's scan state across runs: the same
+/// worker must start every run from the h0/c0 it is given, not from the previous run's end.
+#[test]
+fn repeated_multi_frame_runs_start_from_the_given_state() {
+    let model = Model::load(fixture_dir()).unwrap();
+    let golden = golden(&model);
+    let frames = 4;
+    let features = &golden.features[0][..frames * FEATURES_PER_FRAME];
+    let mut worker = model.worker();
+    let mut run = |frames: usize| {
+        let mut state = LstmState::zeros(model.state_len());
+        let (mut pose6d, mut betas) = (Vec::new(), Vec::new());
+        for chunk in features.chunks_exact(frames * FEATURES_PER_FRAME) {
+            let mut request = [StepRequest {
+                features: chunk,
+                state: &mut state,
+            }];
+            let out = worker.step(frames, &mut request).unwrap().remove(0);
+            pose6d.extend(out.pose6d);
+            betas.extend(out.betas);
+        }
+        (pose6d, betas, state)
+    };
+    let first = run(frames);
+    let second = run(frames);
+    assert!(
+        first == second,
+        "a second T={frames} run from zero state differs from the first"
+    );
+    let stepped = run(1);
+    let diffs = [
+        max_abs_diff(&first.0, &stepped.0),
+        max_abs_diff(&first.1, &stepped.1),
+        max_abs_diff(&first.2.h, &stepped.2.h),
+        max_abs_diff(&first.2.c, &stepped.2.c),
+    ];
+    println!("T={frames} vs T=1 x {frames}: max abs diff (pose6d, betas, h, c) {diffs:?}");
+    assert!(diffs.iter().all(|&d| d <= GOLDEN_TOLERANCE), "{diffs:?}");
+}
+
 #[test]
 fn non_finite_input_is_rejected_and_state_kept() {
     let model = Model::load(fixture_dir()).unwrap();
