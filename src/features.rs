@@ -48,6 +48,18 @@ pub enum Scenario {
 }
 
 impl Scenario {
+    /// Every scenario, fewest sensors first.
+    pub const ALL: [Scenario; 3] = [Scenario::Hmd, Scenario::Hmd2Imu, Scenario::Hmd3Imu];
+
+    /// The wire and manifest name (`hmd`, `hmd-2imu`, `hmd-3imu`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::Hmd => "hmd",
+            Scenario::Hmd2Imu => "hmd-2imu",
+            Scenario::Hmd3Imu => "hmd-3imu",
+        }
+    }
+
     /// The richest scenario a frame's IMUs support: both legs and pelvis, both legs, or none.
     pub fn from_devices(frame: &ValidFrame) -> Scenario {
         match (
@@ -299,10 +311,13 @@ mod tests {
 
     #[test]
     fn scenario_names_are_the_official_ones() {
-        let names: Vec<String> = [Scenario::Hmd, Scenario::Hmd2Imu, Scenario::Hmd3Imu]
+        let names: Vec<String> = Scenario::ALL
             .iter()
             .map(|s| serde_json::to_string(s).unwrap())
             .collect();
         assert_eq!(names, ["\"hmd\"", "\"hmd-2imu\"", "\"hmd-3imu\""]);
+        for (scenario, json) in Scenario::ALL.iter().zip(&names) {
+            assert_eq!(format!("\"{}\"", scenario.name()), *json);
+        }
     }
 }

@@ -20,6 +20,7 @@
 
 pub mod body;
 pub mod convention;
+pub mod eval;
 pub mod features;
 pub mod frame;
 pub mod kinematics;

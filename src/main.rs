@@ -1,5 +1,5 @@
-//! The `hmdposer` command line: serve, client, replay and kinematics, each a thin shell over
-//! the library.
+//! The `hmdposer` command line: serve, client, replay, kinematics and eval, each a thin shell
+//! over the library.
 
 use std::path::{Path, PathBuf};
 
@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 use hmdposer::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use hmdposer::convention::Convention;
+use hmdposer::eval;
 use hmdposer::features::{Scenario, FEATURE_LEN};
 use hmdposer::kinematics::POSE6D_LEN;
 use hmdposer::model::{self, Model};
@@ -33,6 +34,8 @@ enum Command {
     Replay(ReplayArgs),
     /// Forward kinematics alone: local 6D pose + betas -> 22 joint positions.
     Kinematics(KinematicsArgs),
+    /// The paper's accuracy metrics on held-out clips, streamed as the server runs them.
+    Eval(EvalArgs),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -50,6 +53,27 @@ impl From<ScenarioArg> for Scenario {
             ScenarioArg::Hmd => Scenario::Hmd,
             ScenarioArg::Hmd2Imu => Scenario::Hmd2Imu,
             ScenarioArg::Hmd3Imu => Scenario::Hmd3Imu,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum EvalScenarioArg {
+    Hmd,
+    #[value(name = "hmd-2imu")]
+    Hmd2Imu,
+    #[value(name = "hmd-3imu")]
+    Hmd3Imu,
+    All,
+}
+
+impl EvalScenarioArg {
+    fn scenarios(self) -> Vec<Scenario> {
+        match self {
+            EvalScenarioArg::Hmd => vec![Scenario::Hmd],
+            EvalScenarioArg::Hmd2Imu => vec![Scenario::Hmd2Imu],
+            EvalScenarioArg::Hmd3Imu => vec![Scenario::Hmd3Imu],
+            EvalScenarioArg::All => Scenario::ALL.to_vec(),
         }
     }
 }
@@ -113,10 +137,30 @@ struct KinematicsArgs {
     out: PathBuf,
 }
 
+#[derive(clap::Args)]
+struct EvalArgs {
+    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
+    #[arg(long)]
+    body_model: Option<PathBuf>,
+    /// Held-out clips: hmdposer-dataset/1 .npz files (docs/datasets.md); all clips count.
+    #[arg(long, required = true, num_args = 1..)]
+    data: Vec<PathBuf>,
+    /// Which sensor set to feed the network.
+    #[arg(long, value_enum, default_value = "all")]
+    scenario: EvalScenarioArg,
+    /// Also write the numbers as JSON (the layout of tests/fixtures/eval/golden.json).
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Replay(args) => run_replay(args),
         Command::Kinematics(args) => run_kinematics(args),
+        Command::Eval(args) => run_eval(args),
     }
 }
 
@@ -215,5 +259,48 @@ fn run_kinematics(args: KinematicsArgs) -> Result<()> {
     }
     write_npy(&args.out, &[frames, NUM_JOINTS, 3], &joints)?;
     eprintln!("{frames} frames -> {}", args.out.display());
+    Ok(())
+}
+
+fn run_eval(args: EvalArgs) -> Result<()> {
+    let model = load_model(args.model.as_deref())?;
+    let body = load_body(args.body_model.as_deref(), &model)?;
+    let mut clips = Vec::new();
+    for path in &args.data {
+        clips.extend(eval::read_clips(path)?);
+    }
+    let mut worker = model.worker();
+    let mut reports = Vec::new();
+    for scenario in args.scenario.scenarios() {
+        reports.push(eval::evaluate(&mut worker, &body, &clips, scenario)?);
+    }
+    let frames: usize = clips.iter().map(|c| c.frames()).sum();
+    println!(
+        "{} on {} clip(s), {frames} frames (MPJRE deg; PE cm; MPJVE cm/s; jitter 10^2 m/s^3)",
+        model.dir().label(),
+        clips.len()
+    );
+    print!("{}", eval::table(&reports));
+    if let Some(path) = &args.json {
+        let metrics: serde_json::Map<String, serde_json::Value> = reports
+            .iter()
+            .map(|r| {
+                Ok((
+                    r.scenario.name().to_string(),
+                    serde_json::to_value(r.metrics)?,
+                ))
+            })
+            .collect::<Result<_>>()?;
+        let out = serde_json::json!({
+            "model": model.dir().label(),
+            "onnx_sha256": model.manifest().onnx_sha256,
+            "data": args.data,
+            "clips": clips.len(),
+            "frames": frames,
+            "metrics": metrics,
+        });
+        std::fs::write(path, serde_json::to_string_pretty(&out)? + "\n")
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
     Ok(())
 }
