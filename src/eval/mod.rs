@@ -36,6 +36,15 @@ pub enum EvalError {
         key: &'static str,
         problem: String,
     },
+    #[error(
+        "{clip}: {features} feature values and {pose6d} pose values for {frames} frames of joints"
+    )]
+    ClipShape {
+        clip: String,
+        frames: usize,
+        features: usize,
+        pose6d: usize,
+    },
     #[error("{clip}: {frames} frame(s); the metrics need at least {MIN_FRAMES}")]
     ClipTooShort { clip: String, frames: usize },
     #[error("{clip}: {source}")]
@@ -197,7 +206,18 @@ pub fn evaluate(
 ) -> Result<ScenarioReport, EvalError> {
     let mut per_clip = Vec::with_capacity(clips.len());
     for clip in clips {
-        if clip.frames() < MIN_FRAMES {
+        let frames = clip.frames();
+        if clip.features.len() != frames * FEATURE_LEN
+            || clip.local_pose6d.len() != frames * POSE6D_LEN
+        {
+            return Err(EvalError::ClipShape {
+                clip: clip.label.clone(),
+                frames,
+                features: clip.features.len(),
+                pose6d: clip.local_pose6d.len(),
+            });
+        }
+        if frames < MIN_FRAMES {
             return Err(EvalError::ClipTooShort {
                 clip: clip.label.clone(),
                 frames: clip.frames(),
