@@ -172,3 +172,41 @@ async fn first_message_must_be_start() {
     assert!(status.message().contains("start"), "{status}");
     server.stop().await;
 }
+
+/// What `hmdposer serve` with no model flags runs: the embedded default model and open body.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_embedded_default_model_serves_with_no_files() {
+    let server = TestServer::start_with(None, None, limits()).await;
+    let mut client = PoseTrackerClient::connect(format!("http://{}", server.grpc))
+        .await
+        .unwrap();
+    let info = client
+        .get_model_info(pb::GetModelInfoRequest {})
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(info.provenance, "trained-by-hmdposer");
+    assert_eq!(info.body.unwrap().file, "body.npz");
+
+    let frames = frames_90hz(90);
+    let (poses, _, closed) = stream_session(
+        &server.grpc_url(),
+        WsEncoding::Json,
+        start_params(),
+        &frames,
+    )
+    .await;
+    assert!(closed.contains("OK"), "{closed}");
+    assert!(poses.len() >= 59, "{} poses", poses.len());
+    // A standing user: the head joint sits at the measured head, the pelvis below it.
+    let last = poses.last().unwrap();
+    let joints = last.joints.as_ref().expect("joints were selected");
+    let head_y = frames.last().unwrap().head.unwrap().position[1];
+    assert!(
+        (joints[15][1] - head_y).abs() < 0.05,
+        "head joint {:?}",
+        joints[15]
+    );
+    assert!(joints[0][1] < joints[15][1] - 0.3, "pelvis {:?}", joints[0]);
+    server.stop().await;
+}

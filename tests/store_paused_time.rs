@@ -24,7 +24,7 @@ const IDLE: Duration = Duration::from_secs(30);
 fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
     let model = Model::load(model_dir()).expect("fixture model loads");
     let body = BodyModel::load(body_model()).expect("fixture body loads");
-    let model_info = Arc::new(engine::model_info(&model, &body, &body_model()));
+    let model_info = Arc::new(engine::model_info(&model, &body, "smplh_model.npz"));
     let metrics = Arc::new(Metrics::new(&model_info));
     let mut limits = limits();
     limits.idle_timeout = IDLE;

@@ -16,13 +16,14 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_HTTP_ADDR", default_value = "0.0.0.0:8080")]
     pub http_addr: SocketAddr,
 
-    /// Model directory (model.onnx + manifest.json, optionally body.npz). Required until the
-    /// embedded default model ships.
-    #[arg(long, env = "HMDPOSER_MODEL_DIR")]
+    /// Model directory (model.onnx + manifest.json, optionally body.npz), for example one made
+    /// by tools/model/import_official.py. Default: the open model embedded in this binary
+    /// (models/default: open body + weights trained by the project).
+    #[arg(long = "model", visible_alias = "model-dir", env = "HMDPOSER_MODEL")]
     pub model_dir: Option<PathBuf>,
 
     /// Body model file for forward kinematics (SMPL-H model.npz or an open body .npz).
-    /// Default: body.npz inside the model directory.
+    /// Default: the body model the model directory ships (the embedded model's open body).
     #[arg(long, env = "HMDPOSER_BODY_MODEL")]
     pub body_model: Option<PathBuf>,
 
@@ -87,8 +88,10 @@ pub enum LogFormat {
 /// The validated server configuration.
 #[derive(Debug, Clone)]
 pub struct Config {
-    pub model_dir: PathBuf,
-    pub body_model: PathBuf,
+    /// None: the embedded default model.
+    pub model_dir: Option<PathBuf>,
+    /// None: the body model shipped with the model.
+    pub body_model: Option<PathBuf>,
     pub limits: Limits,
     pub ws_ping: Duration,
     pub cors_origins: Vec<String>,
@@ -110,16 +113,6 @@ pub struct Limits {
 
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
-    #[error(
-        "--model-dir (HMDPOSER_MODEL_DIR) is required: no default model is embedded in this \
-         build yet; point it at a directory with model.onnx and manifest.json"
-    )]
-    NoModelDir,
-    #[error(
-        "--body-model (HMDPOSER_BODY_MODEL) is required: {0} has no body.npz; pass an SMPL-H \
-         model.npz or an open body .npz"
-    )]
-    NoBodyModel(PathBuf),
     #[error("--{flag}: {message}")]
     Invalid { flag: &'static str, message: String },
 }
@@ -149,17 +142,6 @@ fn at_least_one(flag: &'static str, value: usize) -> Result<usize, ConfigError> 
 impl ServeArgs {
     /// Validates the flags into a `Config` (files are opened later, by `run`).
     pub fn to_config(&self) -> Result<Config, ConfigError> {
-        let model_dir = self.model_dir.clone().ok_or(ConfigError::NoModelDir)?;
-        let body_model = match &self.body_model {
-            Some(path) => path.clone(),
-            None => {
-                let shipped = model_dir.join("body.npz");
-                if !shipped.is_file() {
-                    return Err(ConfigError::NoBodyModel(model_dir));
-                }
-                shipped
-            }
-        };
         let workers = match self.workers {
             Some(n) => at_least_one("workers", n)?,
             None => std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -179,8 +161,8 @@ impl ServeArgs {
             idle_timeout: duration("idle-timeout-s", self.idle_timeout_s, 0.01)?,
         };
         Ok(Config {
-            model_dir,
-            body_model,
+            model_dir: self.model_dir.clone(),
+            body_model: self.body_model.clone(),
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),

@@ -84,7 +84,8 @@ pub fn frame_error(error: SessionError) -> ServiceError {
     }
 }
 
-pub fn model_info(model: &Model, body: &BodyModel, body_file: &Path) -> ModelInfo {
+/// `body_label`: the body model's file path (or in-memory label); clients see its file name.
+pub fn model_info(model: &Model, body: &BodyModel, body_label: &str) -> ModelInfo {
     let manifest = model.manifest();
     // The manifest's own serde names ("random-init", ...) are what clients see.
     let provenance = serde_json::to_value(manifest.provenance.source)
@@ -104,7 +105,7 @@ pub fn model_info(model: &Model, body: &BodyModel, body_file: &Path) -> ModelInf
         provenance,
         onnx_sha256: manifest.onnx_sha256.clone(),
         body: BodyInfo {
-            file: body_file
+            file: Path::new(body_label)
                 .file_name()
                 .map(|name| name.to_string_lossy().into_owned())
                 .unwrap_or_default(),

@@ -84,16 +84,18 @@ pub enum ServeError {
     Config(#[from] config::ConfigError),
     #[error(transparent)]
     Cors(#[from] http::BadOrigin),
-    #[error("loading the model from {dir}: {source}")]
-    Model {
-        dir: std::path::PathBuf,
-        source: ModelError,
-    },
-    #[error("loading the body model {path}: {source}")]
+    #[error("loading the model {label}: {source}")]
+    Model { label: String, source: ModelError },
+    #[error("loading the body model {label}: {source}")]
     Body {
-        path: std::path::PathBuf,
+        label: String,
         source: BodyModelError,
     },
+    #[error(
+        "the model {0} ships no body model: pass --body-model (HMDPOSER_BODY_MODEL), an SMPL-H \
+         model.npz or an open body .npz"
+    )]
+    NoBodyModel(String),
     #[error("binding {addr}: {source}")]
     Bind {
         addr: std::net::SocketAddr,
@@ -154,8 +156,8 @@ pub async fn run(
     shutdown: impl Future<Output = ()> + Send,
 ) -> Result<(), ServeError> {
     let cors = http::cors(&config.cors_origins)?;
-    let (model, body) = load(&config).await?;
-    let model_info = Arc::new(engine::model_info(&model, &body, &config.body_model));
+    let (model, body, body_label) = load(&config).await?;
+    let model_info = Arc::new(engine::model_info(&model, &body, &body_label));
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new());
     let (store, store_task) = store::spawn(store::StoreParts {
@@ -250,18 +252,49 @@ async fn finish<T>(mut task: tokio::task::JoinHandle<T>, patience: std::time::Du
     }
 }
 
-async fn load(config: &Config) -> Result<(Model, BodyModel), ServeError> {
-    let (dir, path) = (config.model_dir.clone(), config.body_model.clone());
+/// The model (a directory, or the embedded default) and its body model (the given file, or
+/// the one the model ships), off the async runtime: parsing and typing the graph takes a while.
+async fn load(config: &Config) -> Result<(Model, BodyModel, String), ServeError> {
+    let (dir, body_file) = (config.model_dir.clone(), config.body_model.clone());
     tokio::task::spawn_blocking(move || {
-        let model = Model::load(&dir).map_err(|source| ServeError::Model {
-            dir: dir.clone(),
+        let model = match &dir {
+            Some(dir) => Model::load(dir),
+            None => crate::model::default_model(),
+        }
+        .map_err(|source| ServeError::Model {
+            label: dir
+                .as_ref()
+                .map_or(crate::model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
+                    d.display().to_string()
+                }),
             source,
         })?;
-        let body = BodyModel::load(&path).map_err(|source| ServeError::Body {
-            path: path.clone(),
-            source,
-        })?;
-        Ok((model, body))
+        let (body, label) = match &body_file {
+            Some(path) => {
+                let label = path.display().to_string();
+                let body = BodyModel::load(path).map_err(|source| ServeError::Body {
+                    label: label.clone(),
+                    source,
+                })?;
+                (body, label)
+            }
+            None => {
+                let label = model
+                    .dir()
+                    .body_model_path()
+                    .map_or_else(|| model.dir().label(), |p| p.display().to_string());
+                let body = model
+                    .dir()
+                    .shipped_body()
+                    .map_err(|source| ServeError::Body {
+                        label: label.clone(),
+                        source,
+                    })?
+                    .ok_or_else(|| ServeError::NoBodyModel(model.dir().label()))?;
+                (body, label)
+            }
+        };
+        Ok((model, body, label))
     })
     .await
     .map_err(|e| std::io::Error::other(format!("model loading panicked: {e}")))?

@@ -53,10 +53,20 @@ pub struct TestServer {
 }
 
 impl TestServer {
+    /// A server on the tiny fixture model and the synthetic SMPL-H body.
     pub async fn start(limits: Limits) -> TestServer {
+        TestServer::start_with(Some(model_dir()), Some(body_model()), limits).await
+    }
+
+    /// `None`s: the embedded default model and its open body, as `hmdposer serve` runs.
+    pub async fn start_with(
+        model_dir: Option<PathBuf>,
+        body_model: Option<PathBuf>,
+        limits: Limits,
+    ) -> TestServer {
         let config = Config {
-            model_dir: model_dir(),
-            body_model: body_model(),
+            model_dir,
+            body_model,
             limits,
             ws_ping: Duration::from_secs(10),
             cors_origins: vec![],
