@@ -26,6 +26,21 @@ impl BatchPolicy {
         let cap = pending.min(self.max_chunk).max(1);
         1 << (usize::BITS - 1 - cap.leading_zeros())
     }
+
+    /// Every (batch sizes, chunk lengths) this policy can ask a model call for, so workers can
+    /// optimise those plans before serving instead of stalling sessions on first use.
+    pub fn plan_sizes(&self) -> (Vec<usize>, Vec<usize>) {
+        let powers_up_to = |n: usize| -> Vec<usize> {
+            std::iter::successors(Some(1usize), |&p| Some(p * 2))
+                .take_while(|&p| p < n.max(1) * 2)
+                .collect()
+        };
+        let frames = powers_up_to(self.max_chunk)
+            .into_iter()
+            .filter(|&t| t <= self.max_chunk.max(1))
+            .collect();
+        (powers_up_to(self.max_batch), frames)
+    }
 }
 
 /// One model call to make: these sessions, `frames` ticks each.
@@ -101,6 +116,25 @@ mod tests {
             max_wait: Duration::from_millis(2),
             max_chunk: 8,
         }
+    }
+
+    #[test]
+    fn plan_sizes_cover_every_batch_bucket_and_chunk_length() {
+        let wide = BatchPolicy {
+            max_batch: 64,
+            ..policy()
+        };
+        let (batches, frames) = wide.plan_sizes();
+        assert_eq!(frames, [1, 2, 4, 8]);
+        // Buckets round a batch up to a power of two: 64 sessions need the 64 plan.
+        assert_eq!(batches.last(), Some(&crate::model::batch_bucket(64)));
+        assert_eq!(batches, [1, 2, 4, 8, 16, 32, 64]);
+        let odd = BatchPolicy {
+            max_batch: 5,
+            max_chunk: 3,
+            ..policy()
+        };
+        assert_eq!(odd.plan_sizes(), (vec![1, 2, 4, 8], vec![1, 2]));
     }
 
     #[test]

@@ -111,9 +111,11 @@ pub enum ServeError {
 pub fn init_logging(format: LogFormat) {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+    // Colour only for a person at a terminal; log collectors get plain text.
+    let ansi = std::io::IsTerminal::is_terminal(&std::io::stdout());
     let builder = tracing_subscriber::fmt().with_env_filter(filter);
     let _ = match format {
-        LogFormat::Text => builder.try_init(),
+        LogFormat::Text => builder.with_ansi(ansi).try_init(),
         LogFormat::Json => builder.json().try_init(),
     };
 }
@@ -157,6 +159,13 @@ pub async fn run(
 ) -> Result<(), ServeError> {
     let cors = http::cors(&config.cors_origins)?;
     let (model, body, body_label) = load(&config).await?;
+    info!(
+        model = %model.dir().label(),
+        hidden = model.hidden_size(),
+        provenance = ?model.manifest().provenance.source,
+        body = %body_label,
+        "model loaded"
+    );
     let model_info = Arc::new(engine::model_info(&model, &body, &body_label));
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new());

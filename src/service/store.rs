@@ -162,19 +162,20 @@ pub struct StoreParts {
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
     let (events_tx, events) = mpsc::unbounded_channel();
     let state_len = engine::state_len(&parts.model);
-    let pool = WorkerPool::start(
-        Arc::clone(&parts.model),
-        parts.limits.workers,
-        state_len,
-        events_tx,
-    )?;
-    let (commands_tx, commands) = mpsc::channel(COMMAND_CAPACITY);
-    let (control_tx, control) = mpsc::unbounded_channel();
     let policy = BatchPolicy {
         max_batch: parts.limits.max_batch,
         max_wait: parts.limits.max_wait,
         max_chunk: parts.limits.max_chunk,
     };
+    let pool = WorkerPool::start(
+        Arc::clone(&parts.model),
+        parts.limits.workers,
+        policy.plan_sizes(),
+        state_len,
+        events_tx,
+    )?;
+    let (commands_tx, commands) = mpsc::channel(COMMAND_CAPACITY);
+    let (control_tx, control) = mpsc::unbounded_channel();
     let store = Store {
         policy,
         sessions: HashMap::new(),

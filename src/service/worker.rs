@@ -50,12 +50,15 @@ pub struct WorkerPool {
 }
 
 impl WorkerPool {
-    /// Starts `count` threads. Each first steps one zero-state tick (a real model call, so a
-    /// broken model fails readiness, not a client) and reports `Event::WorkerReady` or
-    /// `Event::WorkerFailed`; then it serves jobs until the pool is dropped.
+    /// Starts `count` threads. Each first optimises the plans for `plan_sizes` (batch sizes x
+    /// chunk lengths; the plans are shared, so the threads split that work), then steps one
+    /// zero-state tick (a real model call, so a broken model fails readiness, not a client)
+    /// and reports `Event::WorkerReady` or `Event::WorkerFailed`; then it serves jobs until
+    /// the pool is dropped.
     pub fn start(
         model: Arc<Model>,
         count: usize,
+        plan_sizes: (Vec<usize>, Vec<usize>),
         state_len: usize,
         events: mpsc::UnboundedSender<Event>,
     ) -> std::io::Result<Self> {
@@ -65,9 +68,10 @@ impl WorkerPool {
             let (tx, rx) = std_mpsc::channel::<Job>();
             let model = Arc::clone(&model);
             let events = events.clone();
+            let plan_sizes = plan_sizes.clone();
             let thread = std::thread::Builder::new()
                 .name(format!("hmdposer-model-{index}"))
-                .spawn(move || serve_jobs(index, &model, state_len, rx, events))?;
+                .spawn(move || serve_jobs(index, &model, &plan_sizes, state_len, rx, events))?;
             senders.push(tx);
             threads.push(thread);
         }
@@ -102,11 +106,22 @@ impl Drop for WorkerPool {
 fn serve_jobs(
     index: usize,
     model: &Model,
+    (batch_sizes, frames): &(Vec<usize>, Vec<usize>),
     state_len: usize,
     jobs: std_mpsc::Receiver<Job>,
     events: mpsc::UnboundedSender<Event>,
 ) {
     let _span = tracing::info_span!("model_worker", worker = index).entered();
+    let started = std::time::Instant::now();
+    if let Err(e) = model.warm_up(batch_sizes, frames) {
+        let _ = events.send(Event::WorkerFailed(index, e.to_string()));
+        return;
+    }
+    tracing::debug!(
+        plans = model.cached_plans().len(),
+        seconds = started.elapsed().as_secs_f64(),
+        "model plans optimised"
+    );
     let mut worker = model.worker();
     let mut state = LstmState::zeros(state_len);
     let features = vec![0.0f32; crate::features::FEATURE_LEN];
