@@ -19,7 +19,9 @@
 //! it.
 
 pub mod body;
+pub mod client;
 pub mod convention;
+pub mod eval;
 pub mod features;
 pub mod frame;
 pub mod kinematics;
@@ -29,4 +31,5 @@ pub mod pose;
 pub mod replay;
 pub mod resample;
 pub mod rotation;
+pub mod service;
 pub mod session;
