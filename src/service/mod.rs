@@ -196,11 +196,15 @@ pub async fn run(
             }
         }
     });
-    let reflection = tonic_reflection::server::Builder::configure()
-        .register_encoded_file_descriptor_set(proto::FILE_DESCRIPTOR_SET)
-        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
-        .build_v1()
-        .map_err(|e| std::io::Error::other(format!("reflection descriptors: {e}")))?;
+    // Both reflection versions: grpcurl asks v1 first, ghz and older tools only v1alpha.
+    let reflection = || {
+        tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(proto::FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+    };
+    let reflection_error = |e| std::io::Error::other(format!("reflection descriptors: {e}"));
+    let reflection_v1 = reflection().build_v1().map_err(reflection_error)?;
+    let reflection_v1alpha = reflection().build_v1alpha().map_err(reflection_error)?;
 
     let (stop, stopped) = watch::channel(false);
     let stop_signal = |mut stopped: watch::Receiver<bool>| async move {
@@ -209,7 +213,8 @@ pub async fn run(
     let grpc_addr = grpc.local_addr()?;
     let grpc_server = tonic::transport::Server::builder()
         .add_service(health_service)
-        .add_service(reflection)
+        .add_service(reflection_v1)
+        .add_service(reflection_v1alpha)
         .add_service(PoseTrackerServer::new(grpc::TrackerService::new(
             store.clone(),
             Arc::clone(&model_info),
