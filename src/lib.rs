@@ -5,6 +5,7 @@
 //! ```text
 //! frame (raw device sample)
 //!   -> frame::ValidFrame         validated at the edge, in the session's convention
+//!                                (IMU mount offsets from `calibration`)
 //!   -> convention                converted into the model's z-up world
 //!   -> resample                  device timeline -> exact 60 Hz model ticks
 //!   -> features                  the 135-value HMD-Poser input vector
@@ -19,6 +20,7 @@
 //! it.
 
 pub mod body;
+pub mod calibration;
 pub mod client;
 pub mod convention;
 pub mod eval;

@@ -67,6 +67,8 @@ pub struct Resampler {
     grid_origin_s: f64,
     next_on_grid: u64,
     next_index: u64,
+    /// The next sample starts a new grid as after a gap (set by `restart_history`).
+    restart_next: bool,
     /// Output buffer reused across pushes; not state.
     ticks: Vec<Tick>,
 }
@@ -99,6 +101,7 @@ impl Resampler {
             grid_origin_s: 0.0,
             next_on_grid: 0,
             next_index: 0,
+            restart_next: false,
             ticks: Vec::with_capacity(4),
         }
     }
@@ -125,7 +128,9 @@ impl Resampler {
             poses: complete(frame, previous.map(|p| p.poses)),
         };
         match previous {
-            Some(p) if time_s - p.time_s <= self.max_gap_s => self.emit_between(&p, &sample),
+            Some(p) if time_s - p.time_s <= self.max_gap_s && !self.restart_next => {
+                self.emit_between(&p, &sample)
+            }
             _ => {
                 self.grid_origin_s = time_s;
                 self.next_on_grid = 0;
@@ -133,7 +138,15 @@ impl Resampler {
             }
         }
         self.newest = Some(sample);
+        self.restart_next = false;
         &self.ticks
+    }
+
+    /// Makes the next sample start a new grid with a `reset` tick, as after a gap, instead of
+    /// being interpolated from the newest one (whose poses were read differently, for
+    /// example before a calibration). Tick indices go on; time still has to increase.
+    pub fn restart_history(&mut self) {
+        self.restart_next = true;
     }
 
     fn tick_time(&self) -> f64 {

@@ -7,6 +7,7 @@ use std::collections::VecDeque;
 use glam::DVec3;
 
 use crate::body::BodyModel;
+use crate::calibration::{self, Calibration, CalibrationError};
 use crate::convention::Convention;
 use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
 use crate::frame::{self, Frame, FrameError, InputSettings, ValidFrame};
@@ -110,6 +111,8 @@ pub enum SessionError {
     },
     #[error(transparent)]
     Pose(#[from] PoseError),
+    #[error(transparent)]
+    Calibration(#[from] CalibrationError),
     #[error("LSTM state has {actual} values per tensor, the model needs {expected}")]
     StateShape { expected: usize, actual: usize },
 }
@@ -155,6 +158,8 @@ pub struct Session {
     state_len: usize,
     betas: [f32; BETAS_LEN],
     accepted_frames: u64,
+    /// The newest accepted frame, as validated: what a standing calibration measures.
+    last_frame: Option<ValidFrame>,
 }
 
 impl Session {
@@ -172,6 +177,7 @@ impl Session {
             state_len,
             betas: config.fixed_betas.unwrap_or([0.0; BETAS_LEN]),
             accepted_frames: 0,
+            last_frame: None,
             scenario,
             config,
         }
@@ -216,6 +222,7 @@ impl Session {
         self.scenario = Some(scenario);
         let frame_number = self.accepted_frames;
         self.accepted_frames += 1;
+        self.last_frame = Some(valid);
         let ticks = self.resampler.push(&valid);
         for tick in ticks {
             let features = self.features.push(tick, scenario);
@@ -231,6 +238,27 @@ impl Session {
             });
         }
         Ok(ticks.len())
+    }
+
+    /// Sets the IMU mount offsets from the next frame on and returns them. Queued ticks keep
+    /// the old reading; the feature history restarts at the next frame (its tick has zero
+    /// deltas, as after a gap) so no delta mixes the two; the LSTM state is kept. A refused
+    /// calibration leaves the session unchanged.
+    pub fn calibrate(
+        &mut self,
+        calibration: &Calibration,
+    ) -> Result<crate::frame::MountOffsets, SessionError> {
+        let current = &self.config.input.mounts;
+        let offsets = match calibration {
+            Calibration::Standing => {
+                let frame = self.last_frame.as_ref().ok_or(CalibrationError::NoFrame)?;
+                calibration::standing_offsets(frame, current)?
+            }
+            Calibration::Offsets(given) => calibration::explicit_offsets(given, current)?,
+        };
+        self.config.input.mounts = offsets;
+        self.resampler.restart_history();
+        Ok(offsets)
     }
 
     /// Moves up to `max` of the oldest queued ticks out: their features (`T * 135`, in order)

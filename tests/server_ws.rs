@@ -132,3 +132,71 @@ async fn first_message_must_be_start_close_1008() {
     assert_eq!(code, Some(1008));
     server.stop().await;
 }
+
+/// Calibration over a JSON socket: refused with a reason when there is nothing to measure, set
+/// explicitly with a `calibrated` notice, and the session streams on either way.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn calibration_is_answered_in_order_and_the_session_continues() {
+    use hmdposer::calibration::Calibration;
+    use hmdposer::client::transport::{self, Received};
+    use hmdposer::service::wire::{Inbound, NoticeKind};
+
+    let server = TestServer::start(limits()).await;
+    let mut connection = transport::connect(
+        &server.ws_url(),
+        WsEncoding::Json,
+        Inbound::Start(start_params()),
+    )
+    .await
+    .unwrap();
+    let frames = frames_90hz(60);
+    let quarter_turn = glam::DQuat::from_rotation_y(std::f64::consts::FRAC_PI_2);
+    for (i, frame) in frames.into_iter().enumerate() {
+        connection
+            .send
+            .send(Inbound::Frame(Box::new(frame)))
+            .await
+            .unwrap();
+        if i == 20 {
+            // The demo frames carry no IMU: nothing to measure a standing pose from.
+            let standing = Inbound::Calibrate(Calibration::Standing);
+            connection.send.send(standing).await.unwrap();
+            let offsets = Calibration::Offsets([None, None, Some(quarter_turn)]);
+            connection
+                .send
+                .send(Inbound::Calibrate(offsets))
+                .await
+                .unwrap();
+        }
+    }
+    connection.send.send(Inbound::End).await.unwrap();
+    let (mut error, mut notice, mut ticks) = (None, None, Vec::new());
+    loop {
+        match connection.receive.recv().await.expect("stream open") {
+            Received::Message(JsonServerMessage::Error(e)) => error = Some((e, ticks.len())),
+            Received::Message(JsonServerMessage::Notice(n)) => notice = Some((n, ticks.len())),
+            Received::Message(JsonServerMessage::Pose(p)) => ticks.push(p.tick_index),
+            Received::Message(_) => {}
+            Received::Closed(_) => break,
+        }
+    }
+    let (error, error_at) = error.expect("the standing calibration is refused");
+    assert_eq!(error.code, "invalid_message");
+    assert_eq!(error.field.as_deref(), Some("calibrate"));
+    assert!(error.message.contains("no IMU"), "{}", error.message);
+    let (notice, notice_at) = notice.expect("the explicit offsets are confirmed");
+    assert_eq!(notice.kind, NoticeKind::Calibrated);
+    assert!(
+        notice
+            .message
+            .contains("pelvis_imu [0.0000, 0.7071, 0.0000, 0.7071]"),
+        "{}",
+        notice.message
+    );
+    assert!(error_at <= notice_at, "answers in order");
+    // Answers to control messages are immediate (poses of earlier frames may still be in a
+    // model call); poses go on after them, every tick once, in order.
+    assert!(notice_at < ticks.len(), "{notice_at} of {}", ticks.len());
+    assert_eq!(ticks, (0..ticks.len() as u64).collect::<Vec<_>>());
+    server.stop().await;
+}

@@ -329,3 +329,59 @@ fn cli_replay_and_kinematics_write_what_the_library_computes() {
     assert!(stderr.contains("broken.jsonl:2"), "{stderr}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A standing calibration re-reads the IMUs from the next frame on: their global rotations
+/// change, the first tick after it restarts the deltas, and a refused calibration changes
+/// nothing.
+#[test]
+fn calibration_takes_effect_at_the_next_frame_and_refusals_change_nothing() {
+    use hmdposer::calibration::{Calibration, CalibrationError};
+    use hmdposer::features::{FEATURE_LEN, GLOBAL_ROTATIONS, ROTATION_DELTAS};
+
+    let frames = read_recording(fixture("features/frames_openxr.jsonl")).unwrap();
+    let config = SessionConfig {
+        scenario: ScenarioChoice::Fixed(Scenario::Hmd3Imu),
+        ..SessionConfig::default()
+    };
+    let mut fresh = Session::new(config.clone(), 8);
+    let before = format!("{fresh:?}");
+    assert_eq!(
+        fresh.calibrate(&Calibration::Standing),
+        Err(SessionError::Calibration(CalibrationError::NoFrame))
+    );
+    assert_eq!(
+        format!("{fresh:?}"),
+        before,
+        "a refused calibration changes nothing"
+    );
+
+    let mut plain = Session::new(config, 8);
+    for frame in &frames[..30] {
+        plain.push(frame).unwrap();
+    }
+    let mut features = Vec::new();
+    plain.take_ticks(usize::MAX, &mut features);
+    let mut calibrated = plain.clone();
+    let offsets = calibrated.calibrate(&Calibration::Standing).unwrap();
+    assert_ne!(offsets, plain.config().input.mounts);
+    assert_eq!(calibrated.config().input.mounts, offsets);
+
+    let next_tick = |session: &mut Session| {
+        for frame in &frames[30..34] {
+            session.push(frame).unwrap();
+        }
+        let mut f = Vec::new();
+        session.take_ticks(1, &mut f);
+        assert_eq!(f.len(), FEATURE_LEN);
+        f
+    };
+    let (p, c) = (next_tick(&mut plain), next_tick(&mut calibrated));
+    let imu_rotations = GLOBAL_ROTATIONS.start + 18..GLOBAL_ROTATIONS.end;
+    assert!(max_abs_diff(&p[imu_rotations.clone()], &c[imu_rotations]) > 1e-2);
+    // Head and hands are untouched by IMU mounts.
+    let tracked = GLOBAL_ROTATIONS.start..GLOBAL_ROTATIONS.start + 18;
+    assert!(max_abs_diff(&p[tracked.clone()], &c[tracked]) < 1e-6);
+    // The deltas restart: identity 6D for every part, as on a session's first tick.
+    let identity = [1.0f32, 0.0, 0.0, 0.0, 1.0, 0.0].repeat(6);
+    assert!(max_abs_diff(&c[ROTATION_DELTAS], &identity) < 1e-6);
+}

@@ -53,6 +53,7 @@ fn to_proto(message: Inbound) -> pb::ClientMessage {
         message: Some(match message {
             Inbound::Start(params) => M::Start(wire::start_to_proto(&params)),
             Inbound::Frame(frame) => M::Frame(wire::frame_to_proto(&frame)),
+            Inbound::Calibrate(c) => M::Calibrate(wire::calibration_to_proto(&c)),
             Inbound::End => M::End(pb::End {}),
         }),
     }
@@ -62,6 +63,7 @@ fn to_json(message: Inbound) -> JsonClientMessage {
     match message {
         Inbound::Start(params) => JsonClientMessage::Start(wire::start_to_json(&params)),
         Inbound::Frame(frame) => JsonClientMessage::Frame(frame),
+        Inbound::Calibrate(c) => JsonClientMessage::Calibrate(wire::calibration_to_json(&c)),
         Inbound::End => JsonClientMessage::End {},
     }
 }
@@ -91,6 +93,7 @@ fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
         M::Notice(n) => JsonServerMessage::Notice(wire::JsonNotice {
             kind: match pb::NoticeKind::try_from(n.kind) {
                 Ok(pb::NoticeKind::IdleTimeout) => wire::NoticeKind::IdleTimeout,
+                Ok(pb::NoticeKind::Calibrated) => wire::NoticeKind::Calibrated,
                 _ => wire::NoticeKind::Draining,
             },
             message: n.message,

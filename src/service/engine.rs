@@ -78,6 +78,10 @@ pub fn frame_error(error: SessionError) -> ServiceError {
             message: error.to_string(),
         },
         SessionError::Backlog { .. } => ServiceError::Backlogged(error.to_string()),
+        SessionError::Calibration(_) => ServiceError::InvalidMessage {
+            field: Some("calibrate".to_owned()),
+            message: error.to_string(),
+        },
         SessionError::OutputShape { .. }
         | SessionError::Pose(_)
         | SessionError::StateShape { .. } => ServiceError::Internal(error.to_string()),

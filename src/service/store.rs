@@ -13,6 +13,7 @@ use tokio::time::{Duration, Instant};
 use tracing::{info, warn, Span};
 
 use crate::body::BodyModel;
+use crate::calibration::Calibration;
 use crate::features::FEATURE_LEN;
 use crate::frame::Frame;
 use crate::model::{Model, StepOutput};
@@ -21,7 +22,8 @@ use crate::service::config::Limits;
 use crate::service::error::ServiceError;
 use crate::service::metrics::{Metrics, Reason};
 use crate::service::wire::{
-    Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage, StartParams, Timings,
+    describe_offsets, Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage,
+    StartParams, Timings,
 };
 use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
 use crate::service::{engine, Readiness};
@@ -53,6 +55,10 @@ pub enum Command {
         id: SessionId,
         frame: Box<Frame>,
         received: Instant,
+    },
+    Calibrate {
+        id: SessionId,
+        calibration: Calibration,
     },
     /// A client message the front end could not use; reported to the client in order.
     Reject { id: SessionId, error: ServiceError },
@@ -105,6 +111,7 @@ impl StoreHandle {
                 received: Instant::now(),
             },
             Ok(Inbound::End) => Command::End { id },
+            Ok(Inbound::Calibrate(calibration)) => Command::Calibrate { id, calibration },
             Ok(Inbound::Start(_)) => Command::Reject {
                 id,
                 error: ServiceError::invalid_message("the session is already started"),
@@ -317,6 +324,7 @@ impl Store {
                 frame,
                 received,
             } => self.on_frame(id, &frame, received),
+            Command::Calibrate { id, calibration } => self.on_calibrate(id, &calibration),
             Command::Reject { id, error } => self.reject_frame(id, error),
             Command::End { id } => {
                 if let Some(live) = self.sessions.get_mut(&id) {
@@ -425,6 +433,21 @@ impl Store {
                     live.queued = true;
                     self.ready.push(id, received);
                 }
+            }
+            Err(e) => self.reject_frame(id, engine::frame_error(e)),
+        }
+    }
+
+    fn on_calibrate(&mut self, id: SessionId, calibration: &Calibration) {
+        let Some(live) = self.sessions.get_mut(&id) else {
+            return;
+        };
+        match live.session.calibrate(calibration) {
+            Ok(offsets) => {
+                live.span
+                    .in_scope(|| info!(?calibration, "IMU mounts calibrated"));
+                let notice = Outbound::Notice(NoticeKind::Calibrated, describe_offsets(&offsets));
+                self.send_or_retire(id, notice);
             }
             Err(e) => self.reject_frame(id, engine::frame_error(e)),
         }

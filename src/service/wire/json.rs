@@ -1,6 +1,8 @@
 //! The JSON mirror of the protobuf messages (text WebSocket frames; docs/api.md and
 //! docs/ws-schema.json describe it) <-> the service's wire-neutral types.
 
+use glam::DQuat;
+
 use super::*;
 use crate::service::proto as pb;
 
@@ -11,7 +13,49 @@ pub enum JsonClientMessage {
     Start(JsonStart),
     /// The same object as one line of a JSONL recording.
     Frame(Box<Frame>),
+    Calibrate(JsonCalibrate),
     End {},
+}
+
+/// `{"standing": {}}` or `{"offsets": {"left_leg_imu": [x, y, z, w], ...}}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum JsonCalibrate {
+    Standing {},
+    Offsets(JsonMountOffsets),
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JsonMountOffsets {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub left_leg_imu: Option<[f64; 4]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub right_leg_imu: Option<[f64; 4]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pelvis_imu: Option<[f64; 4]>,
+}
+
+pub fn calibration_from_json(c: JsonCalibrate) -> Calibration {
+    let q = |v: Option<[f64; 4]>| v.map(DQuat::from_array);
+    match c {
+        JsonCalibrate::Standing {} => Calibration::Standing,
+        JsonCalibrate::Offsets(o) => {
+            Calibration::Offsets([q(o.left_leg_imu), q(o.right_leg_imu), q(o.pelvis_imu)])
+        }
+    }
+}
+
+pub fn calibration_to_json(c: &Calibration) -> JsonCalibrate {
+    let v = |q: &Option<DQuat>| q.map(|q| q.to_array());
+    match c {
+        Calibration::Standing => JsonCalibrate::Standing {},
+        Calibration::Offsets([l, r, p]) => JsonCalibrate::Offsets(JsonMountOffsets {
+            left_leg_imu: v(l),
+            right_leg_imu: v(r),
+            pelvis_imu: v(p),
+        }),
+    }
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -130,6 +174,7 @@ pub fn inbound_from_json(text: &str) -> Result<Inbound, ServiceError> {
     match message {
         JsonClientMessage::Start(s) => start_from_json(s).map(Inbound::Start),
         JsonClientMessage::Frame(f) => Ok(Inbound::Frame(f)),
+        JsonClientMessage::Calibrate(c) => Ok(Inbound::Calibrate(calibration_from_json(c))),
         JsonClientMessage::End {} => Ok(Inbound::End),
     }
 }

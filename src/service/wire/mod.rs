@@ -12,6 +12,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use crate::calibration::Calibration;
 use crate::convention::{AccelerationInput, Convention};
 use crate::features::Scenario;
 use crate::frame::Frame;
@@ -50,6 +51,7 @@ pub struct OutputSpec {
 pub enum Inbound {
     Start(StartParams),
     Frame(Box<Frame>),
+    Calibrate(Calibration),
     End,
 }
 
@@ -94,6 +96,7 @@ pub struct Timings {
 pub enum NoticeKind {
     Draining,
     IdleTimeout,
+    Calibrated,
 }
 
 /// How a session ends.
@@ -252,4 +255,23 @@ pub(crate) fn validate_start(raw: RawStart) -> Result<StartParams, ServiceError>
         fixed_betas,
         client_session_id,
     })
+}
+
+/// The offsets a calibration set, as the `calibrated` notice states them.
+pub fn describe_offsets(offsets: &crate::frame::MountOffsets) -> String {
+    let parts: Vec<String> = crate::calibration::IMU_DEVICES
+        .iter()
+        .map(|&d| {
+            let q = offsets.get(d);
+            format!(
+                "{} [{:.4}, {:.4}, {:.4}, {:.4}]",
+                d.field_name(),
+                q.x,
+                q.y,
+                q.z,
+                q.w
+            )
+        })
+        .collect();
+    format!("mount offsets (x, y, z, w): {}", parts.join(", "))
 }

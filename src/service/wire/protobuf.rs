@@ -1,6 +1,9 @@
 //! Protobuf messages (gRPC, binary WebSocket frames) <-> the service's wire-neutral types.
 
 use super::*;
+use glam::DQuat;
+
+use crate::calibration::Calibration;
 use crate::frame::{ImuSample, TrackedPose};
 use crate::service::proto as pb;
 
@@ -102,6 +105,51 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
             frame_from_proto(frame).map(|f| Inbound::Frame(Box::new(f)))
         }
         Some(pb::client_message::Message::End(_)) => Ok(Inbound::End),
+        Some(pb::client_message::Message::Calibrate(c)) => {
+            calibration_from_proto(c).map(Inbound::Calibrate)
+        }
+    }
+}
+
+fn calibration_from_proto(c: pb::Calibrate) -> Result<Calibration, ServiceError> {
+    use pb::calibrate::Method;
+    let offset = |q: Option<pb::Quat>| {
+        q.map(|q| DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64))
+    };
+    match c.method {
+        Some(Method::Standing(_)) => Ok(Calibration::Standing),
+        Some(Method::Offsets(o)) => Ok(Calibration::Offsets([
+            offset(o.left_leg_imu),
+            offset(o.right_leg_imu),
+            offset(o.pelvis_imu),
+        ])),
+        None => Err(ServiceError::InvalidMessage {
+            message: "calibrate needs a method: standing or offsets".into(),
+            field: Some("calibrate".into()),
+        }),
+    }
+}
+
+/// The client side of `Calibrate`.
+pub fn calibration_to_proto(c: &Calibration) -> pb::Calibrate {
+    use pb::calibrate::Method;
+    let quat = |q: &Option<DQuat>| {
+        q.map(|q| pb::Quat {
+            x: q.x as f32,
+            y: q.y as f32,
+            z: q.z as f32,
+            w: q.w as f32,
+        })
+    };
+    pb::Calibrate {
+        method: Some(match c {
+            Calibration::Standing => Method::Standing(pb::StandingPose {}),
+            Calibration::Offsets([l, r, p]) => Method::Offsets(pb::MountOffsets {
+                left_leg_imu: quat(l),
+                right_leg_imu: quat(r),
+                pelvis_imu: quat(p),
+            }),
+        }),
     }
 }
 
@@ -303,6 +351,7 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
             kind: match kind {
                 NoticeKind::Draining => pb::NoticeKind::Draining,
                 NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
+                NoticeKind::Calibrated => pb::NoticeKind::Calibrated,
             } as i32,
             message: message.clone(),
         }),
