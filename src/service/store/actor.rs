@@ -1,169 +1,30 @@
-//! The session store: one tokio task owns every live session, the ready queue and the idle
-//! workers. Front ends talk to it through a cloneable `StoreHandle` (commands with oneshot
-//! replies); model workers report back on an event channel. Owning everything in one task is
-//! what makes the rules simple: a session is freed in exactly one place (`retire`), a session's
-//! messages leave in the order they are produced, and a session is never in two batches.
+//! The store actor: the one task that owns every live session, plans batches across them,
+//! hands batches to the model workers and delivers their poses in tick order.
 
 use std::collections::{HashMap, VecDeque};
-use std::fmt;
 use std::sync::Arc;
 
 use tokio::sync::{mpsc, oneshot};
 use tokio::time::{Duration, Instant};
 use tracing::{info, warn, Span};
 
-use crate::body::BodyModel;
 use crate::calibration::Calibration;
 use crate::features::FEATURE_LEN;
 use crate::frame::Frame;
-use crate::model::{Model, StepOutput};
+use crate::model::StepOutput;
 use crate::service::batcher::{BatchPolicy, ReadyQueue};
-use crate::service::config::Limits;
+use crate::service::engine;
 use crate::service::error::ServiceError;
-use crate::service::metrics::{Metrics, Reason};
+use crate::service::metrics::Reason;
 use crate::service::wire::{
-    describe_offsets, Accepted, Closing, Inbound, ModelInfo, NoticeKind, Outbound, PoseMessage,
-    StartParams, Timings,
+    describe_offsets, Accepted, Closing, NoticeKind, Outbound, PoseMessage, StartParams, Timings,
 };
 use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
-use crate::service::{engine, Readiness};
 use crate::session::Session;
 
-/// Messages a session may have queued for its client before it counts as a slow consumer.
-pub const OUTBOUND_CAPACITY: usize = 512;
-/// Commands queued from front ends before they wait (backpressure onto the sockets).
-const COMMAND_CAPACITY: usize = 1024;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct SessionId(pub u64);
-
-impl fmt::Display for SessionId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "s{:06}", self.0)
-    }
-}
-
-/// Requests from the front ends.
-#[derive(Debug)]
-pub enum Command {
-    Open {
-        params: StartParams,
-        out: mpsc::Sender<Outbound>,
-        reply: oneshot::Sender<Result<SessionId, ServiceError>>,
-    },
-    Frame {
-        id: SessionId,
-        frame: Box<Frame>,
-        received: Instant,
-    },
-    Calibrate {
-        id: SessionId,
-        calibration: Calibration,
-    },
-    /// A client message the front end could not use; reported to the client in order.
-    Reject { id: SessionId, error: ServiceError },
-    /// The client finished: flush complete ticks, then close.
-    End { id: SessionId },
-    /// The client is gone: free the session now.
-    Disconnected { id: SessionId },
-    /// Shutting down: notify every session, flush, close; `done` fires when none is left.
-    Drain { done: oneshot::Sender<()> },
-}
-
-/// Reports from the model workers.
-#[derive(Debug)]
-pub enum Event {
-    WorkerReady(usize),
-    WorkerFailed(usize, String),
-    JobDone(Box<JobDone>),
-}
-
-/// The front ends' way into the store.
-#[derive(Clone)]
-pub struct StoreHandle {
-    commands: mpsc::Sender<Command>,
-    // Unbounded so that a disconnect can be reported from `Drop` and is never lost.
-    control: mpsc::UnboundedSender<Command>,
-}
-
-impl StoreHandle {
-    /// Opens a session; `Outbound::Accepted` is the first message on `out`.
-    pub async fn open(
-        &self,
-        params: StartParams,
-        out: mpsc::Sender<Outbound>,
-    ) -> Result<SessionId, ServiceError> {
-        let (reply, answer) = oneshot::channel();
-        let stopped = || ServiceError::ShuttingDown;
-        self.commands
-            .send(Command::Open { params, out, reply })
-            .await
-            .map_err(|_| stopped())?;
-        answer.await.map_err(|_| stopped())?
-    }
-
-    /// Forwards one decoded (or undecodable) client message of session `id`, in order.
-    pub async fn forward(&self, id: SessionId, message: Result<Inbound, ServiceError>) {
-        let command = match message {
-            Ok(Inbound::Frame(frame)) => Command::Frame {
-                id,
-                frame,
-                received: Instant::now(),
-            },
-            Ok(Inbound::End) => Command::End { id },
-            Ok(Inbound::Calibrate(calibration)) => Command::Calibrate { id, calibration },
-            Ok(Inbound::Start(_)) => Command::Reject {
-                id,
-                error: ServiceError::invalid_message("the session is already started"),
-            },
-            Err(error) => Command::Reject { id, error },
-        };
-        // A closed store means shutdown; the session's output stream ends on its own.
-        let _ = self.commands.send(command).await;
-    }
-
-    pub fn disconnected(&self, id: SessionId) {
-        let _ = self.control.send(Command::Disconnected { id });
-    }
-
-    /// A guard that reports the session disconnected when dropped (a cancelled or finished
-    /// front end); harmless after the session already closed.
-    pub fn guard(&self, id: SessionId) -> SessionGuard {
-        SessionGuard {
-            id,
-            store: self.clone(),
-        }
-    }
-
-    /// Drains every session; returns when none is left (or the store has stopped).
-    pub async fn drain(&self) {
-        let (done, finished) = oneshot::channel();
-        if self.control.send(Command::Drain { done }).is_ok() {
-            let _ = finished.await;
-        }
-    }
-}
-
-pub struct SessionGuard {
-    id: SessionId,
-    store: StoreHandle,
-}
-
-impl Drop for SessionGuard {
-    fn drop(&mut self) {
-        self.store.disconnected(self.id);
-    }
-}
-
-/// Everything the store needs to run.
-pub struct StoreParts {
-    pub limits: Limits,
-    pub model: Arc<Model>,
-    pub model_info: Arc<ModelInfo>,
-    pub body: Arc<BodyModel>,
-    pub metrics: Arc<Metrics>,
-    pub readiness: Arc<Readiness>,
-}
+use super::{
+    Command, Event, SessionId, StoreHandle, StoreParts, COMMAND_CAPACITY, OUTBOUND_CAPACITY,
+};
 
 /// Starts the worker threads and the store task.
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
