@@ -1,0 +1,14 @@
+//! hmdposer-loadtest: real-time load on the streaming service (sessions paced at the device
+//! rate, measured send->pose) and a tract-versus-onnxruntime model benchmark.
+
+pub mod cli;
+pub mod error;
+pub mod model_bench;
+pub mod ramp;
+pub mod run;
+pub mod server;
+pub mod session;
+pub mod stats;
+pub mod svg;
+
+pub use error::LoadtestError;

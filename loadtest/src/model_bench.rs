@@ -1,0 +1,244 @@
+//! `hmdposer-loadtest model`: the same ONNX stepped through the project's runtime (tract, state
+//! fed back) and through onnxruntime (tools/model/bench_ort.py), side by side.
+
+use std::io::{Read, Write};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use hmdposer::model::{LstmState, Model, StepRequest, FEATURES_PER_FRAME};
+use serde::{Deserialize, Serialize};
+
+use crate::error::LoadtestError;
+
+/// Untimed calls before measuring (the first one optimises the plan for the batch size).
+const WARM_UP_CALLS: usize = 3;
+/// At least this many timed calls, however long they take.
+const MIN_CALLS: usize = 3;
+
+#[derive(Debug, Clone)]
+pub struct ModelBenchSpec {
+    pub model_dir: PathBuf,
+    pub batches: Vec<usize>,
+    pub frames_per_call: usize,
+    /// onnxruntime intra-op threads; tract runs one thread per worker, as the server does.
+    pub threads: usize,
+    /// Timed seconds per batch size and runtime.
+    pub seconds: f64,
+    pub python: String,
+    pub ort_script: PathBuf,
+}
+
+/// One batch size on one runtime.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BenchRow {
+    pub batch: usize,
+    pub frames_per_call: usize,
+    pub calls: usize,
+    pub ms_per_call: f64,
+    pub frames_per_s: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ModelBenchReport {
+    pub model_dir: PathBuf,
+    pub frames_per_call: usize,
+    pub ort_threads: usize,
+    pub seconds_per_batch: f64,
+    pub tract: Vec<BenchRow>,
+    pub ort: Vec<BenchRow>,
+    /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
+    pub ort_skipped: Option<String>,
+}
+
+/// Deterministic, bounded feature values: dense kernels take the same time whatever they hold,
+/// but they must be finite for the runtime's output checks.
+fn features(batch: usize, frames: usize) -> Vec<Vec<f32>> {
+    (0..batch)
+        .map(|b| {
+            (0..frames * FEATURES_PER_FRAME)
+                .map(|i| ((b * 7919 + i) as f32 * 0.013).sin() * 0.5)
+                .collect()
+        })
+        .collect()
+}
+
+/// Times `worker.step` for each batch size with every session's state fed back.
+pub fn bench_tract(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, LoadtestError> {
+    let model = Model::load(&spec.model_dir)?;
+    let mut worker = model.worker();
+    let mut rows = Vec::new();
+    for &batch in &spec.batches {
+        let inputs = features(batch, spec.frames_per_call);
+        let mut states = vec![LstmState::zeros(model.state_len()); batch];
+        let mut step = |states: &mut [LstmState]| {
+            let mut requests: Vec<StepRequest<'_>> = inputs
+                .iter()
+                .zip(states.iter_mut())
+                .map(|(features, state)| StepRequest { features, state })
+                .collect();
+            worker.step(spec.frames_per_call, &mut requests).map(|_| ())
+        };
+        for _ in 0..WARM_UP_CALLS {
+            step(&mut states)?;
+        }
+        let budget = Duration::from_secs_f64(spec.seconds);
+        let began = Instant::now();
+        let mut calls = 0;
+        while calls < MIN_CALLS || began.elapsed() < budget {
+            step(&mut states)?;
+            calls += 1;
+        }
+        rows.push(row(batch, spec.frames_per_call, calls, began.elapsed()));
+    }
+    Ok(rows)
+}
+
+fn row(batch: usize, frames_per_call: usize, calls: usize, elapsed: Duration) -> BenchRow {
+    let ms_per_call = elapsed.as_secs_f64() * 1e3 / calls as f64;
+    BenchRow {
+        batch,
+        frames_per_call,
+        calls,
+        ms_per_call,
+        frames_per_s: (batch * frames_per_call) as f64 / (ms_per_call / 1e3),
+    }
+}
+
+/// Runs tools/model/bench_ort.py with the same sizes; Err says why onnxruntime was skipped.
+pub fn bench_ort(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, String> {
+    let mut command = Command::new(&spec.python);
+    command
+        .arg(&spec.ort_script)
+        .arg(&spec.model_dir)
+        .arg("--batch")
+        .args(spec.batches.iter().map(|b| b.to_string()))
+        .args(["--threads", &spec.threads.to_string()])
+        .args(["--frames-per-call", &spec.frames_per_call.to_string()])
+        .args(["--seconds", &spec.seconds.to_string()])
+        .args(["--json", "-"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    let mut child = command
+        .spawn()
+        .map_err(|e| format!("cannot run {}: {e}", spec.python))?;
+    // Drained on their own threads so a full pipe can never stall the child.
+    let drain = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            bytes
+        })
+    };
+    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    // Loading plus every batch size's budget, generously; a hung interpreter must not hang us.
+    let patience = Duration::from_secs_f64(60.0 + 3.0 * spec.seconds * spec.batches.len() as f64);
+    let began = Instant::now();
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break status,
+            Ok(None) if began.elapsed() > patience => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!("bench_ort.py took longer than {patience:?}"));
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(100)),
+            Err(e) => return Err(format!("waiting for bench_ort.py: {e}")),
+        }
+    };
+    let stdout = stdout.join().unwrap_or_default();
+    let stderr = stderr.join().unwrap_or_default();
+    if !status.success() {
+        let stderr = String::from_utf8_lossy(&stderr);
+        let last = stderr.lines().last().unwrap_or("no message").to_owned();
+        return Err(format!("bench_ort.py failed ({status}): {last}"));
+    }
+    serde_json::from_slice(&stdout).map_err(|e| format!("bench_ort.py output: {e}"))
+}
+
+/// Both halves; onnxruntime's absence is reported, not an error.
+pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestError> {
+    let tract = bench_tract(spec)?;
+    let (ort, ort_skipped) = match bench_ort(spec) {
+        Ok(rows) => (rows, None),
+        Err(reason) => (Vec::new(), Some(reason)),
+    };
+    Ok(ModelBenchReport {
+        model_dir: spec.model_dir.clone(),
+        frames_per_call: spec.frames_per_call,
+        ort_threads: spec.threads,
+        seconds_per_batch: spec.seconds,
+        tract,
+        ort,
+        ort_skipped,
+    })
+}
+
+pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "{}: {} frame(s) per call; tract 1 thread, onnxruntime {} thread(s)",
+        report.model_dir.display(),
+        report.frames_per_call,
+        report.ort_threads
+    )?;
+    writeln!(
+        out,
+        "{:>6} {:>14} {:>12} {:>12} {:>10} {:>16}",
+        "batch", "tract ms/call", "frames/s", "ORT ms/call", "frames/s", "tract/ORT fps"
+    )?;
+    for t in &report.tract {
+        let ort = report.ort.iter().find(|o| o.batch == t.batch);
+        let (ort_ms, ort_fps, ratio) = match ort {
+            Some(o) => (
+                format!("{:.3}", o.ms_per_call),
+                format!("{:.0}", o.frames_per_s),
+                format!("{:.2}", t.frames_per_s / o.frames_per_s),
+            ),
+            None => ("-".into(), "-".into(), "-".into()),
+        };
+        writeln!(
+            out,
+            "{:>6} {:>14.3} {:>12.0} {:>12} {:>10} {:>16}",
+            t.batch, t.ms_per_call, t.frames_per_s, ort_ms, ort_fps, ratio
+        )?;
+    }
+    if let Some(reason) = &report.ort_skipped {
+        writeln!(out, "onnxruntime skipped: {reason}")?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_convert_time_to_throughput() {
+        let r = row(8, 2, 10, Duration::from_millis(50));
+        assert!((r.ms_per_call - 5.0).abs() < 1e-9);
+        assert!((r.frames_per_s - 3200.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn table_marks_a_skipped_runtime() {
+        let report = ModelBenchReport {
+            model_dir: "m".into(),
+            frames_per_call: 1,
+            ort_threads: 1,
+            seconds_per_batch: 1.0,
+            tract: vec![row(1, 1, 10, Duration::from_millis(10))],
+            ort: vec![],
+            ort_skipped: Some("no onnxruntime".into()),
+        };
+        let mut out = Vec::new();
+        print_table(&report, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(text.contains("onnxruntime skipped: no onnxruntime"), "{text}");
+        assert!(text.lines().nth(2).unwrap().trim_start().starts_with('1'), "{text}");
+    }
+}

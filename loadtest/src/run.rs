@@ -1,0 +1,334 @@
+//! `hmdposer-loadtest run`: N concurrent sessions against one server, their per-session reports
+//! and the aggregate across them, printed for people and serialised for machines.
+
+use std::io::Write;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Duration;
+
+use hmdposer::client::demo::demo_frames;
+use hmdposer::client::transport::WsEncoding;
+use hmdposer::frame::Frame;
+use serde::Serialize;
+use tokio::time::Instant;
+
+use crate::error::{arg_error, LoadtestError};
+use crate::session::{self, ServerTimings, SessionOutcome, SessionPlan, SessionReport};
+use crate::stats::{mean, LatencySummary};
+
+/// The demo motion repeats every 20 s (its 0.25, 0.2 and 0.5 Hz components all complete whole
+/// cycles), so looping 20 s of it has no seam.
+pub const DEMO_PERIOD_S: f64 = 20.0;
+/// Time between the last acceptance and the first frame, so no session starts mid-setup.
+const START_MARGIN: Duration = Duration::from_millis(50);
+
+/// The motion every session streams (each from its own offset): a recording or the demo.
+pub fn load_motion(recording: Option<&Path>, rate_hz: f64) -> Result<Vec<Frame>, LoadtestError> {
+    let motion = match recording {
+        Some(path) => hmdposer::replay::read_recording(path)?,
+        None => demo_frames(DEMO_PERIOD_S, rate_hz),
+    };
+    if motion.is_empty() {
+        return Err(arg_error("frames", "the recording has no frames"));
+    }
+    Ok(motion)
+}
+
+/// One load: how many sessions, where, for how long, at which device rate.
+#[derive(Debug, Clone)]
+pub struct LoadSpec {
+    pub url: String,
+    pub encoding: WsEncoding,
+    pub sessions: usize,
+    pub duration: Duration,
+    pub rate_hz: f64,
+    pub budget: Duration,
+    pub motion: Arc<Vec<Frame>>,
+}
+
+impl LoadSpec {
+    /// Session `i` of `n`: phases spread evenly over one device period and motion offsets
+    /// spread evenly over the motion, so the sessions neither tick in lockstep nor move alike.
+    fn plan(&self, index: usize) -> SessionPlan {
+        let n = self.sessions.max(1);
+        let period = Duration::from_secs_f64(1.0 / self.rate_hz);
+        SessionPlan {
+            index,
+            url: self.url.clone(),
+            encoding: self.encoding,
+            rate_hz: self.rate_hz,
+            frames: (self.duration.as_secs_f64() * self.rate_hz).round() as usize,
+            motion: Arc::clone(&self.motion),
+            motion_offset: index * self.motion.len() / n,
+            phase: period.mul_f64(index as f64 / n as f64),
+            budget: self.budget,
+        }
+    }
+
+    /// The transport as reports name it.
+    pub fn transport(&self) -> &'static str {
+        match (self.url.starts_with("grpc://"), self.encoding) {
+            (true, _) => "grpc",
+            (false, WsEncoding::Json) => "ws-json",
+            (false, WsEncoding::Protobuf) => "ws-protobuf",
+        }
+    }
+}
+
+/// Across all sessions of a run.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Aggregate {
+    pub sessions_streamed: usize,
+    pub sessions_refused: usize,
+    /// Slowest session's pose rate (a streamed session with under two poses counts as 0).
+    pub min_rate_hz: f64,
+    pub mean_rate_hz: f64,
+    /// Percentiles over every pose of every session.
+    pub latency: Option<LatencySummary>,
+    pub late_ticks: usize,
+    pub missing_ticks: u64,
+    pub poses: usize,
+    /// In-band server errors, plus sessions that did not close normally.
+    pub errors: usize,
+    pub unclean_closes: usize,
+    /// Pose-weighted means of the server's own timings.
+    pub server_timings: ServerTimings,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport {
+    pub url: String,
+    pub transport: &'static str,
+    pub sessions: usize,
+    pub rate_hz: f64,
+    pub duration_s: f64,
+    pub budget_ms: f64,
+    pub aggregate: Aggregate,
+    pub per_session: Vec<SessionReport>,
+}
+
+/// Connects all sessions at once, starts them on a common clock and waits for all to finish.
+pub async fn run_load(spec: &LoadSpec) -> RunReport {
+    let plans: Vec<SessionPlan> = (0..spec.sessions).map(|i| spec.plan(i)).collect();
+    let connecting: Vec<_> = plans
+        .iter()
+        .cloned()
+        .map(|plan| tokio::spawn(async move { session::connect(&plan).await }))
+        .collect();
+    let mut connections = Vec::with_capacity(plans.len());
+    for task in connecting {
+        connections.push(
+            task.await
+                .unwrap_or_else(|e| Err(format!("connect task failed: {e}"))),
+        );
+    }
+    let epoch = Instant::now() + START_MARGIN;
+    let mut running = Vec::with_capacity(plans.len());
+    for (plan, connection) in plans.into_iter().zip(connections) {
+        let index = plan.index;
+        running.push(match connection {
+            Ok(connection) => Ok(tokio::spawn(session::drive(plan, connection, epoch))),
+            Err(reason) => Err(SessionOutcome::refused(index, reason)),
+        });
+    }
+    let mut outcomes = Vec::with_capacity(running.len());
+    for (index, task) in running.into_iter().enumerate() {
+        outcomes.push(match task {
+            Ok(handle) => handle.await.unwrap_or_else(|e| {
+                SessionOutcome::refused(index, format!("session task failed: {e}"))
+            }),
+            Err(refused) => refused,
+        });
+    }
+    RunReport {
+        url: spec.url.clone(),
+        transport: spec.transport(),
+        sessions: spec.sessions,
+        rate_hz: spec.rate_hz,
+        duration_s: spec.duration.as_secs_f64(),
+        budget_ms: spec.budget.as_secs_f64() * 1e3,
+        aggregate: aggregate(&outcomes),
+        per_session: outcomes.into_iter().map(|o| o.report).collect(),
+    }
+}
+
+/// Merges the sessions: latency percentiles over all poses, rates per session.
+pub fn aggregate(outcomes: &[SessionOutcome]) -> Aggregate {
+    let streamed: Vec<&SessionOutcome> = outcomes
+        .iter()
+        .filter(|o| o.report.refused.is_none())
+        .collect();
+    let rates: Vec<f64> = streamed
+        .iter()
+        .map(|o| o.report.rate_hz.unwrap_or(0.0))
+        .collect();
+    let mut latencies: Vec<u64> = streamed
+        .iter()
+        .flat_map(|o| o.latencies_us.iter().copied())
+        .collect();
+    let poses: usize = streamed.iter().map(|o| o.report.poses).sum();
+    let sums = streamed.iter().fold([0.0; 3], |mut acc, o| {
+        for (a, s) in acc.iter_mut().zip(o.timing_sums) {
+            *a += s;
+        }
+        acc
+    });
+    let unclean_closes = streamed.iter().filter(|o| !o.report.clean_close).count();
+    Aggregate {
+        sessions_streamed: streamed.len(),
+        sessions_refused: outcomes.len() - streamed.len(),
+        min_rate_hz: rates.iter().copied().reduce(f64::min).unwrap_or(0.0),
+        mean_rate_hz: mean(rates.iter().sum(), rates.len()),
+        latency: LatencySummary::from_micros(&mut latencies),
+        late_ticks: streamed.iter().map(|o| o.report.late_ticks).sum(),
+        missing_ticks: streamed.iter().map(|o| o.report.missing_ticks).sum(),
+        poses,
+        errors: streamed.iter().map(|o| o.report.errors).sum::<usize>() + unclean_closes,
+        unclean_closes,
+        server_timings: ServerTimings {
+            queue_us: mean(sums[0], poses),
+            inference_us: mean(sums[1], poses),
+            total_us: mean(sums[2], poses),
+        },
+    }
+}
+
+/// Per-session rows printed in full up to this many sessions; beyond, the slowest ones.
+const FULL_TABLE: usize = 16;
+
+fn latency_cells(latency: Option<&LatencySummary>) -> String {
+    match latency {
+        Some(l) => format!(
+            "{:>7.2} {:>7.2} {:>7.2} {:>7.2}",
+            l.p50_ms, l.p95_ms, l.p99_ms, l.max_ms
+        ),
+        None => format!("{:>7} {:>7} {:>7} {:>7}", "-", "-", "-", "-"),
+    }
+}
+
+/// The human summary of a run.
+pub fn print_run(report: &RunReport, out: &mut impl Write) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "{} sessions over {} ({}), {} Hz input for {:.1} s, budget {:.0} ms",
+        report.sessions,
+        report.url,
+        report.transport,
+        report.rate_hz,
+        report.duration_s,
+        report.budget_ms
+    )?;
+    let mut rows: Vec<&SessionReport> = report.per_session.iter().collect();
+    if rows.len() > FULL_TABLE {
+        rows.sort_by(|a, b| a.rate_hz.unwrap_or(0.0).total_cmp(&b.rate_hz.unwrap_or(0.0)));
+        rows.truncate(5);
+        writeln!(out, "the 5 slowest sessions:")?;
+    }
+    writeln!(
+        out,
+        "{:>7} {:>8} {:>7} {:>7} {:>7} {:>7} {:>6} {:>7} {:>6}  closed",
+        "session", "rate Hz", "p50 ms", "p95 ms", "p99 ms", "max ms", "late", "missing", "errors"
+    )?;
+    for s in rows {
+        if let Some(reason) = &s.refused {
+            writeln!(out, "{:>7} refused: {reason}", s.index)?;
+            continue;
+        }
+        writeln!(
+            out,
+            "{:>7} {:>8.2} {} {:>6} {:>7} {:>6}  {}",
+            s.index,
+            s.rate_hz.unwrap_or(0.0),
+            latency_cells(s.latency.as_ref()),
+            s.late_ticks,
+            s.missing_ticks,
+            s.errors,
+            s.closed
+        )?;
+        for sample in &s.error_samples {
+            writeln!(out, "{:>7}   error {sample}", "")?;
+        }
+    }
+    let a = &report.aggregate;
+    writeln!(
+        out,
+        "all: {} streamed, {} refused; rate min {:.2} / mean {:.2} Hz; {} poses",
+        a.sessions_streamed, a.sessions_refused, a.min_rate_hz, a.mean_rate_hz, a.poses
+    )?;
+    match &a.latency {
+        Some(l) => writeln!(
+            out,
+            "     latency send->pose p50 {:.2} / p95 {:.2} / p99 {:.2} / max {:.2} ms (mean {:.2})",
+            l.p50_ms, l.p95_ms, l.p99_ms, l.max_ms, l.mean_ms
+        )?,
+        None => writeln!(out, "     no latency samples")?,
+    }
+    writeln!(
+        out,
+        "     late {} (> {:.0} ms), missing ticks {}, errors {} ({} unclean closes)",
+        a.late_ticks, report.budget_ms, a.missing_ticks, a.errors, a.unclean_closes
+    )?;
+    let t = &a.server_timings;
+    writeln!(
+        out,
+        "     server timings (means): queue {:.0} us, inference {:.0} us, total {:.0} us",
+        t.queue_us, t.inference_us, t.total_us
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn outcome(index: usize, rate: f64, latencies_ms: &[u64], total_us: f64) -> SessionOutcome {
+        SessionOutcome {
+            report: SessionReport {
+                index,
+                poses: latencies_ms.len(),
+                rate_hz: Some(rate),
+                clean_close: true,
+                ..SessionReport::default()
+            },
+            latencies_us: latencies_ms.iter().map(|ms| ms * 1000).collect(),
+            timing_sums: [0.0, 0.0, total_us],
+        }
+    }
+
+    #[test]
+    fn aggregate_merges_sessions() {
+        let outcomes = vec![
+            outcome(0, 60.0, &[1, 2, 3, 4], 400.0),
+            outcome(1, 58.0, &[5, 6, 7, 8, 9, 10], 1600.0),
+            SessionOutcome::refused(2, "resource_exhausted".into()),
+        ];
+        let a = aggregate(&outcomes);
+        assert_eq!((a.sessions_streamed, a.sessions_refused), (2, 1));
+        assert_eq!((a.min_rate_hz, a.mean_rate_hz), (58.0, 59.0));
+        let l = a.latency.unwrap();
+        // The merged samples are 1..=10 ms: percentiles of the union, not means of sessions.
+        assert_eq!((l.count, l.p50_ms, l.p95_ms, l.max_ms), (10, 5.0, 10.0, 10.0));
+        assert_eq!(a.poses, 10);
+        assert_eq!(a.server_timings.total_us, 200.0);
+        assert_eq!(a.errors, 0);
+    }
+
+    #[test]
+    fn plans_spread_phase_and_motion() {
+        let spec = LoadSpec {
+            url: "grpc://127.0.0.1:1".into(),
+            encoding: WsEncoding::Json,
+            sessions: 4,
+            duration: Duration::from_secs(2),
+            rate_hz: 90.0,
+            budget: Duration::from_millis(33),
+            motion: Arc::new(demo_frames(DEMO_PERIOD_S, 90.0)),
+        };
+        let plans: Vec<SessionPlan> = (0..4).map(|i| spec.plan(i)).collect();
+        assert!(plans.iter().all(|p| p.frames == 180));
+        assert_eq!(plans[0].phase, Duration::ZERO);
+        assert!(plans[3].phase < Duration::from_secs_f64(1.0 / 90.0));
+        assert!(plans[2].phase > plans[1].phase);
+        assert_eq!(plans[2].motion_offset, 900);
+        assert_eq!(spec.transport(), "grpc");
+    }
+}
