@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::Context;
 use clap::Parser;
-use hmdposer_loadtest::cli::{Cli, Command, RampArgs, RunArgs, Target};
+use hmdposer_loadtest::cli::{Cli, Command, ModelArgs, RampArgs, RunArgs, Target};
 use hmdposer_loadtest::model_bench::{bench_models, print_table};
 use hmdposer_loadtest::ramp::run_ramp;
 use hmdposer_loadtest::run::{print_run, run_load};
@@ -75,30 +75,29 @@ async fn ramp(args: RampArgs) -> anyhow::Result<()> {
     finish(target).await
 }
 
+/// Runs an async command on a fresh multi-threaded runtime.
+fn block_on(command: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the async runtime")?
+        .block_on(command)
+}
+
+fn model(args: ModelArgs) -> anyhow::Result<()> {
+    let spec = args.bench_spec()?;
+    let report = bench_models(&spec)?;
+    print_table(&report, &mut std::io::stdout().lock())?;
+    if let Some(path) = &args.json {
+        write_json(path, &report)?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
-    let cli = Cli::parse();
-    match cli.command {
-        Command::Model(args) => {
-            let spec = args.bench_spec()?;
-            let report = bench_models(&spec)?;
-            print_table(&report, &mut std::io::stdout().lock())?;
-            if let Some(path) = &args.json {
-                write_json(path, &report)?;
-            }
-            Ok(())
-        }
-        command => {
-            let runtime = tokio::runtime::Builder::new_multi_thread()
-                .enable_all()
-                .build()
-                .context("starting the async runtime")?;
-            runtime.block_on(async move {
-                match command {
-                    Command::Run(args) => run(args).await,
-                    Command::Ramp(args) => ramp(args).await,
-                    Command::Model(_) => unreachable!("handled above"),
-                }
-            })
-        }
+    match Cli::parse().command {
+        Command::Run(args) => block_on(run(args)),
+        Command::Ramp(args) => block_on(ramp(args)),
+        Command::Model(args) => model(args),
     }
 }
