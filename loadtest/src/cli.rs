@@ -44,7 +44,11 @@ pub enum Command {
 #[derive(Debug, Clone, clap::Args)]
 pub struct TargetArgs {
     /// A running server: grpc://host:port or ws://host:port/v1/track.
-    #[arg(long, required_unless_present = "serve_model", conflicts_with = "serve_model")]
+    #[arg(
+        long,
+        required_unless_present = "serve_model",
+        conflicts_with = "serve_model"
+    )]
     pub url: Option<String>,
 
     /// WebSocket only: send protobuf binary frames instead of JSON text.
@@ -196,7 +200,10 @@ fn within(flag: &'static str, value: f64, min: f64, max: f64) -> Result<f64, Loa
     if value.is_finite() && (min..=max).contains(&value) {
         Ok(value)
     } else {
-        Err(arg_error(flag, format!("must be in {min}..={max}, got {value}")))
+        Err(arg_error(
+            flag,
+            format!("must be in {min}..={max}, got {value}"),
+        ))
     }
 }
 
@@ -204,7 +211,10 @@ fn count(flag: &'static str, value: usize, max: usize) -> Result<usize, Loadtest
     if (1..=max).contains(&value) {
         Ok(value)
     } else {
-        Err(arg_error(flag, format!("must be in 1..={max}, got {value}")))
+        Err(arg_error(
+            flag,
+            format!("must be in 1..={max}, got {value}"),
+        ))
     }
 }
 
@@ -253,7 +263,13 @@ impl TargetArgs {
 }
 
 impl StreamArgs {
-    fn load(&self, url: &str, encoding: WsEncoding, sessions: usize, duration_s: f64) -> Result<LoadSpec, LoadtestError> {
+    fn load(
+        &self,
+        url: &str,
+        encoding: WsEncoding,
+        sessions: usize,
+        duration_s: f64,
+    ) -> Result<LoadSpec, LoadtestError> {
         let rate_hz = within("rate-hz", self.rate_hz, 24.0, 240.0)?;
         let budget_ms = within("budget-ms", self.budget_ms, 1.0, 10_000.0)?;
         Ok(LoadSpec {
@@ -289,7 +305,10 @@ impl RampArgs {
         count("max", self.max, MAX_SESSIONS)?;
         count("step", self.step, MAX_SESSIONS)?;
         if self.max < self.start {
-            return Err(arg_error("max", format!("must be at least --start {}", self.start)));
+            return Err(arg_error(
+                "max",
+                format!("must be at least --start {}", self.start),
+            ));
         }
         let duration = within("step-duration-s", self.step_duration_s, 0.5, MAX_DURATION_S)?;
         within("min-rate-hz", self.min_rate_hz, 0.0, 240.0)?;
@@ -312,9 +331,12 @@ impl RampArgs {
     pub fn ramp_spec(&self, target: &Target) -> Result<RampSpec, LoadtestError> {
         self.check()?;
         Ok(RampSpec {
-            load: self
-                .stream
-                .load(&target.url, target.encoding, self.start, self.step_duration_s)?,
+            load: self.stream.load(
+                &target.url,
+                target.encoding,
+                self.start,
+                self.step_duration_s,
+            )?,
             start: self.start,
             step: self.step,
             max: self.max,
@@ -357,15 +379,24 @@ mod tests {
 
     #[test]
     fn bounds_are_enforced() {
-        let Command::Run(run) = parse(&["run", "--url", "grpc://127.0.0.1:1", "--sessions", "5000"])
-            .unwrap()
-            .command
+        let Command::Run(run) =
+            parse(&["run", "--url", "grpc://127.0.0.1:1", "--sessions", "5000"])
+                .unwrap()
+                .command
         else {
             panic!("not run")
         };
         assert!(run.check().unwrap_err().to_string().contains("--sessions"));
         let Command::Ramp(ramp) = parse(&[
-            "ramp", "--url", "grpc://127.0.0.1:1", "--start", "1", "--step", "1", "--max", "100",
+            "ramp",
+            "--url",
+            "grpc://127.0.0.1:1",
+            "--start",
+            "1",
+            "--step",
+            "1",
+            "--max",
+            "100",
         ])
         .unwrap()
         .command
@@ -380,6 +411,15 @@ mod tests {
         assert!(parse(&["run"]).is_err());
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--serve-model", "m"]).is_err());
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--workers", "2"]).is_err());
-        assert!(parse(&["run", "--serve-model", "m", "--transport", "ws", "--workers", "2"]).is_ok());
+        assert!(parse(&[
+            "run",
+            "--serve-model",
+            "m",
+            "--transport",
+            "ws",
+            "--workers",
+            "2"
+        ])
+        .is_ok());
     }
 }

@@ -21,7 +21,10 @@ fn write_json(path: &Path, value: &impl serde::Serialize) -> anyhow::Result<()> 
 
 async fn finish(target: Target) -> anyhow::Result<()> {
     if let Some(server) = target.server {
-        server.stop().await.context("stopping the in-process server")?;
+        server
+            .stop()
+            .await
+            .context("stopping the in-process server")?;
     }
     Ok(())
 }
@@ -54,8 +57,14 @@ async fn ramp(args: RampArgs) -> anyhow::Result<()> {
     })
     .await;
     match report.knee {
-        Some(knee) => println!("knee: {knee} sessions met every criterion; stopped: {}", report.stopped),
-        None => println!("knee: none (the first step failed); stopped: {}", report.stopped),
+        Some(knee) => println!(
+            "knee: {knee} sessions met every criterion; stopped: {}",
+            report.stopped
+        ),
+        None => println!(
+            "knee: none (the first step failed); stopped: {}",
+            report.stopped
+        ),
     }
     if let Some(path) = &args.svg {
         let points: Vec<_> = report.steps.iter().map(|s| s.plot_point()).collect();

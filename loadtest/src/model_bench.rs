@@ -133,8 +133,18 @@ pub fn bench_ort(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, String> {
             bytes
         })
     };
-    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
-    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let stdout = drain(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let stderr = drain(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
     // Loading plus every batch size's budget, generously; a hung interpreter must not hang us.
     let patience = Duration::from_secs_f64(60.0 + 3.0 * spec.seconds * spec.batches.len() as f64);
     let began = Instant::now();
@@ -238,7 +248,13 @@ mod tests {
         let mut out = Vec::new();
         print_table(&report, &mut out).unwrap();
         let text = String::from_utf8(out).unwrap();
-        assert!(text.contains("onnxruntime skipped: no onnxruntime"), "{text}");
-        assert!(text.lines().nth(2).unwrap().trim_start().starts_with('1'), "{text}");
+        assert!(
+            text.contains("onnxruntime skipped: no onnxruntime"),
+            "{text}"
+        );
+        assert!(
+            text.lines().nth(2).unwrap().trim_start().starts_with('1'),
+            "{text}"
+        );
     }
 }

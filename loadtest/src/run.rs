@@ -220,7 +220,11 @@ pub fn print_run(report: &RunReport, out: &mut impl Write) -> std::io::Result<()
     )?;
     let mut rows: Vec<&SessionReport> = report.per_session.iter().collect();
     if rows.len() > FULL_TABLE {
-        rows.sort_by(|a, b| a.rate_hz.unwrap_or(0.0).total_cmp(&b.rate_hz.unwrap_or(0.0)));
+        rows.sort_by(|a, b| {
+            a.rate_hz
+                .unwrap_or(0.0)
+                .total_cmp(&b.rate_hz.unwrap_or(0.0))
+        });
         rows.truncate(5);
         writeln!(out, "the 5 slowest sessions:")?;
     }
@@ -306,7 +310,10 @@ mod tests {
         assert_eq!((a.min_rate_hz, a.mean_rate_hz), (58.0, 59.0));
         let l = a.latency.unwrap();
         // The merged samples are 1..=10 ms: percentiles of the union, not means of sessions.
-        assert_eq!((l.count, l.p50_ms, l.p95_ms, l.max_ms), (10, 5.0, 10.0, 10.0));
+        assert_eq!(
+            (l.count, l.p50_ms, l.p95_ms, l.max_ms),
+            (10, 5.0, 10.0, 10.0)
+        );
         assert_eq!(a.poses, 10);
         assert_eq!(a.server_timings.total_us, 200.0);
         assert_eq!(a.errors, 0);

@@ -188,7 +188,11 @@ fn url_host(url: &str) -> Option<&str> {
     if let Some(bracketed) = authority.strip_prefix('[') {
         return bracketed.split(']').next();
     }
-    Some(authority.rsplit_once(':').map_or(authority, |(host, _)| host))
+    Some(
+        authority
+            .rsplit_once(':')
+            .map_or(authority, |(host, _)| host),
+    )
 }
 
 /// Refuses URLs whose host is not loopback unless `allow_remote`: a load test is a flood of

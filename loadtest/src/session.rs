@@ -166,7 +166,8 @@ fn is_clean_close(how: &str) -> bool {
 /// Streams the plan over an accepted connection; the schedule starts at `epoch` + phase.
 pub async fn drive(plan: SessionPlan, connection: Connection, epoch: Instant) -> SessionOutcome {
     let Connection { send, mut receive } = connection;
-    let sent: Arc<Vec<AtomicU64>> = Arc::new((0..plan.frames).map(|_| AtomicU64::new(UNSENT)).collect());
+    let sent: Arc<Vec<AtomicU64>> =
+        Arc::new((0..plan.frames).map(|_| AtomicU64::new(UNSENT)).collect());
     let period = Duration::from_secs_f64(1.0 / plan.rate_hz);
     let first_due = epoch + plan.phase;
     let sender = {
@@ -209,7 +210,9 @@ pub async fn drive(plan: SessionPlan, connection: Connection, epoch: Instant) ->
             Received::Message(JsonServerMessage::Error(e)) => {
                 report.errors += 1;
                 if report.error_samples.len() < ERROR_SAMPLES {
-                    report.error_samples.push(format!("{}: {}", e.code, e.message));
+                    report
+                        .error_samples
+                        .push(format!("{}: {}", e.code, e.message));
                 }
             }
             Received::Message(JsonServerMessage::Notice(n)) => {
@@ -313,8 +316,11 @@ impl Tally {
         report.missing_ticks = self.received.iter().filter(|seen| !**seen).count() as u64;
         report.tick_gaps = self.tick_gaps;
         report.out_of_order = self.out_of_order;
-        report.rate_hz =
-            achieved_rate_hz(self.poses, self.first_ns as f64 * 1e-9, self.last_ns as f64 * 1e-9);
+        report.rate_hz = achieved_rate_hz(
+            self.poses,
+            self.first_ns as f64 * 1e-9,
+            self.last_ns as f64 * 1e-9,
+        );
         report.late_ticks = self.late;
         report.unattributed_poses = self.unattributed;
         let [queue, inference, total] = self.timing_sums;

@@ -78,7 +78,10 @@ mod tests {
         let mut samples: Vec<u64> = (1..=100).rev().map(|v| v * 1000).collect();
         let s = LatencySummary::from_micros(&mut samples).unwrap();
         assert_eq!(s.count, 100);
-        assert_eq!((s.p50_ms, s.p95_ms, s.p99_ms, s.max_ms), (50.0, 95.0, 99.0, 100.0));
+        assert_eq!(
+            (s.p50_ms, s.p95_ms, s.p99_ms, s.max_ms),
+            (50.0, 95.0, 99.0, 100.0)
+        );
         assert!((s.mean_ms - 50.5).abs() < 1e-12);
     }
 

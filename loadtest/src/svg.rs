@@ -79,8 +79,18 @@ pub fn ramp_svg(points: &[PlotPoint], min_rate_hz: f64, budget_ms: f64, title: &
     ] {
         axes(&mut svg, panel, max_sessions, label, unit);
     }
-    threshold(&mut svg, &rate, min_rate_hz, &format!("min {min_rate_hz} Hz"));
-    threshold(&mut svg, &latency, budget_ms, &format!("budget {budget_ms} ms"));
+    threshold(
+        &mut svg,
+        &rate,
+        min_rate_hz,
+        &format!("min {min_rate_hz} Hz"),
+    );
+    threshold(
+        &mut svg,
+        &latency,
+        budget_ms,
+        &format!("budget {budget_ms} ms"),
+    );
 
     let series: [(&Panel, &str, &str, fn(&PlotPoint) -> f64); 4] = [
         (&rate, "#1f77b4", "min rate", |p| p.min_rate_hz),
@@ -93,14 +103,20 @@ pub fn ramp_svg(points: &[PlotPoint], min_rate_hz: f64, budget_ms: f64, title: &
             .iter()
             .map(|p| (x(p.sessions), panel.y(value(p))))
             .collect();
-        let path: Vec<String> = coords.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
+        let path: Vec<String> = coords
+            .iter()
+            .map(|(x, y)| format!("{x:.1},{y:.1}"))
+            .collect();
         let _ = writeln!(
             svg,
             r#"<polyline fill="none" stroke="{colour}" stroke-width="2" points="{}"/>"#,
             path.join(" ")
         );
         for (cx, cy) in &coords {
-            let _ = writeln!(svg, r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="3" fill="{colour}"/>"#);
+            let _ = writeln!(
+                svg,
+                r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="3" fill="{colour}"/>"#
+            );
         }
         let legend_y = panel.top + 16.0 * (i % 2) as f64 + 10.0;
         let legend_x = WIDTH - RIGHT + 20.0;
@@ -191,7 +207,11 @@ mod tests {
         let body = svg.split_once("?>").map_or(svg, |(_, b)| b);
         for tag in body.split('<').skip(1) {
             let tag = tag.split('>').next().unwrap_or_default();
-            let name = tag.trim_start_matches('/').split_whitespace().next().unwrap_or_default();
+            let name = tag
+                .trim_start_matches('/')
+                .split_whitespace()
+                .next()
+                .unwrap_or_default();
             if tag.starts_with('/') {
                 if open.pop() != Some(name.to_owned()) {
                     return false;

@@ -55,11 +55,18 @@ fn assert_real_time(report: &RunReport) {
         assert_eq!(s.errors, 0, "{:?}", s.error_samples);
         assert!(s.clean_close, "session {} closed: {}", s.index, s.closed);
         let rate = s.rate_hz.expect("a rate");
-        assert!((55.0..65.0).contains(&rate), "session {} at {rate} Hz", s.index);
+        assert!(
+            (55.0..65.0).contains(&rate),
+            "session {} at {rate} Hz",
+            s.index
+        );
         let l = s.latency.expect("latencies");
         assert_eq!(l.count, 120);
         assert!(l.p50_ms > 0.0);
-        assert!(l.p50_ms <= l.p95_ms && l.p95_ms <= l.p99_ms && l.p99_ms <= l.max_ms, "{l:?}");
+        assert!(
+            l.p50_ms <= l.p95_ms && l.p95_ms <= l.p99_ms && l.p99_ms <= l.max_ms,
+            "{l:?}"
+        );
         assert!(s.server_timings.total_us > 0.0);
     }
     let l = a.latency.expect("merged latencies");
@@ -101,7 +108,11 @@ async fn refused_sessions_are_counted_not_fatal() {
         .unwrap();
     let report = run_load(&spec(server.url(Endpoint::Grpc), WsEncoding::Json, 3, 1.0)).await;
     let a = &report.aggregate;
-    assert_eq!((a.sessions_streamed, a.sessions_refused), (1, 2), "{report:#?}");
+    assert_eq!(
+        (a.sessions_streamed, a.sessions_refused),
+        (1, 2),
+        "{report:#?}"
+    );
     for s in report.per_session.iter().filter(|s| s.refused.is_some()) {
         assert_eq!(s.poses, 0);
     }
@@ -120,7 +131,10 @@ async fn ramp_reports_each_step_and_plots_it() {
     };
     let mut heard = Vec::new();
     let report = run_ramp(&ramp, |step| heard.push(step.sessions)).await;
-    assert_eq!(heard, report.steps.iter().map(|s| s.sessions).collect::<Vec<_>>());
+    assert_eq!(
+        heard,
+        report.steps.iter().map(|s| s.sessions).collect::<Vec<_>>()
+    );
     assert!(!report.steps.is_empty());
     assert_eq!(report.steps[0].sessions, 1);
     for step in &report.steps {
@@ -129,7 +143,11 @@ async fn ramp_reports_each_step_and_plots_it() {
     }
     // The knee is the last step that met the criteria, and every step before it met them.
     match report.knee {
-        Some(knee) => assert!(report.steps.iter().take_while(|s| s.met()).any(|s| s.sessions == knee)),
+        Some(knee) => assert!(report
+            .steps
+            .iter()
+            .take_while(|s| s.met())
+            .any(|s| s.sessions == knee)),
         None => assert!(!report.steps[0].met()),
     }
     let points: Vec<_> = report.steps.iter().map(|s| s.plot_point()).collect();
