@@ -409,6 +409,8 @@ mod tests {
     #[test]
     fn url_and_serve_model_exclude_each_other() {
         assert!(parse(&["run"]).is_err());
+        assert!(parse(&["run", "--url", "grpc://127.0.0.1:1"]).is_ok());
+        assert!(parse(&["ramp", "--url", "ws://127.0.0.1:1/v1/track", "--binary"]).is_ok());
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--serve-model", "m"]).is_err());
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--workers", "2"]).is_err());
         assert!(parse(&[

@@ -101,7 +101,7 @@ impl InProcessServer {
         };
         let (grpc_addr, http_addr) = (local(&grpc)?, local(&http)?);
         let (stop, stopped) = oneshot::channel::<()>();
-        let task = tokio::spawn(hmdposer::service::run(config, grpc, http, async {
+        let task = tokio::spawn(hmdposer::service::run(config, grpc, http, async move {
             let _ = stopped.await;
         }));
         let mut server = InProcessServer {

@@ -173,14 +173,14 @@ pub async fn drive(plan: SessionPlan, connection: Connection, epoch: Instant) ->
     let sender = {
         let (plan, sent) = (plan.clone(), Arc::clone(&sent));
         tokio::spawn(async move {
-            for k in 0..plan.frames {
+            for (k, sent_at) in sent.iter().enumerate() {
                 // Absolute schedule: a late wake-up shortens the next wait instead of shifting
                 // every later frame.
                 tokio::time::sleep_until(first_due + period * k as u32).await;
                 let frame = Inbound::Frame(Box::new(plan.frame(k)));
                 // Stamped before the hand-off, so a pose can never arrive before its frame's
                 // send time is known; the latency includes the client's own queueing.
-                sent[k].store(nanos_since(epoch), Ordering::Release);
+                sent_at.store(nanos_since(epoch), Ordering::Release);
                 if send.send(frame).await.is_err() {
                     return;
                 }
