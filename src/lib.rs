@@ -21,6 +21,7 @@
 pub mod body;
 pub mod client;
 pub mod convention;
+pub mod eval;
 pub mod features;
 pub mod frame;
 pub mod kinematics;

@@ -1,17 +1,19 @@
-//! The `hmdposer` command line: serve, client, replay and kinematics, each a thin shell over
-//! the library.
+//! The `hmdposer` command line: serve, client, replay, kinematics and eval, each a thin shell
+//! over the library.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 
-use hmdposer::body::BodyModel;
+use hmdposer::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use hmdposer::convention::Convention;
+use hmdposer::eval;
 use hmdposer::features::{Scenario, FEATURE_LEN};
-use hmdposer::kinematics::{forward_kinematics, POSE6D_LEN};
-use hmdposer::model::Model;
+use hmdposer::kinematics::POSE6D_LEN;
+use hmdposer::model::{self, Model};
 use hmdposer::npy::{read_npy, write_npy, NdArray};
+use hmdposer::pose::Pose;
 use hmdposer::replay;
 use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
 
@@ -36,6 +38,8 @@ enum Command {
     Replay(ReplayArgs),
     /// Forward kinematics alone: local 6D pose + betas -> 22 joint positions.
     Kinematics(KinematicsArgs),
+    /// The paper's accuracy metrics on held-out clips, streamed as the server runs them.
+    Eval(EvalArgs),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -53,6 +57,27 @@ impl From<ScenarioArg> for Scenario {
             ScenarioArg::Hmd => Scenario::Hmd,
             ScenarioArg::Hmd2Imu => Scenario::Hmd2Imu,
             ScenarioArg::Hmd3Imu => Scenario::Hmd3Imu,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum EvalScenarioArg {
+    Hmd,
+    #[value(name = "hmd-2imu")]
+    Hmd2Imu,
+    #[value(name = "hmd-3imu")]
+    Hmd3Imu,
+    All,
+}
+
+impl EvalScenarioArg {
+    fn scenarios(self) -> Vec<Scenario> {
+        match self {
+            EvalScenarioArg::Hmd => vec![Scenario::Hmd],
+            EvalScenarioArg::Hmd2Imu => vec![Scenario::Hmd2Imu],
+            EvalScenarioArg::Hmd3Imu => vec![Scenario::Hmd3Imu],
+            EvalScenarioArg::All => Scenario::ALL.to_vec(),
         }
     }
 }
@@ -77,9 +102,9 @@ impl From<ConventionArg> for Convention {
 #[derive(clap::Args)]
 #[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames"]))]
 struct ReplayArgs {
-    /// Model directory (model.onnx + manifest.json).
+    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
     #[arg(long)]
-    model: PathBuf,
+    model: Option<PathBuf>,
     /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
     #[arg(long)]
     body_model: Option<PathBuf>,
@@ -116,6 +141,25 @@ struct KinematicsArgs {
     out: PathBuf,
 }
 
+#[derive(clap::Args)]
+struct EvalArgs {
+    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
+    #[arg(long)]
+    body_model: Option<PathBuf>,
+    /// Held-out clips: hmdposer-dataset/1 .npz files (docs/datasets.md); all clips count.
+    #[arg(long, required = true, num_args = 1..)]
+    data: Vec<PathBuf>,
+    /// Which sensor set to feed the network.
+    #[arg(long, value_enum, default_value = "all")]
+    scenario: EvalScenarioArg,
+    /// Also write the numbers as JSON (the layout of tests/fixtures/eval/golden.json).
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Serve(args) => Ok(runtime()?.block_on(hmdposer::service::serve(args))?),
@@ -125,26 +169,41 @@ fn main() -> Result<()> {
         }
         Command::Replay(args) => run_replay(args),
         Command::Kinematics(args) => run_kinematics(args),
+        Command::Eval(args) => run_eval(args),
+    }
+}
+
+/// The model directory given, or the embedded default model.
+fn load_model(dir: Option<&Path>) -> Result<Model> {
+    match dir {
+        Some(dir) => Model::load(dir).with_context(|| format!("loading model {}", dir.display())),
+        None => model::default_model().context("loading the embedded default model"),
     }
 }
 
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
 fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
-    tokio::runtime::Builder::new_multi_thread().enable_all().build()
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
 }
 
 fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
-    let path = match explicit {
-        Some(p) => p.to_path_buf(),
-        None => model.dir().body_model_path().context(
+    if let Some(path) = explicit {
+        return BodyModel::load(path)
+            .with_context(|| format!("loading body model {}", path.display()));
+    }
+    model
+        .dir()
+        .shipped_body()
+        .with_context(|| format!("loading the body model of {}", model.dir().label()))?
+        .context(
             "the model directory ships no body.npz: pass --body-model (e.g. your SMPL-H model.npz)",
-        )?,
-    };
-    BodyModel::load(&path).with_context(|| format!("loading body model {}", path.display()))
+        )
 }
 
 fn run_replay(args: ReplayArgs) -> Result<()> {
-    let model = Model::load(&args.model)?;
+    let model = load_model(args.model.as_deref())?;
     let body = load_body(args.body_model.as_deref(), &model)?;
     let mut worker = model.worker();
     let scenario = args.scenario.map(Scenario::from);
@@ -195,39 +254,69 @@ fn run_kinematics(args: KinematicsArgs) -> Result<()> {
         .with_context(|| format!("loading body model {}", args.body_model.display()))?;
     let pose: NdArray<f32> = read_npy(&args.pose)?;
     let betas: NdArray<f32> = read_npy(&args.betas)?;
-    if pose.shape.len() != 2 || pose.shape[1] != POSE6D_LEN {
-        bail!(
-            "{}: expected T x {POSE6D_LEN}, found {:?}",
-            args.pose.display(),
-            pose.shape
-        );
-    }
+    pose.expect_shape(&args.pose.display().to_string(), &[None, Some(POSE6D_LEN)])?;
     let frames = pose.shape[0];
     let per_frame_betas = match betas.shape.as_slice() {
-        [16] | [1, 16] => false,
-        [t, 16] if *t == frames => true,
+        [NUM_BETAS] | [1, NUM_BETAS] => false,
+        [t, NUM_BETAS] if *t == frames => true,
         other => bail!(
-            "{}: expected {frames} x 16 or 16, found {other:?}",
+            "{}: expected {frames} x {NUM_BETAS} or {NUM_BETAS}, found {other:?}",
             args.betas.display()
         ),
     };
-    let mut joints = Vec::with_capacity(frames * 22 * 3);
-    for t in 0..frames {
-        let p: &[f32; POSE6D_LEN] = pose.data[t * POSE6D_LEN..(t + 1) * POSE6D_LEN].try_into()?;
-        let b0 = if per_frame_betas { t * 16 } else { 0 };
-        let b: &[f32; 16] = betas.data[b0..b0 + 16].try_into()?;
-        if p.iter().chain(b).any(|v| !v.is_finite()) {
-            bail!("frame {t}: pose or betas hold a non-finite value");
-        }
-        let skeleton = forward_kinematics(&body, p, b, None);
-        joints.extend(
-            skeleton
-                .joints
-                .iter()
-                .flat_map(|j| j.to_array().map(|v| v as f32)),
-        );
+    let mut joints: Vec<f32> = Vec::with_capacity(frames * NUM_JOINTS * 3);
+    for (t, pose6d) in pose.data.chunks_exact(POSE6D_LEN).enumerate() {
+        let b0 = if per_frame_betas { t * NUM_BETAS } else { 0 };
+        let betas = &betas.data[b0..b0 + NUM_BETAS];
+        // Lengths and finiteness are the library's checks, as for a network output.
+        let posed = Pose::from_model_output(&body, pose6d, betas, None)
+            .with_context(|| format!("frame {t}"))?;
+        joints.extend(posed.joints.iter().flatten());
     }
-    write_npy(&args.out, &[frames, 22, 3], &joints)?;
+    write_npy(&args.out, &[frames, NUM_JOINTS, 3], &joints)?;
     eprintln!("{frames} frames -> {}", args.out.display());
+    Ok(())
+}
+
+fn run_eval(args: EvalArgs) -> Result<()> {
+    let model = load_model(args.model.as_deref())?;
+    let body = load_body(args.body_model.as_deref(), &model)?;
+    let mut clips = Vec::new();
+    for path in &args.data {
+        clips.extend(eval::read_clips(path)?);
+    }
+    let mut worker = model.worker();
+    let mut reports = Vec::new();
+    for scenario in args.scenario.scenarios() {
+        reports.push(eval::evaluate(&mut worker, &body, &clips, scenario)?);
+    }
+    let frames: usize = clips.iter().map(|c| c.frames()).sum();
+    println!(
+        "{} on {} clip(s), {frames} frames (MPJRE deg; PE cm; MPJVE cm/s; jitter 10^2 m/s^3)",
+        model.dir().label(),
+        clips.len()
+    );
+    print!("{}", eval::table(&reports));
+    if let Some(path) = &args.json {
+        let metrics: serde_json::Map<String, serde_json::Value> = reports
+            .iter()
+            .map(|r| {
+                Ok((
+                    r.scenario.name().to_string(),
+                    serde_json::to_value(r.metrics)?,
+                ))
+            })
+            .collect::<Result<_>>()?;
+        let out = serde_json::json!({
+            "model": model.dir().label(),
+            "onnx_sha256": model.manifest().onnx_sha256,
+            "data": args.data,
+            "clips": clips.len(),
+            "frames": frames,
+            "metrics": metrics,
+        });
+        std::fs::write(path, serde_json::to_string_pretty(&out)? + "\n")
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
     Ok(())
 }
