@@ -64,27 +64,27 @@ pub struct TargetArgs {
     pub serve_model: Option<PathBuf>,
 
     /// Body model of the in-process server. Default: body.npz in the model directory.
-    #[arg(long, requires = "serve_model")]
+    #[arg(long)]
     pub serve_body: Option<PathBuf>,
 
     /// Front end of the in-process server the sessions use.
-    #[arg(long, value_enum, default_value_t = Endpoint::Grpc, requires = "serve_model")]
+    #[arg(long, value_enum, default_value_t = Endpoint::Grpc)]
     pub transport: Endpoint,
 
     /// In-process server: model worker threads. Default: the server's (CPU cores).
-    #[arg(long, requires = "serve_model")]
+    #[arg(long)]
     pub workers: Option<usize>,
 
     /// In-process server: most sessions per model call. Default: the server's.
-    #[arg(long, requires = "serve_model")]
+    #[arg(long)]
     pub max_batch: Option<usize>,
 
     /// In-process server: longest a ready tick waits for its batch, ms. Default: the server's.
-    #[arg(long, requires = "serve_model")]
+    #[arg(long)]
     pub max_wait_ms: Option<f64>,
 
     /// In-process server: most sessions at once. Default: the server's.
-    #[arg(long, requires = "serve_model")]
+    #[arg(long)]
     pub max_sessions: Option<usize>,
 }
 
@@ -226,6 +226,24 @@ pub struct Target {
 }
 
 impl TargetArgs {
+    /// The server knobs only mean something for a server this process starts.
+    pub fn check(&self) -> Result<(), LoadtestError> {
+        if self.serve_model.is_some() {
+            return Ok(());
+        }
+        let knobs = [
+            ("serve-body", self.serve_body.is_some()),
+            ("workers", self.workers.is_some()),
+            ("max-batch", self.max_batch.is_some()),
+            ("max-wait-ms", self.max_wait_ms.is_some()),
+            ("max-sessions", self.max_sessions.is_some()),
+        ];
+        match knobs.into_iter().find(|(_, given)| *given) {
+            Some((flag, _)) => Err(arg_error(flag, "only applies with --serve-model")),
+            None => Ok(()),
+        }
+    }
+
     /// Checks the URL (loopback unless allowed) or starts the in-process server.
     pub async fn open(&self) -> Result<Target, LoadtestError> {
         let encoding = if self.binary {
@@ -287,6 +305,7 @@ impl StreamArgs {
 impl RunArgs {
     /// Validates the bounds before anything connects.
     pub fn check(&self) -> Result<(), LoadtestError> {
+        self.target.check()?;
         count("sessions", self.sessions, MAX_SESSIONS)?;
         within("duration-s", self.duration_s, 0.5, MAX_DURATION_S)?;
         Ok(())
@@ -301,6 +320,7 @@ impl RunArgs {
 
 impl RampArgs {
     pub fn check(&self) -> Result<(), LoadtestError> {
+        self.target.check()?;
         count("start", self.start, MAX_SESSIONS)?;
         count("max", self.max, MAX_SESSIONS)?;
         count("step", self.step, MAX_SESSIONS)?;
@@ -412,7 +432,13 @@ mod tests {
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1"]).is_ok());
         assert!(parse(&["ramp", "--url", "ws://127.0.0.1:1/v1/track", "--binary"]).is_ok());
         assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--serve-model", "m"]).is_err());
-        assert!(parse(&["run", "--url", "grpc://127.0.0.1:1", "--workers", "2"]).is_err());
+        let Command::Run(run) = parse(&["run", "--url", "grpc://127.0.0.1:1", "--workers", "2"])
+            .unwrap()
+            .command
+        else {
+            panic!("not run")
+        };
+        assert!(run.check().unwrap_err().to_string().contains("--workers"));
         assert!(parse(&[
             "run",
             "--serve-model",

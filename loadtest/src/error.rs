@@ -1,7 +1,5 @@
-//! The load test's error type: bad arguments name their flag; server, recording, model and file
+//! The load test's error type: bad arguments name their flag; server, recording and model
 //! failures keep their source.
-
-use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum LoadtestError {
@@ -20,11 +18,6 @@ pub enum LoadtestError {
     NotReady { seconds: u64, reason: String },
     #[error(transparent)]
     Model(#[from] hmdposer::model::ModelError),
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
 }
 
 pub(crate) fn arg_error(flag: &'static str, message: impl Into<String>) -> LoadtestError {
@@ -32,9 +25,4 @@ pub(crate) fn arg_error(flag: &'static str, message: impl Into<String>) -> Loadt
         flag,
         message: message.into(),
     }
-}
-
-pub(crate) fn io_error(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> LoadtestError {
-    let path = path.into();
-    move |source| LoadtestError::Io { path, source }
 }
