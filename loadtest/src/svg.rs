@@ -20,6 +20,9 @@ const RIGHT: f64 = 160.0;
 const TOP: f64 = 40.0;
 const GAP: f64 = 60.0;
 
+/// A plotted line: its panel, colour, legend name and value of a point.
+type Series<'a> = (&'a Panel, &'static str, &'static str, fn(&PlotPoint) -> f64);
+
 /// One plot panel: a y range and where it sits on the page.
 struct Panel {
     top: f64,
@@ -92,7 +95,7 @@ pub fn ramp_svg(points: &[PlotPoint], min_rate_hz: f64, budget_ms: f64, title: &
         &format!("budget {budget_ms} ms"),
     );
 
-    let series: [(&Panel, &str, &str, fn(&PlotPoint) -> f64); 4] = [
+    let series: [Series; 4] = [
         (&rate, "#1f77b4", "min rate", |p| p.min_rate_hz),
         (&rate, "#9ecae1", "mean rate", |p| p.mean_rate_hz),
         (&latency, "#2ca02c", "p50", |p| p.p50_ms),
