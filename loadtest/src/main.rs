@@ -1,15 +1,17 @@
 //! `hmdposer-loadtest`: runs a load (`run`), a ramp to the knee (`ramp`) or the model
-//! benchmark (`model`) and prints the summary; `--json` / `--svg` save the details.
+//! benchmark (`model`) and prints the summary; `--json` / `--svg` save the details. `run` exits
+//! with status 1 when a session was refused, missed ticks or saw errors.
 
 use std::io::Write;
 use std::path::Path;
+use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::Parser;
 use hmdposer_loadtest::cli::{Cli, Command, ModelArgs, RampArgs, RunArgs, Target};
 use hmdposer_loadtest::model_bench::{bench_models, print_table};
 use hmdposer_loadtest::ramp::run_ramp;
-use hmdposer_loadtest::run::{print_run, run_load};
+use hmdposer_loadtest::run::{print_run, run_load, RunReport};
 use hmdposer_loadtest::svg::ramp_svg;
 
 fn write_json(path: &Path, value: &impl serde::Serialize) -> anyhow::Result<()> {
@@ -29,7 +31,13 @@ async fn finish(target: Target) -> anyhow::Result<()> {
     Ok(())
 }
 
-async fn run(args: RunArgs) -> anyhow::Result<()> {
+/// Whether every session streamed, got every tick and saw no error (the exit status says it).
+fn clean(report: &RunReport) -> bool {
+    let a = &report.aggregate;
+    a.sessions_refused == 0 && a.missing_ticks == 0 && a.errors == 0
+}
+
+async fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     args.check()?;
     let target = args.target.open().await?;
     let spec = args.load_spec(&target)?;
@@ -38,10 +46,15 @@ async fn run(args: RunArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.json {
         write_json(path, &report)?;
     }
-    finish(target).await
+    finish(target).await?;
+    Ok(if clean(&report) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }
 
-async fn ramp(args: RampArgs) -> anyhow::Result<()> {
+async fn ramp(args: RampArgs) -> anyhow::Result<ExitCode> {
     args.check()?;
     let target = args.target.open().await?;
     let spec = args.ramp_spec(&target)?;
@@ -81,11 +94,15 @@ async fn ramp(args: RampArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.json {
         write_json(path, &report)?;
     }
-    finish(target).await
+    finish(target).await?;
+    // Finding the knee is the ramp's result, whichever step it is.
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Runs an async command on a fresh multi-threaded runtime.
-fn block_on(command: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
+fn block_on(
+    command: impl std::future::Future<Output = anyhow::Result<ExitCode>>,
+) -> anyhow::Result<ExitCode> {
     tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
@@ -93,17 +110,17 @@ fn block_on(command: impl std::future::Future<Output = anyhow::Result<()>>) -> a
         .block_on(command)
 }
 
-fn model(args: ModelArgs) -> anyhow::Result<()> {
+fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
     let spec = args.bench_spec()?;
     let report = bench_models(&spec)?;
     print_table(&report, &mut std::io::stdout().lock())?;
     if let Some(path) = &args.json {
         write_json(path, &report)?;
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
-fn main() -> anyhow::Result<()> {
+fn main() -> anyhow::Result<ExitCode> {
     match Cli::parse().command {
         Command::Run(args) => block_on(run(args)),
         Command::Ramp(args) => block_on(ramp(args)),
