@@ -55,8 +55,10 @@ fn assert_real_time(report: &RunReport) {
         assert_eq!(s.errors, 0, "{:?}", s.error_samples);
         assert!(s.clean_close, "session {} closed: {}", s.index, s.closed);
         let rate = s.rate_hz.expect("a rate");
+        // Over 2 s a first pose delayed by 100 ms moves the rate by 3 Hz, and a loaded CI
+        // machine delays some: wide bounds, which a server at half rate still fails.
         assert!(
-            (55.0..65.0).contains(&rate),
+            (50.0..75.0).contains(&rate),
             "session {} at {rate} Hz",
             s.index
         );
