@@ -46,8 +46,8 @@ pub struct TargetArgs {
     /// A running server: grpc://host:port or ws://host:port/v1/track.
     #[arg(
         long,
-        required_unless_present = "serve_model",
-        conflicts_with = "serve_model"
+        required_unless_present_any = ["serve", "serve_model"],
+        conflicts_with_all = ["serve", "serve_model"]
     )]
     pub url: Option<String>,
 
@@ -59,11 +59,16 @@ pub struct TargetArgs {
     #[arg(long)]
     pub allow_remote: bool,
 
-    /// Start the server in this process (127.0.0.1, port 0) with this model directory.
+    /// Start the server in this process (127.0.0.1, port 0) on the model embedded in the
+    /// binary, like `hmdposer serve` with no flags.
+    #[arg(long)]
+    pub serve: bool,
+
+    /// Start the server in this process with this model directory instead.
     #[arg(long)]
     pub serve_model: Option<PathBuf>,
 
-    /// Body model of the in-process server. Default: body.npz in the model directory.
+    /// Body model of the in-process server. Default: the one the model ships.
     #[arg(long)]
     pub serve_body: Option<PathBuf>,
 
@@ -228,7 +233,7 @@ pub struct Target {
 impl TargetArgs {
     /// The server knobs only mean something for a server this process starts.
     pub fn check(&self) -> Result<(), LoadtestError> {
-        if self.serve_model.is_some() {
+        if self.serving() {
             return Ok(());
         }
         let knobs = [
@@ -239,9 +244,16 @@ impl TargetArgs {
             ("max-sessions", self.max_sessions.is_some()),
         ];
         match knobs.into_iter().find(|(_, given)| *given) {
-            Some((flag, _)) => Err(arg_error(flag, "only applies with --serve-model")),
+            Some((flag, _)) => Err(arg_error(
+                flag,
+                "only applies with --serve or --serve-model",
+            )),
             None => Ok(()),
         }
+    }
+
+    fn serving(&self) -> bool {
+        self.serve || self.serve_model.is_some()
     }
 
     /// Checks the URL (loopback unless allowed) or starts the in-process server.
@@ -251,8 +263,8 @@ impl TargetArgs {
         } else {
             WsEncoding::Json
         };
-        match (&self.url, &self.serve_model) {
-            (_, Some(model)) => {
+        match (&self.url, self.serving()) {
+            (_, true) => {
                 let knobs = ServerKnobs {
                     body: self.serve_body.clone(),
                     workers: self.workers,
@@ -260,14 +272,14 @@ impl TargetArgs {
                     max_wait_ms: self.max_wait_ms,
                     max_sessions: self.max_sessions,
                 };
-                let server = InProcessServer::start(model, &knobs).await?;
+                let server = InProcessServer::start(self.serve_model.as_deref(), &knobs).await?;
                 Ok(Target {
                     url: server.url(self.transport),
                     encoding,
                     server: Some(server),
                 })
             }
-            (Some(url), None) => {
+            (Some(url), false) => {
                 check_loopback(url, self.allow_remote)?;
                 Ok(Target {
                     url: url.clone(),
@@ -275,7 +287,7 @@ impl TargetArgs {
                     server: None,
                 })
             }
-            (None, None) => Err(arg_error("url", "give --url or --serve-model")),
+            (None, false) => Err(arg_error("url", "give --url, --serve or --serve-model")),
         }
     }
 }

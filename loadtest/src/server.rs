@@ -42,13 +42,20 @@ pub struct ServerKnobs {
 /// The one place that knows how the service is configured: the knobs become `hmdposer serve`
 /// flags and go through the same parsing and validation as the real server, so defaults and
 /// error messages are the server's own (its `HMDPOSER_*` variables apply to the other knobs).
-pub fn service_config(model_dir: &Path, knobs: &ServerKnobs) -> Result<Config, LoadtestError> {
+/// `model_dir` None: the model embedded in the binary, as `hmdposer serve` with no `--model`.
+pub fn service_config(
+    model_dir: Option<&Path>,
+    knobs: &ServerKnobs,
+) -> Result<Config, LoadtestError> {
     #[derive(Parser)]
     struct Serve {
         #[command(flatten)]
         args: ServeArgs,
     }
-    let mut argv: Vec<OsString> = vec!["serve".into(), "--model-dir".into(), model_dir.into()];
+    let mut argv: Vec<OsString> = vec!["serve".into()];
+    if let Some(dir) = model_dir {
+        argv.extend(["--model".into(), dir.into()]);
+    }
     let mut flag = |name: &str, value: OsString| {
         argv.push(format!("--{name}").into());
         argv.push(value);
@@ -87,7 +94,10 @@ pub struct InProcessServer {
 impl InProcessServer {
     /// Binds 127.0.0.1 port 0 for both front ends, starts the service and waits until /readyz
     /// says a model worker has completed a step.
-    pub async fn start(model_dir: &Path, knobs: &ServerKnobs) -> Result<Self, LoadtestError> {
+    pub async fn start(
+        model_dir: Option<&Path>,
+        knobs: &ServerKnobs,
+    ) -> Result<Self, LoadtestError> {
         let config = service_config(model_dir, knobs)?;
         let bind = || async {
             TcpListener::bind("127.0.0.1:0")
@@ -245,7 +255,7 @@ mod tests {
             workers: Some(0),
             ..ServerKnobs::default()
         };
-        let error = service_config(&dir, &knobs).unwrap_err().to_string();
+        let error = service_config(Some(&dir), &knobs).unwrap_err().to_string();
         assert!(error.contains("workers"), "{error}");
     }
 }

@@ -22,7 +22,7 @@ async fn fixture_server() -> InProcessServer {
         workers: Some(1),
         ..ServerKnobs::default()
     };
-    InProcessServer::start(&fixtures().join("model-tiny"), &knobs)
+    InProcessServer::start(Some(&fixtures().join("model-tiny")), &knobs)
         .await
         .expect("the fixture server starts")
 }
@@ -105,7 +105,7 @@ async fn refused_sessions_are_counted_not_fatal() {
         max_sessions: Some(1),
         ..ServerKnobs::default()
     };
-    let server = InProcessServer::start(&fixtures().join("model-tiny"), &knobs)
+    let server = InProcessServer::start(Some(&fixtures().join("model-tiny")), &knobs)
         .await
         .unwrap();
     let report = run_load(&spec(server.url(Endpoint::Grpc), WsEncoding::Json, 3, 1.0)).await;

@@ -371,8 +371,14 @@ mod tests {
         let error = inbound_from_json(r#"{"frame": 3"#).unwrap_err();
         assert_eq!(error.code(), pb::ErrorCode::InvalidMessage);
         assert!(error.to_string().contains("column"), "{error}");
-        let unknown = inbound_from_json(r#"{"calibrate": {}}"#).unwrap_err();
-        assert!(unknown.to_string().contains("calibrate"), "{unknown}");
+        let unknown = inbound_from_json(r#"{"teleport": {}}"#).unwrap_err();
+        assert!(unknown.to_string().contains("teleport"), "{unknown}");
+        let no_method = inbound_from_json(r#"{"calibrate": {}}"#).unwrap_err();
+        assert_eq!(no_method.code(), pb::ErrorCode::InvalidMessage);
+        assert!(matches!(
+            inbound_from_json(r#"{"calibrate": {"standing": {}}}"#),
+            Ok(Inbound::Calibrate(Calibration::Standing))
+        ));
     }
 
     #[test]
