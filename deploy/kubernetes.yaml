@@ -1,0 +1,60 @@
+# One hmdposer node per pod. Sessions are stateful (each holds its LSTM state), so a client
+# stays on the pod that accepted it: route gRPC streams / WebSockets with session affinity or
+# let the client reconnect elsewhere and start over. Scale on hmdposer_sessions_live and
+# hmdposer_queued_ticks (docs/api.md#metrics), not on CPU alone.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: hmdposer
+  labels: {app: hmdposer}
+spec:
+  replicas: 2
+  selector:
+    matchLabels: {app: hmdposer}
+  template:
+    metadata:
+      labels: {app: hmdposer}
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "8080"
+        prometheus.io/path: /metrics
+    spec:
+      # Longer than --drain-timeout-s: SIGTERM sends every session a draining notice and
+      # flushes complete ticks before the streams close.
+      terminationGracePeriodSeconds: 15
+      containers:
+        - name: hmdposer
+          image: hmdposer:latest
+          args: ["--drain-timeout-s", "5"]
+          env:
+            - {name: HMDPOSER_MAX_SESSIONS, value: "32"}
+            # One model worker per core the pod may use.
+            - {name: HMDPOSER_WORKERS, value: "2"}
+          ports:
+            - {name: grpc, containerPort: 50051}
+            - {name: http, containerPort: 8080}
+          resources:
+            requests: {cpu: "2", memory: 512Mi}
+            limits: {cpu: "2", memory: 1Gi}
+          # Ready only after every model worker optimised its plans and stepped the model.
+          readinessProbe:
+            httpGet: {path: /readyz, port: http}
+            periodSeconds: 2
+          livenessProbe:
+            httpGet: {path: /healthz, port: http}
+            periodSeconds: 10
+          startupProbe:
+            httpGet: {path: /healthz, port: http}
+            failureThreshold: 30
+            periodSeconds: 2
+---
+apiVersion: v1
+kind: Service
+metadata:
+  name: hmdposer
+spec:
+  selector: {app: hmdposer}
+  sessionAffinity: ClientIP
+  ports:
+    - {name: grpc, port: 50051, targetPort: grpc, appProtocol: grpc}
+    - {name: http, port: 8080, targetPort: http}
