@@ -159,14 +159,14 @@ pub async fn run(
 ) -> Result<(), ServeError> {
     let cors = http::cors(&config.cors_origins)?;
     let (model, body, body_label) = load(&config).await?;
+    let model_info = Arc::new(engine::model_info(&model, &body, &body_label));
     info!(
         model = %model.dir().label(),
         hidden = model.hidden_size(),
-        provenance = ?model.manifest().provenance.source,
+        provenance = %model_info.provenance,
         body = %body_label,
         "model loaded"
     );
-    let model_info = Arc::new(engine::model_info(&model, &body, &body_label));
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new());
     let (store, store_task) = store::spawn(store::StoreParts {
