@@ -63,20 +63,8 @@ async fn idle_sessions_are_reaped_with_a_notice() {
     let mut limits = limits();
     limits.idle_timeout = Duration::from_millis(300);
     let server = TestServer::start(limits).await;
-    let mut connection = transport::connect(
-        &server.ws_url(),
-        WsEncoding::Json,
-        Inbound::Start(start_params()),
-    )
-    .await
-    .unwrap();
-    for frame in frames_90hz(9) {
-        connection
-            .send
-            .send(Inbound::Frame(Box::new(frame)))
-            .await
-            .unwrap();
-    }
+    let mut connection = open_ws_json(&server).await;
+    send_frames(&connection, frames_90hz(9)).await;
     let mut notice = None;
     let closed = loop {
         match connection.receive.recv().await.unwrap() {
@@ -187,20 +175,8 @@ async fn vanished_clients_leak_nothing() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn shutdown_drains_sessions_with_a_notice() {
     let server = TestServer::start(limits()).await;
-    let mut connection = transport::connect(
-        &server.ws_url(),
-        WsEncoding::Json,
-        Inbound::Start(start_params()),
-    )
-    .await
-    .unwrap();
-    for frame in frames_90hz(20) {
-        connection
-            .send
-            .send(Inbound::Frame(Box::new(frame)))
-            .await
-            .unwrap();
-    }
+    let mut connection = open_ws_json(&server).await;
+    send_frames(&connection, frames_90hz(20)).await;
     tokio::time::sleep(Duration::from_millis(200)).await;
     let stopping = tokio::spawn(server.stop());
     let mut notice = None;

@@ -138,17 +138,11 @@ async fn first_message_must_be_start_close_1008() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn calibration_is_answered_in_order_and_the_session_continues() {
     use hmdposer::calibration::Calibration;
-    use hmdposer::client::transport::{self, Received};
+    use hmdposer::client::transport::Received;
     use hmdposer::service::wire::{Inbound, NoticeKind};
 
     let server = TestServer::start(limits()).await;
-    let mut connection = transport::connect(
-        &server.ws_url(),
-        WsEncoding::Json,
-        Inbound::Start(start_params()),
-    )
-    .await
-    .unwrap();
+    let mut connection = open_ws_json(&server).await;
     let frames = frames_90hz(60);
     let quarter_turn = glam::DQuat::from_rotation_y(std::f64::consts::FRAC_PI_2);
     for (i, frame) in frames.into_iter().enumerate() {

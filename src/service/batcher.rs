@@ -30,16 +30,15 @@ impl BatchPolicy {
     /// Every (batch sizes, chunk lengths) this policy can ask a model call for, so workers can
     /// optimise those plans before serving instead of stalling sessions on first use.
     pub fn plan_sizes(&self) -> (Vec<usize>, Vec<usize>) {
-        let powers_up_to = |n: usize| -> Vec<usize> {
-            std::iter::successors(Some(1usize), |&p| Some(p * 2))
-                .take_while(|&p| p < n.max(1) * 2)
-                .collect()
-        };
-        let frames = powers_up_to(self.max_chunk)
-            .into_iter()
-            .filter(|&t| t <= self.max_chunk.max(1))
+        let powers_of_two = || std::iter::successors(Some(1usize), |&p| p.checked_mul(2));
+        // The model rounds a batch up to its bucket, so the largest plan is the bucket of
+        // max_batch; chunk lengths are the powers of two `chunk_len` can return.
+        let largest = crate::model::batch_bucket(self.max_batch);
+        let batches = powers_of_two().take_while(|&b| b <= largest).collect();
+        let frames = powers_of_two()
+            .take_while(|&t| t <= self.max_chunk.max(1))
             .collect();
-        (powers_up_to(self.max_batch), frames)
+        (batches, frames)
     }
 }
 

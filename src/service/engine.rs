@@ -1,5 +1,5 @@
 //! The service's only contact points with the synchronous core: building a `Session` from
-//! start parameters, sizing LSTM state, describing the model, and naming frame errors.
+//! start parameters, sizing LSTM state, describing the model, and naming session errors.
 
 use std::path::Path;
 
@@ -69,8 +69,9 @@ fn invalid_frame(error: FrameError) -> ServiceError {
     }
 }
 
-/// A frame the session refused (it is left unchanged) as the error its client receives.
-pub fn frame_error(error: SessionError) -> ServiceError {
+/// A frame or calibration the session refused (it is left unchanged) as the error its client
+/// receives.
+pub fn session_error(error: SessionError) -> ServiceError {
     match error {
         SessionError::Frame(frame) => invalid_frame(frame),
         SessionError::MissingImu { field, .. } => ServiceError::InvalidFrame {

@@ -9,6 +9,7 @@ use std::time::Duration;
 
 use hmdposer::body::BodyModel;
 use hmdposer::client::demo::demo_frames;
+pub use hmdposer::client::transport::http_get;
 use hmdposer::client::transport::{self, Connection, Received, WsEncoding};
 use hmdposer::frame::Frame;
 use hmdposer::model::Model;
@@ -16,7 +17,6 @@ use hmdposer::service::config::{Config, Limits};
 use hmdposer::service::engine;
 use hmdposer::service::wire::{Inbound, JsonPose, JsonServerMessage, OutputSpec, StartParams};
 use hmdposer::session::PoseOut;
-use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::TcpListener;
 use tokio::sync::oneshot;
 
@@ -151,25 +151,6 @@ impl TestServer {
     }
 }
 
-/// A bare HTTP/1.0 GET (the tests need no HTTP client dependency for it).
-pub async fn http_get(addr: SocketAddr, path: &str) -> std::io::Result<(u16, String)> {
-    let mut stream = tokio::net::TcpStream::connect(addr).await?;
-    let request = format!("GET {path} HTTP/1.0\r\nHost: {addr}\r\n\r\n");
-    stream.write_all(request.as_bytes()).await?;
-    let mut response = String::new();
-    stream.read_to_string(&mut response).await?;
-    let status = response
-        .split_whitespace()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0);
-    let body = response
-        .split_once("\r\n\r\n")
-        .map(|(_, b)| b.to_owned())
-        .unwrap_or_default();
-    Ok((status, body))
-}
-
 /// The value of one sample line of a Prometheus text exposition.
 pub fn metric_value(text: &str, sample: &str) -> Option<f64> {
     text.lines().find_map(|line| {
@@ -216,6 +197,28 @@ pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
         hmdposer::replay::replay_frames(&mut worker, &body, config, frames).expect("replay runs");
     assert!(replayed.rejected.is_empty(), "{:?}", replayed.rejected);
     replayed.poses
+}
+
+/// A JSON WebSocket session with the default test parameters, accepted or not yet.
+pub async fn open_ws_json(server: &TestServer) -> Connection {
+    transport::connect(
+        &server.ws_url(),
+        WsEncoding::Json,
+        Inbound::Start(start_params()),
+    )
+    .await
+    .expect("connects")
+}
+
+/// Sends `frames` in order on an open session.
+pub async fn send_frames(connection: &Connection, frames: Vec<Frame>) {
+    for frame in frames {
+        connection
+            .send
+            .send(Inbound::Frame(Box::new(frame)))
+            .await
+            .expect("session open");
+    }
 }
 
 /// Opens a session over `url`, sends every frame (unpaced) and `End`, collects the poses.

@@ -295,7 +295,7 @@ impl Store {
                     self.ready.push(id, received);
                 }
             }
-            Err(e) => self.reject_frame(id, engine::frame_error(e)),
+            Err(e) => self.reject_frame(id, engine::session_error(e)),
         }
     }
 
@@ -310,7 +310,7 @@ impl Store {
                 let notice = Outbound::Notice(NoticeKind::Calibrated, describe_offsets(&offsets));
                 self.send_or_retire(id, notice);
             }
-            Err(e) => self.reject_frame(id, engine::frame_error(e)),
+            Err(e) => self.reject_frame(id, engine::session_error(e)),
         }
     }
 
