@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use hmdposer::body::BodyModel;
 use hmdposer::model::{
     default_body, default_model, default_model_dir, LstmState, Model, ModelDir, ModelError,
-    ModelParts, StepRequest, DEFAULT_MODEL_LABEL, FEATURES_PER_FRAME,
+    ModelParts, Runtime, StepRequest, DEFAULT_MODEL_LABEL, FEATURES_PER_FRAME,
 };
 use hmdposer::npy::Npz;
 
@@ -71,6 +71,7 @@ fn parts() -> ModelParts {
         manifest_json: Cow::Owned(std::fs::read_to_string(dir.join("manifest.json")).unwrap()),
         onnx: Cow::Owned(std::fs::read(dir.join("model.onnx")).unwrap()),
         body: Some(Cow::Owned(std::fs::read(dir.join("body.npz")).unwrap())),
+        weights: std::fs::read(dir.join("weights.npz")).ok().map(Cow::Owned),
     }
 }
 
@@ -113,7 +114,8 @@ fn truncated_onnx_with_a_matching_checksum_fails_in_tract() {
     let new_sha = hex::encode(Sha256::digest(&onnx));
     parts.manifest_json = Cow::Owned(parts.manifest_json.replace(&old_sha, &new_sha));
     parts.onnx = Cow::Owned(onnx);
-    let err = Model::from_dir(ModelDir::from_parts(parts).unwrap()).unwrap_err();
+    let err =
+        Model::from_dir_with(ModelDir::from_parts(parts).unwrap(), Runtime::Tract).unwrap_err();
     assert!(
         matches!(&err, ModelError::Onnx { path, .. } if path == Path::new("<corrupt test>/model.onnx")),
         "{err}"

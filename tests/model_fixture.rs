@@ -6,16 +6,25 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use hmdposer::model::{
-    LstmState, Model, ModelDir, ModelError, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME,
-    POSE6D_PER_FRAME,
+    LstmState, Model, ModelDir, ModelError, Runtime, StepRequest, BETAS_PER_FRAME,
+    FEATURES_PER_FRAME, POSE6D_PER_FRAME,
 };
 use hmdposer::npy::Npz;
 
 /// Max abs difference allowed against the PyTorch golden outputs (float32 kernels differ).
 const GOLDEN_TOLERANCE: f32 = 1e-4;
 
+/// Every behaviour below holds on both runtimes; each test runs on each.
+const RUNTIMES: [Runtime; 2] = [Runtime::Native, Runtime::Tract];
+
 fn fixture_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
+}
+
+fn load(runtime: Runtime) -> Model {
+    let model = Model::load_with(fixture_dir(), runtime).expect("load fixture");
+    assert_eq!(model.runtime(), runtime);
+    model
 }
 
 struct Golden {
@@ -127,7 +136,13 @@ fn run_chunked(
 }
 
 fn assert_matches_golden(label: &str, chunks: &[usize]) {
-    let model = Model::load(fixture_dir()).expect("load fixture");
+    for runtime in RUNTIMES {
+        assert_runtime_matches_golden(runtime, &format!("{runtime} {label}"), chunks);
+    }
+}
+
+fn assert_runtime_matches_golden(runtime: Runtime, label: &str, chunks: &[usize]) {
+    let model = load(runtime);
     let golden = golden(&model);
     let results = run_chunked(&model, &golden, chunks);
     let mut worst = 0.0f32;
@@ -191,7 +206,13 @@ fn run_batch(
 
 #[test]
 fn batched_sessions_equal_each_session_alone() {
-    let model = Model::load(fixture_dir()).unwrap();
+    for runtime in RUNTIMES {
+        batched_sessions_equal_each_session_alone_on(runtime);
+    }
+}
+
+fn batched_sessions_equal_each_session_alone_on(runtime: Runtime) {
+    let model = load(runtime);
     let golden = golden(&model);
     let frames = 6;
     let alone: Vec<_> = (0..2)
@@ -204,21 +225,39 @@ fn batched_sessions_equal_each_session_alone() {
             let d = max_abs_diff(pose, &alone[s].0)
                 .max(max_abs_diff(&state.h, &alone[s].1.h))
                 .max(max_abs_diff(&state.c, &alone[s].1.c));
-            println!("batch {sequences:?}: sequence {s} differs from running alone by {d:e}");
-            assert!(d <= 1e-6, "batching changed sequence {s} by {d}");
+            println!(
+                "{runtime} batch {sequences:?}: sequence {s} differs from running alone by {d:e}"
+            );
+            // Native rows never mix (same per-row arithmetic whatever the batch): exactly equal.
+            let bound = if runtime == Runtime::Native {
+                0.0
+            } else {
+                1e-6
+            };
+            assert!(
+                d <= bound,
+                "{runtime}: batching changed sequence {s} by {d}"
+            );
         }
     }
-    assert_eq!(
-        model.cached_plans(),
-        vec![(1, frames), (2, frames), (4, frames)]
-    );
+    let plans = match runtime {
+        Runtime::Tract => vec![(1, frames), (2, frames), (4, frames)],
+        Runtime::Native => vec![],
+    };
+    assert_eq!(model.cached_plans(), plans);
 }
 
 /// Regression for tract 0.23 keeping a multi-frame plan's scan state across runs: the same
 /// worker must start every run from the h0/c0 it is given, not from the previous run's end.
 #[test]
 fn repeated_multi_frame_runs_start_from_the_given_state() {
-    let model = Model::load(fixture_dir()).unwrap();
+    for runtime in RUNTIMES {
+        repeated_multi_frame_runs_start_from_the_given_state_on(runtime);
+    }
+}
+
+fn repeated_multi_frame_runs_start_from_the_given_state_on(runtime: Runtime) {
+    let model = load(runtime);
     let golden = golden(&model);
     let frames = 4;
     let features = &golden.features[0][..frames * FEATURES_PER_FRAME];
@@ -256,7 +295,13 @@ fn repeated_multi_frame_runs_start_from_the_given_state() {
 
 #[test]
 fn non_finite_input_is_rejected_and_state_kept() {
-    let model = Model::load(fixture_dir()).unwrap();
+    for runtime in RUNTIMES {
+        non_finite_input_is_rejected_and_state_kept_on(runtime);
+    }
+}
+
+fn non_finite_input_is_rejected_and_state_kept_on(runtime: Runtime) {
+    let model = load(runtime);
     let golden = golden(&model);
     let mut worker = model.worker();
     let mut good = LstmState::zeros(model.state_len());
@@ -357,7 +402,13 @@ fn non_finite_input_is_rejected_and_state_kept() {
 
 #[test]
 fn request_lengths_are_validated() {
-    let model = Model::load(fixture_dir()).unwrap();
+    for runtime in RUNTIMES {
+        request_lengths_are_validated_on(runtime);
+    }
+}
+
+fn request_lengths_are_validated_on(runtime: Runtime) {
+    let model = load(runtime);
     let mut worker = model.worker();
     let mut state = LstmState::zeros(model.state_len());
     let features = vec![0.0; 2 * FEATURES_PER_FRAME];
@@ -401,7 +452,7 @@ impl Scratch {
             std::env::temp_dir().join(format!("hmdposer-model-{}-{name}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).unwrap();
-        for file in ["model.onnx", "manifest.json"] {
+        for file in ["model.onnx", "manifest.json", "weights.npz"] {
             fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
         }
         Self(dir)
@@ -426,8 +477,11 @@ impl Scratch {
         self.edit_manifest(|m| m["onnx_sha256"] = sha.into());
     }
 
+    /// On tract, which checks the graph against the manifest (the native runtime never reads
+    /// the graph; tests/native_runtime.rs tampers with its weights instead).
     fn load_error(&self) -> ModelError {
-        Model::load(&self.0).expect_err("tampered model directory was accepted")
+        Model::load_with(&self.0, Runtime::Tract)
+            .expect_err("tampered model directory was accepted")
     }
 }
 

@@ -1,12 +1,13 @@
-//! `hmdposer-loadtest model`: the same ONNX stepped through the project's runtime (tract, state
-//! fed back) and through onnxruntime (tools/model/bench_ort.py), side by side.
+//! `hmdposer-loadtest model`: the same network stepped through the project's runtimes (native
+//! over weights.npz, tract over the ONNX; state fed back) and through onnxruntime
+//! (tools/model/bench_ort.py) on the same ONNX, side by side in one run.
 
 use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use hmdposer::model::{LstmState, Model, StepRequest, FEATURES_PER_FRAME};
+use hmdposer::model::{LstmState, Model, ModelDir, Runtime, StepRequest, FEATURES_PER_FRAME};
 use serde::{Deserialize, Serialize};
 
 use crate::error::LoadtestError;
@@ -45,6 +46,8 @@ pub struct ModelBenchReport {
     pub frames_per_call: usize,
     pub ort_threads: usize,
     pub seconds_per_batch: f64,
+    /// Empty when the directory has no weights.npz.
+    pub native: Vec<BenchRow>,
     pub tract: Vec<BenchRow>,
     pub ort: Vec<BenchRow>,
     /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
@@ -63,9 +66,12 @@ fn features(batch: usize, frames: usize) -> Vec<Vec<f32>> {
         .collect()
 }
 
-/// Times `worker.step` for each batch size with every session's state fed back.
-pub fn bench_tract(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, LoadtestError> {
-    let model = Model::load(&spec.model_dir)?;
+/// Times `worker.step` on `runtime` for each batch size with every session's state fed back.
+pub fn bench_runtime(
+    spec: &ModelBenchSpec,
+    runtime: Runtime,
+) -> Result<Vec<BenchRow>, LoadtestError> {
+    let model = Model::load_with(&spec.model_dir, runtime)?;
     let mut worker = model.worker();
     let mut rows = Vec::new();
     for &batch in &spec.batches {
@@ -172,7 +178,12 @@ pub fn bench_ort(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, String> {
 
 /// Both halves; onnxruntime's absence is reported, not an error.
 pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestError> {
-    let tract = bench_tract(spec)?;
+    let native = if ModelDir::open(&spec.model_dir)?.has_weights() {
+        bench_runtime(spec, Runtime::Native)?
+    } else {
+        Vec::new()
+    };
+    let tract = bench_runtime(spec, Runtime::Tract)?;
     let (ort, ort_skipped) = match bench_ort(spec) {
         Ok(rows) => (rows, None),
         Err(reason) => (Vec::new(), Some(reason)),
@@ -182,6 +193,7 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         frames_per_call: spec.frames_per_call,
         ort_threads: spec.threads,
         seconds_per_batch: spec.seconds,
+        native,
         tract,
         ort,
         ort_skipped,
@@ -191,31 +203,53 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
 pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::Result<()> {
     writeln!(
         out,
-        "{}: {} frame(s) per call; tract 1 thread, onnxruntime {} thread(s)",
+        "{}: {} frame(s) per call; native and tract 1 thread, onnxruntime {} thread(s)",
         report.model_dir.display(),
         report.frames_per_call,
         report.ort_threads
     )?;
     writeln!(
         out,
-        "{:>6} {:>14} {:>12} {:>12} {:>10} {:>16}",
-        "batch", "tract ms/call", "frames/s", "ORT ms/call", "frames/s", "tract/ORT fps"
+        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>10}",
+        "batch",
+        "native ms",
+        "fr/s",
+        "tract ms",
+        "fr/s",
+        "ORT ms",
+        "fr/s",
+        "native/ORT",
+        "tract/ORT"
     )?;
+    let find = |rows: &[BenchRow], batch: usize| rows.iter().find(|r| r.batch == batch).cloned();
+    let cells = |r: &Option<BenchRow>| match r {
+        Some(r) => (
+            format!("{:.3}", r.ms_per_call),
+            format!("{:.0}", r.frames_per_s),
+        ),
+        None => ("-".into(), "-".into()),
+    };
+    let ratio = |a: &Option<BenchRow>, b: &Option<BenchRow>| match (a, b) {
+        (Some(a), Some(b)) => format!("{:.2}", a.frames_per_s / b.frames_per_s),
+        _ => "-".into(),
+    };
     for t in &report.tract {
-        let ort = report.ort.iter().find(|o| o.batch == t.batch);
-        let (ort_ms, ort_fps, ratio) = match ort {
-            Some(o) => (
-                format!("{:.3}", o.ms_per_call),
-                format!("{:.0}", o.frames_per_s),
-                format!("{:.2}", t.frames_per_s / o.frames_per_s),
-            ),
-            None => ("-".into(), "-".into(), "-".into()),
-        };
+        let native = find(&report.native, t.batch);
+        let tract = Some(t.clone());
+        let ort = find(&report.ort, t.batch);
+        let (n_ms, n_fps) = cells(&native);
+        let (t_ms, t_fps) = cells(&tract);
+        let (o_ms, o_fps) = cells(&ort);
         writeln!(
             out,
-            "{:>6} {:>14.3} {:>12.0} {:>12} {:>10} {:>16}",
-            t.batch, t.ms_per_call, t.frames_per_s, ort_ms, ort_fps, ratio
+            "{:>6} {n_ms:>10} {n_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {:>11} {:>10}",
+            t.batch,
+            ratio(&native, &ort),
+            ratio(&tract, &ort),
         )?;
+    }
+    if report.native.is_empty() {
+        writeln!(out, "native skipped: the directory has no weights.npz")?;
     }
     if let Some(reason) = &report.ort_skipped {
         writeln!(out, "onnxruntime skipped: {reason}")?;
@@ -241,6 +275,7 @@ mod tests {
             frames_per_call: 1,
             ort_threads: 1,
             seconds_per_batch: 1.0,
+            native: vec![row(1, 1, 5, Duration::from_millis(10))],
             tract: vec![row(1, 1, 10, Duration::from_millis(10))],
             ort: vec![],
             ort_skipped: Some("no onnxruntime".into()),
@@ -252,9 +287,10 @@ mod tests {
             text.contains("onnxruntime skipped: no onnxruntime"),
             "{text}"
         );
-        assert!(
-            text.lines().nth(2).unwrap().trim_start().starts_with('1'),
-            "{text}"
-        );
+        let first = text.lines().nth(2).unwrap();
+        assert!(first.trim_start().starts_with('1'), "{text}");
+        // native 2 ms/call next to tract 1 ms/call, no ORT column values.
+        assert!(first.contains("2.000") && first.contains("1.000"), "{text}");
+        assert!(first.trim_end().ends_with('-'), "{text}");
     }
 }

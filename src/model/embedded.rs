@@ -31,6 +31,7 @@ pub fn default_model_dir() -> Result<ModelDir, ModelError> {
         manifest_json: Cow::Borrowed(MANIFEST),
         onnx: Cow::Borrowed(ONNX),
         body: Some(Cow::Borrowed(BODY)),
+        weights: None,
     })
 }
 

@@ -21,6 +21,8 @@ pub const FEATURE_LAYOUT: &str = "hmdposer-135/1";
 pub const KNOWN_SCENARIOS: [&str; 3] = ["hmd", "hmd-2imu", "hmd-3imu"];
 const MANIFEST_FILE: &str = "manifest.json";
 const ONNX_FILE: &str = "model.onnx";
+/// The only layout of `weights.npz` the native runtime reads (docs/model-contract.md).
+pub const WEIGHTS_LAYOUT: &str = "hmdposer-weights/1";
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
@@ -35,7 +37,18 @@ pub struct Manifest {
     pub state: StateSpec,
     pub body_model: BodyModelSpec,
     pub provenance: Provenance,
+    /// Plain weights for the native runtime; older directories have none (tract only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weights: Option<WeightsSpec>,
     pub onnx_sha256: String,
+}
+
+/// `weights.npz`: the folded state_dict the ONNX graph was exported from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WeightsSpec {
+    pub file: String,
+    pub sha256: String,
+    pub layout: String,
 }
 
 /// Hyper-parameters of the exported network (informational except `hidden_size`).
@@ -128,6 +141,8 @@ pub struct ModelParts {
     pub onnx: Cow<'static, [u8]>,
     /// The body model file the manifest's `body_model.file` names, if it names one.
     pub body: Option<Cow<'static, [u8]>>,
+    /// The weights file the manifest's `weights.file` names, if it names one.
+    pub weights: Option<Cow<'static, [u8]>>,
 }
 
 #[derive(Debug, Clone)]
@@ -206,6 +221,45 @@ impl ModelDir {
                     .map_err(|source| ModelError::Io { path, source })
             }
             Source::Memory(parts) => Ok(Cow::Borrowed(&parts.onnx)),
+        }
+    }
+
+    /// Whether the directory carries `weights.npz` (what the native runtime needs).
+    pub fn has_weights(&self) -> bool {
+        self.manifest.weights.is_some()
+    }
+
+    /// Where the weights file is (or would be), `<label>/<file>` for an in-memory model.
+    pub fn weights_path(&self) -> PathBuf {
+        let file = self
+            .manifest
+            .weights
+            .as_ref()
+            .map_or("weights.npz", |w| &w.file);
+        self.source.file_path(file)
+    }
+
+    /// The weights file's bytes; an error naming the remedy when the manifest lists none.
+    pub fn weights_bytes(&self) -> Result<Cow<'_, [u8]>, ModelError> {
+        if self.manifest.weights.is_none() {
+            return Err(self.invalid(
+                "weights",
+                "is absent: the directory has no weights.npz for the native runtime (export it \
+                 again with tools/model, add one with tools/model/add_weights.py, or use the \
+                 tract runtime)",
+            ));
+        }
+        match &self.source {
+            Source::Directory(_) => {
+                let path = self.weights_path();
+                fs::read(&path)
+                    .map(Cow::Owned)
+                    .map_err(|source| ModelError::Io { path, source })
+            }
+            Source::Memory(parts) => match &parts.weights {
+                Some(bytes) => Ok(Cow::Borrowed(bytes)),
+                None => Err(self.invalid("weights.file", "is not among the in-memory parts")),
+            },
         }
     }
 
@@ -309,6 +363,29 @@ impl ModelDir {
         if !is_sha256_hex(&m.onnx_sha256) {
             return Err(self.invalid("onnx_sha256", "is not 64 hexadecimal digits"));
         }
+        if let Some(weights) = &m.weights {
+            if weights.layout != WEIGHTS_LAYOUT {
+                return Err(self.invalid(
+                    "weights.layout",
+                    format!(
+                        "is \"{}\", the only known layout is \"{WEIGHTS_LAYOUT}\"",
+                        weights.layout
+                    ),
+                ));
+            }
+            if !is_plain_file_name(&weights.file) {
+                return Err(self.invalid(
+                    "weights.file",
+                    format!(
+                        "is \"{}\", expected a file name inside the model directory",
+                        weights.file
+                    ),
+                ));
+            }
+            if !is_sha256_hex(&weights.sha256) {
+                return Err(self.invalid("weights.sha256", "is not 64 hexadecimal digits"));
+            }
+        }
         Ok(())
     }
 
@@ -371,11 +448,22 @@ impl ModelDir {
                 ),
             ));
         }
+        if let Some(weights) = &self.manifest.weights {
+            let bytes = self.weights_bytes()?;
+            let actual = hex::encode(Sha256::digest(&bytes));
+            if !actual.eq_ignore_ascii_case(&weights.sha256) {
+                return Err(self.invalid(
+                    "weights.sha256",
+                    format!(
+                        "is {} but {} hashes to {actual}",
+                        weights.sha256,
+                        self.weights_path().display()
+                    ),
+                ));
+            }
+        }
         if let Some(file) = &self.manifest.body_model.file {
-            let plain_name = Path::new(file)
-                .file_name()
-                .is_some_and(|n| n == file.as_str());
-            if !plain_name {
+            if !is_plain_file_name(file) {
                 return Err(self.invalid(
                     "body_model.file",
                     format!("is \"{file}\", expected a file name inside the model directory"),
@@ -460,6 +548,10 @@ fn names(specs: &[TensorSpec]) -> String {
         .map(|s| s.name.as_str())
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+fn is_plain_file_name(file: &str) -> bool {
+    Path::new(file).file_name().is_some_and(|n| n == file)
 }
 
 fn is_sha256_hex(s: &str) -> bool {

@@ -1,9 +1,10 @@
-//! The HMD-Poser network as the server runs it: a model directory (manifest + ONNX) loaded and
-//! optimised once with tract, stepped for a batch of sessions with their carried LSTM state.
+//! The HMD-Poser network as the server runs it: a model directory (manifest, ONNX, weights) loaded
+//! once on the native engine or tract, stepped for a batch of sessions with their carried state.
 
 mod embedded;
 mod graph;
 mod manifest;
+pub mod native;
 mod runtime;
 mod worker;
 
@@ -12,9 +13,10 @@ use std::path::PathBuf;
 pub use embedded::{default_body, default_model, default_model_dir, DEFAULT_MODEL_LABEL};
 pub use manifest::{
     BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, ModelParts, NetworkConfig, Provenance,
-    ProvenanceSource, StateSpec, TensorSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,
+    ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,
+    WEIGHTS_LAYOUT,
 };
-pub use runtime::{batch_bucket, Model};
+pub use runtime::{batch_bucket, Model, Runtime};
 pub use worker::ModelWorker;
 
 /// Values per frame of the network input (the official 135-vector).

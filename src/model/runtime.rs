@@ -1,6 +1,6 @@
-//! The loaded network, shared by every worker thread: the symbolic graph plus a cache of plans
-//! optimised for concrete (batch bucket, frames) sizes, which tract runs markedly faster than
-//! symbolic ones.
+//! The loaded network, shared by every worker thread, on one of two runtimes: the native engine
+//! over `weights.npz`, or tract over `model.onnx` (the symbolic graph plus a cache of plans
+//! optimised for concrete (batch bucket, frames) sizes, which tract runs markedly faster).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -10,6 +10,7 @@ use tract_onnx::prelude::*;
 
 use super::graph::{self, SymbolicGraph};
 use super::manifest::{Manifest, ModelDir};
+use super::native::NativeNetwork;
 use super::worker::ModelWorker;
 use super::{LstmState, ModelError, StepRequest, FEATURES_PER_FRAME, NUM_LSTM};
 
@@ -31,6 +32,42 @@ pub(crate) type Plan = Arc<TypedSimplePlan>;
 /// Built at most once; concurrent callers wanting the same sizes wait for the first one.
 type PlanSlot = Arc<Mutex<Option<Plan>>>;
 
+/// Which engine steps the network. Both compute the same function of the same weights (tested
+/// to 1e-4 against each other and against the PyTorch golden outputs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Runtime {
+    /// Hand-written step over `weights.npz` (`model::native`): no graph interpreter, no batch
+    /// padding, AVX-512 where the CPU has it.
+    Native,
+    /// tract-onnx over `model.onnx`: the reference runtime, and the one for directories without
+    /// `weights.npz`.
+    Tract,
+}
+
+impl Runtime {
+    pub fn name(self) -> &'static str {
+        match self {
+            Runtime::Native => "native",
+            Runtime::Tract => "tract",
+        }
+    }
+
+    /// Native when the directory has its weights file, tract otherwise.
+    pub fn preferred(dir: &ModelDir) -> Self {
+        if dir.has_weights() {
+            Runtime::Native
+        } else {
+            Runtime::Tract
+        }
+    }
+}
+
+impl std::fmt::Display for Runtime {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// A model directory loaded and checked; cheap to clone (shared state), Send + Sync.
 #[derive(Clone)]
 pub struct Model {
@@ -39,6 +76,15 @@ pub struct Model {
 
 struct Inner {
     dir: ModelDir,
+    backend: Backend,
+}
+
+pub(crate) enum Backend {
+    Native(Arc<NativeNetwork>),
+    Tract(TractGraph),
+}
+
+pub(crate) struct TractGraph {
     graph: SymbolicGraph,
     plans: Mutex<HashMap<PlanKey, PlanSlot>>,
 }
@@ -47,6 +93,7 @@ impl std::fmt::Debug for Model {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Model")
             .field("dir", &self.inner.dir.label())
+            .field("runtime", &self.runtime())
             .field("hidden_size", &self.hidden_size())
             .field("plans", &self.cached_plans())
             .finish()
@@ -54,21 +101,45 @@ impl std::fmt::Debug for Model {
 }
 
 impl Model {
-    /// Opens `dir`, checks manifest, checksum and graph against each other, and types the graph.
-    /// No plan is optimised yet: see `warm_up`.
+    /// Opens `dir`, checks manifest and checksums, and loads it on its preferred runtime
+    /// (`Runtime::preferred`). For tract no plan is optimised yet: see `warm_up`.
     pub fn load(dir: impl AsRef<Path>) -> Result<Self, ModelError> {
         Self::from_dir(ModelDir::open(dir)?)
     }
 
+    pub fn load_with(dir: impl AsRef<Path>, runtime: Runtime) -> Result<Self, ModelError> {
+        Self::from_dir_with(ModelDir::open(dir)?, runtime)
+    }
+
     pub fn from_dir(dir: ModelDir) -> Result<Self, ModelError> {
-        let graph = graph::load(&dir)?;
-        Ok(Self {
-            inner: Arc::new(Inner {
-                dir,
-                graph,
+        let runtime = Runtime::preferred(&dir);
+        Self::from_dir_with(dir, runtime)
+    }
+
+    /// Native: reads and packs `weights.npz` (an error if the directory has none). Tract:
+    /// checks the graph against the manifest and types it.
+    pub fn from_dir_with(dir: ModelDir, runtime: Runtime) -> Result<Self, ModelError> {
+        let backend = match runtime {
+            Runtime::Native => Backend::Native(Arc::new(NativeNetwork::load(&dir)?)),
+            Runtime::Tract => Backend::Tract(TractGraph {
+                graph: graph::load(&dir)?,
                 plans: Mutex::new(HashMap::new()),
             }),
+        };
+        Ok(Self {
+            inner: Arc::new(Inner { dir, backend }),
         })
+    }
+
+    pub fn runtime(&self) -> Runtime {
+        match self.inner.backend {
+            Backend::Native(_) => Runtime::Native,
+            Backend::Tract(_) => Runtime::Tract,
+        }
+    }
+
+    pub(crate) fn backend(&self) -> &Backend {
+        &self.inner.backend
     }
 
     pub fn dir(&self) -> &ModelDir {
@@ -93,15 +164,18 @@ impl Model {
         ModelWorker::new(self.clone())
     }
 
-    /// Optimises the plans for every bucket of `batch_sizes` crossed with every entry of
+    /// Optimises the tract plans for every bucket of `batch_sizes` crossed with every entry of
     /// `frames`, so the first real steps do not pay for it (seconds per plan for the official
-    /// model size).
+    /// model size). The native runtime has nothing to prepare.
     pub fn warm_up(&self, batch_sizes: &[usize], frames: &[usize]) -> Result<(), ModelError> {
+        if frames.contains(&0) {
+            return Err(ModelError::NoFrames);
+        }
+        if self.runtime() == Runtime::Native {
+            return Ok(());
+        }
         for &b in batch_sizes {
             for &t in frames {
-                if t == 0 {
-                    return Err(ModelError::NoFrames);
-                }
                 self.plan(PlanKey {
                     batch: batch_bucket(b),
                     frames: t,
@@ -127,13 +201,12 @@ impl Model {
         Ok(())
     }
 
-    /// The (batch, frames) sizes whose plans are optimised so far, sorted.
+    /// The (batch, frames) sizes whose tract plans are optimised so far, sorted (none native).
     pub fn cached_plans(&self) -> Vec<(usize, usize)> {
-        let plans = self
-            .inner
-            .plans
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner);
+        let Backend::Tract(tract) = &self.inner.backend else {
+            return Vec::new();
+        };
+        let plans = tract.plans.lock().unwrap_or_else(PoisonError::into_inner);
         let mut built: Vec<(usize, usize)> = plans
             .iter()
             // A plan still being optimised holds its slot and does not count yet.
@@ -145,12 +218,15 @@ impl Model {
     }
 
     pub(crate) fn plan(&self, key: PlanKey) -> Result<Plan, ModelError> {
+        let Backend::Tract(tract) = &self.inner.backend else {
+            return Err(ModelError::Plan {
+                batch: key.batch,
+                frames: key.frames,
+                message: "the native runtime has no tract plans".into(),
+            });
+        };
         let slot = {
-            let mut plans = self
-                .inner
-                .plans
-                .lock()
-                .unwrap_or_else(PoisonError::into_inner);
+            let mut plans = tract.plans.lock().unwrap_or_else(PoisonError::into_inner);
             plans.entry(key).or_default().clone()
         };
         // Only this key's slot stays locked while optimising, so other sizes proceed.
@@ -158,13 +234,15 @@ impl Model {
         if let Some(plan) = built.as_ref() {
             return Ok(plan.clone());
         }
-        let plan = self.optimise(key)?;
+        let plan = tract.optimise(key)?;
         *built = Some(plan.clone());
         Ok(plan)
     }
+}
 
+impl TractGraph {
     fn optimise(&self, key: PlanKey) -> Result<Plan, ModelError> {
-        let graph = &self.inner.graph;
+        let graph = &self.graph;
         let sizes = HashMap::from([
             (graph.batch.clone(), TDim::Val(key.batch as i64)),
             (graph.time.clone(), TDim::Val(key.frames as i64)),

@@ -1,6 +1,6 @@
-//! One thread's stepping context: per plan a tract state and preallocated input tensors, so a
-//! repeated step only copies rows in and out. Gathers a batch of sessions into one padded run and
-//! scatters the new LSTM state back, all or nothing.
+//! One thread's stepping context over either runtime. Tract: per plan a tract state and
+//! preallocated input tensors, so a repeated step only copies rows in and out; a batch runs as
+//! one padded call. Native: the engine's scratch. Either way new LSTM state lands all or nothing.
 
 use std::collections::hash_map::Entry;
 use std::collections::HashMap;
@@ -8,7 +8,8 @@ use std::collections::HashMap;
 use tract_onnx::prelude::tract_data::internal::{ensure, TractErrorContext};
 use tract_onnx::prelude::*;
 
-use super::runtime::{batch_bucket, Model, PlanKey};
+use super::native::NativeWorker;
+use super::runtime::{batch_bucket, Backend, Model, PlanKey};
 use super::{
     ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
 };
@@ -16,7 +17,12 @@ use super::{
 /// Steps batches of sessions on the calling thread. Create one per thread with `Model::worker`.
 pub struct ModelWorker {
     model: Model,
-    slots: HashMap<PlanKey, Slot>,
+    engine: Engine,
+}
+
+enum Engine {
+    Native(NativeWorker),
+    Tract(HashMap<PlanKey, Slot>),
 }
 
 /// What one plan needs to run again without any shape work or input allocation.
@@ -62,10 +68,11 @@ struct RunOutputs<'a> {
 
 impl ModelWorker {
     pub(crate) fn new(model: Model) -> Self {
-        Self {
-            model,
-            slots: HashMap::new(),
-        }
+        let engine = match model.backend() {
+            Backend::Native(network) => Engine::Native(NativeWorker::new(Arc::clone(network))),
+            Backend::Tract(_) => Engine::Tract(HashMap::new()),
+        };
+        Self { model, engine }
     }
 
     pub fn model(&self) -> &Model {
@@ -98,13 +105,29 @@ impl ModelWorker {
         if batch.is_empty() {
             return Ok(());
         }
+        match &mut self.engine {
+            Engine::Native(native) => native.step_into(frames, batch, outputs),
+            Engine::Tract(slots) => tract_step(&self.model, slots, frames, batch, outputs),
+        }
+    }
+}
+
+/// One padded tract run for the whole batch.
+fn tract_step(
+    model: &Model,
+    slots: &mut HashMap<PlanKey, Slot>,
+    frames: usize,
+    batch: &mut [StepRequest<'_>],
+    outputs: &mut [StepOutput],
+) -> Result<(), ModelError> {
+    {
         let key = PlanKey {
             batch: batch_bucket(batch.len()),
             frames,
         };
-        let slot = match self.slots.entry(key) {
+        let slot = match slots.entry(key) {
             Entry::Occupied(e) => e.into_mut(),
-            Entry::Vacant(e) => e.insert(Slot::new(&self.model, key)?),
+            Entry::Vacant(e) => e.insert(Slot::new(model, key)?),
         };
         let run_error = |e: TractError| ModelError::Run {
             batch: key.batch,
@@ -134,13 +157,13 @@ impl ModelWorker {
             Ok(values) => values,
             Err(e) => {
                 // A failed turn leaves tract's state half-evaluated; start the next one afresh.
-                self.slots.remove(&key);
+                slots.remove(&key);
                 return Err(run_error(e));
             }
         };
-        let run = RunOutputs::read(&values, key, self.model.state_len()).map_err(run_error)?;
-        run.check_finite(batch.len(), frames, self.model.state_len())?;
-        run.scatter(frames, self.model.state_len(), batch, outputs);
+        let run = RunOutputs::read(&values, key, model.state_len()).map_err(run_error)?;
+        run.check_finite(batch.len(), frames, model.state_len())?;
+        run.scatter(frames, model.state_len(), batch, outputs);
         Ok(())
     }
 }

@@ -5,6 +5,16 @@ use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::time::Duration;
 
+use crate::model::Runtime;
+
+/// `--runtime` as typed; `Auto` defers to the model directory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum RuntimeArg {
+    Auto,
+    Native,
+    Tract,
+}
+
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
 #[derive(Debug, Clone, clap::Args)]
 pub struct ServeArgs {
@@ -26,6 +36,12 @@ pub struct ServeArgs {
     /// Default: the body model the model directory ships (the embedded model's open body).
     #[arg(long, env = "HMDPOSER_BODY_MODEL")]
     pub body_model: Option<PathBuf>,
+
+    /// Engine that steps the network: native (hand-written kernels over the directory's
+    /// weights.npz), tract (model.onnx through tract-onnx), or auto: native when the directory
+    /// has weights.npz, tract otherwise.
+    #[arg(long, env = "HMDPOSER_RUNTIME", value_enum, default_value_t = RuntimeArg::Auto)]
+    pub runtime: RuntimeArg,
 
     /// Most sessions served at once; further sessions are refused (RESOURCE_EXHAUSTED / 1013).
     #[arg(long, env = "HMDPOSER_MAX_SESSIONS", default_value_t = 256)]
@@ -90,6 +106,8 @@ pub enum LogFormat {
 pub struct Config {
     /// None: the embedded default model.
     pub model_dir: Option<PathBuf>,
+    /// None: the model directory's preferred runtime (`Runtime::preferred`).
+    pub runtime: Option<Runtime>,
     /// None: the body model shipped with the model.
     pub body_model: Option<PathBuf>,
     pub limits: Limits,
@@ -162,6 +180,11 @@ impl ServeArgs {
         };
         Ok(Config {
             model_dir: self.model_dir.clone(),
+            runtime: match self.runtime {
+                RuntimeArg::Auto => None,
+                RuntimeArg::Native => Some(Runtime::Native),
+                RuntimeArg::Tract => Some(Runtime::Tract),
+            },
             body_model: self.body_model.clone(),
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,

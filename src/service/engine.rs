@@ -119,5 +119,6 @@ pub fn model_info(model: &Model, body: &BodyModel, body_label: &str) -> ModelInf
             joint_names: JOINT_NAMES.iter().map(|n| n.to_string()).collect(),
             parents: SMPL_PARENTS.iter().map(|&p| p as i32).collect(),
         },
+        runtime: model.runtime().name().to_owned(),
     }
 }

@@ -165,6 +165,7 @@ impl Metrics {
                 ("hidden_size".to_owned(), model.hidden_size.to_string()),
                 ("provenance".to_owned(), model.provenance.clone()),
                 ("onnx_sha256".to_owned(), model.onnx_sha256.clone()),
+                ("runtime".to_owned(), model.runtime.clone()),
                 ("body".to_owned(), model.body.file.clone()),
             ]),
         );

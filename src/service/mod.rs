@@ -25,7 +25,7 @@ use tonic::transport::server::TcpIncoming;
 use tracing::{info, warn};
 
 use crate::body::{BodyModel, BodyModelError};
-use crate::model::{Model, ModelError};
+use crate::model::{Model, ModelDir, ModelError, Runtime};
 pub use config::{Config, LogFormat, ServeArgs};
 use proto::pose_tracker_server::PoseTrackerServer;
 
@@ -163,6 +163,7 @@ pub async fn run(
     info!(
         model = %model.dir().label(),
         hidden = model.hidden_size(),
+        runtime = %model.runtime(),
         provenance = %model_info.provenance,
         body = %body_label,
         "model loaded"
@@ -270,11 +271,16 @@ async fn finish<T>(mut task: tokio::task::JoinHandle<T>, patience: std::time::Du
 /// the one the model ships), off the async runtime: parsing and typing the graph takes a while.
 async fn load(config: &Config) -> Result<(Model, BodyModel, String), ServeError> {
     let (dir, body_file) = (config.model_dir.clone(), config.body_model.clone());
+    let runtime = config.runtime;
     tokio::task::spawn_blocking(move || {
         let model = match &dir {
-            Some(dir) => Model::load(dir),
-            None => crate::model::default_model(),
+            Some(dir) => ModelDir::open(dir),
+            None => crate::model::default_model_dir(),
         }
+        .and_then(|dir| {
+            let runtime = runtime.unwrap_or_else(|| Runtime::preferred(&dir));
+            Model::from_dir_with(dir, runtime)
+        })
         .map_err(|source| ServeError::Model {
             label: dir
                 .as_ref()

@@ -66,6 +66,7 @@ impl TestServer {
     ) -> TestServer {
         let config = Config {
             model_dir,
+            runtime: None,
             body_model,
             limits,
             ws_ping: Duration::from_secs(10),

@@ -122,6 +122,8 @@ pub struct ModelInfo {
     pub provenance: String,
     pub onnx_sha256: String,
     pub body: BodyInfo,
+    /// "native" or "tract".
+    pub runtime: String,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

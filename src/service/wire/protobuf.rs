@@ -285,6 +285,7 @@ pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
             joint_names: m.body.joint_names.clone(),
             parents: m.body.parents.clone(),
         }),
+        runtime: m.runtime.clone(),
     }
 }
 
@@ -391,6 +392,7 @@ pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
             joint_names: body.joint_names,
             parents: body.parents,
         },
+        runtime: m.runtime,
     }
 }
 

@@ -1,0 +1,370 @@
+//! Dense layers `y = x W^T + b` with W packed once at load into 32-column panels, so a step only
+//! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, portable otherwise.
+
+/// Output columns per packed panel: two 16-lane AVX-512 registers.
+const NR: usize = 32;
+/// Activation rows per micro-kernel call (24 accumulators + 2 weight registers of the 32).
+const MR: usize = 12;
+/// Depth processed per pass, so a weight sub-panel (KC x 32 floats = 64 KB) stays in L2 next to
+/// the packed activations while every row block uses it.
+const KC: usize = 512;
+
+/// Which inner loop a layer runs; fixed at load (the CPU does not change under a process).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kernel {
+    /// `std::arch` AVX-512F intrinsics (x86-64 CPUs that report the feature).
+    Avx512,
+    /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
+    Portable,
+}
+
+impl Kernel {
+    /// The fastest kernel this CPU runs.
+    pub fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx512f") {
+            return Kernel::Avx512;
+        }
+        Kernel::Portable
+    }
+}
+
+/// A linear layer's weights in panel order plus its bias.
+pub struct PackedLinear {
+    /// Inputs (K) and outputs (N).
+    pub k: usize,
+    pub n: usize,
+    /// Panel `p`, depth `kk`, lane `j` at `panels[(p * k + kk) * NR + j]` = `W[p * NR + j, kk]`;
+    /// the columns past `n` in the last panel are zero. Stored in 64-byte units so every
+    /// 16-lane load is aligned.
+    panels: Vec<Aligned>,
+    bias: Vec<f32>,
+    kernel: Kernel,
+}
+
+#[derive(Clone, Copy)]
+#[repr(C, align(64))]
+struct Aligned([f32; 16]);
+
+impl std::fmt::Debug for PackedLinear {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PackedLinear")
+            .field("k", &self.k)
+            .field("n", &self.n)
+            .field("kernel", &self.kernel)
+            .finish()
+    }
+}
+
+impl PackedLinear {
+    /// `weight` is `[n, k]` row-major (PyTorch's `[out, in]`), `bias` has `n` values.
+    pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize, kernel: Kernel) -> Self {
+        assert_eq!(weight.len(), n * k, "weight shape");
+        assert_eq!(bias.len(), n, "bias length");
+        let panel_count = n.div_ceil(NR);
+        let mut flat = vec![0.0f32; panel_count * k * NR];
+        for p in 0..panel_count {
+            for j in 0..NR.min(n - p * NR) {
+                let row = &weight[(p * NR + j) * k..(p * NR + j + 1) * k];
+                for (kk, &w) in row.iter().enumerate() {
+                    flat[(p * k + kk) * NR + j] = w;
+                }
+            }
+        }
+        let panels = flat
+            .chunks_exact(16)
+            .map(|c| Aligned(c.try_into().expect("16 lanes")))
+            .collect();
+        Self {
+            k,
+            n,
+            panels,
+            bias: bias.to_vec(),
+            kernel,
+        }
+    }
+
+    fn panel_ptr(&self) -> *const f32 {
+        self.panels.as_ptr().cast()
+    }
+
+    /// `y[r * y_stride + j] = b[j] + sum_kk x[r * x_stride + kk] W[j, kk]` for `rows` rows.
+    /// `scratch` holds the packed activations between calls (no allocation once it has grown).
+    pub fn forward(
+        &self,
+        x: &[f32],
+        x_stride: usize,
+        rows: usize,
+        y: &mut [f32],
+        y_stride: usize,
+        scratch: &mut Vec<f32>,
+    ) {
+        if rows == 0 {
+            return;
+        }
+        assert!(x_stride >= self.k && y_stride >= self.n, "strides");
+        assert!(x.len() >= (rows - 1) * x_stride + self.k, "x too short");
+        assert!(y.len() >= (rows - 1) * y_stride + self.n, "y too short");
+        let row_blocks = rows.div_ceil(MR);
+        let mut k0 = 0;
+        while k0 < self.k {
+            let depth = KC.min(self.k - k0);
+            pack_rows(x, x_stride, rows, k0, depth, scratch);
+            for p in 0..self.n.div_ceil(NR) {
+                let cols = NR.min(self.n - p * NR);
+                for rb in 0..row_blocks {
+                    let block = Block {
+                        rows: MR.min(rows - rb * MR),
+                        cols,
+                        depth,
+                        first: k0 == 0,
+                    };
+                    let a = &scratch[rb * depth * MR..(rb + 1) * depth * MR];
+                    // Safety: the asserts above bound every row and column the block touches;
+                    // the panel holds `k` depths of `NR` lanes for panel `p`.
+                    unsafe {
+                        let b = self.panel_ptr().add((p * self.k + k0) * NR);
+                        let c = y.as_mut_ptr().add(rb * MR * y_stride + p * NR);
+                        let bias = self.bias.as_ptr().add(p * NR);
+                        self.block(block, a.as_ptr(), b, bias, c, y_stride);
+                    }
+                }
+            }
+            k0 += depth;
+        }
+    }
+
+    /// Safety: `a` holds `depth * MR` packed values, `b` `depth * NR`, `bias` `cols`, and `c`
+    /// is writable for `rows` rows of `cols` values at stride `ldc`.
+    unsafe fn block(
+        &self,
+        block: Block,
+        a: *const f32,
+        b: *const f32,
+        bias: *const f32,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        match self.kernel {
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx512 => avx512::block(block, a, b, bias, c, ldc),
+            _ => portable_block(block, a, b, bias, c, ldc),
+        }
+    }
+}
+
+/// One micro-kernel call: up to MR rows by up to NR columns over `depth` inputs; the first pass
+/// over K starts from the bias, later ones add to what `c` holds.
+#[derive(Clone, Copy)]
+struct Block {
+    rows: usize,
+    cols: usize,
+    depth: usize,
+    first: bool,
+}
+
+/// Copies `rows` rows of `x[.., k0..k0 + depth]` into MR-row blocks, depth-major inside a block
+/// (`a[kk * MR + r]`), zero-filling the rows past `rows` of the last block.
+fn pack_rows(x: &[f32], stride: usize, rows: usize, k0: usize, depth: usize, a: &mut Vec<f32>) {
+    let blocks = rows.div_ceil(MR);
+    a.clear();
+    a.resize(blocks * depth * MR, 0.0);
+    for rb in 0..blocks {
+        let dst = &mut a[rb * depth * MR..(rb + 1) * depth * MR];
+        for r in 0..MR.min(rows - rb * MR) {
+            let start = (rb * MR + r) * stride + k0;
+            for (kk, &v) in x[start..start + depth].iter().enumerate() {
+                dst[kk * MR + r] = v;
+            }
+        }
+    }
+}
+
+/// Safety: as `PackedLinear::block`.
+unsafe fn portable_block(
+    block: Block,
+    a: *const f32,
+    b: *const f32,
+    bias: *const f32,
+    c: *mut f32,
+    ldc: usize,
+) {
+    let mut acc = [[0.0f32; NR]; MR];
+    for (r, row) in acc.iter_mut().enumerate().take(block.rows) {
+        for (j, v) in row.iter_mut().enumerate().take(block.cols) {
+            *v = if block.first {
+                *bias.add(j)
+            } else {
+                *c.add(r * ldc + j)
+            };
+        }
+    }
+    for kk in 0..block.depth {
+        let w = std::slice::from_raw_parts(b.add(kk * NR), NR);
+        let col = std::slice::from_raw_parts(a.add(kk * MR), MR);
+        for (row, &x) in acc.iter_mut().zip(col) {
+            for (v, &w) in row.iter_mut().zip(w) {
+                *v += x * w;
+            }
+        }
+    }
+    for (r, row) in acc.iter().enumerate().take(block.rows) {
+        for (j, &v) in row.iter().enumerate().take(block.cols) {
+            *c.add(r * ldc + j) = v;
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use std::arch::x86_64::*;
+
+    use super::{Block, MR, NR};
+
+    /// Safety: as `PackedLinear::block`, and the CPU supports AVX-512F (`Kernel::detect`).
+    pub(super) unsafe fn block(
+        block: Block,
+        a: *const f32,
+        b: *const f32,
+        bias: *const f32,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        let lanes = |n: usize| -> u16 { ((1u32 << n.min(16)) - 1) as u16 };
+        let masks = (lanes(block.cols), lanes(block.cols.saturating_sub(16)));
+        match block.rows {
+            12 => tile::<12>(block, masks, a, b, bias, c, ldc),
+            11 => tile::<11>(block, masks, a, b, bias, c, ldc),
+            10 => tile::<10>(block, masks, a, b, bias, c, ldc),
+            9 => tile::<9>(block, masks, a, b, bias, c, ldc),
+            8 => tile::<8>(block, masks, a, b, bias, c, ldc),
+            7 => tile::<7>(block, masks, a, b, bias, c, ldc),
+            6 => tile::<6>(block, masks, a, b, bias, c, ldc),
+            5 => tile::<5>(block, masks, a, b, bias, c, ldc),
+            4 => tile::<4>(block, masks, a, b, bias, c, ldc),
+            3 => tile::<3>(block, masks, a, b, bias, c, ldc),
+            2 => tile::<2>(block, masks, a, b, bias, c, ldc),
+            _ => tile::<1>(block, masks, a, b, bias, c, ldc),
+        }
+    }
+
+    /// R rows x 32 columns kept in 2R registers for the whole depth.
+    #[target_feature(enable = "avx512f")]
+    unsafe fn tile<const R: usize>(
+        block: Block,
+        (m0, m1): (u16, u16),
+        a: *const f32,
+        b: *const f32,
+        bias: *const f32,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        let mut lo = [_mm512_setzero_ps(); R];
+        let mut hi = [_mm512_setzero_ps(); R];
+        if block.first {
+            let (b0, b1) = (
+                _mm512_maskz_loadu_ps(m0, bias),
+                _mm512_maskz_loadu_ps(m1, bias.add(16)),
+            );
+            lo = [b0; R];
+            hi = [b1; R];
+        } else {
+            for r in 0..R {
+                lo[r] = _mm512_maskz_loadu_ps(m0, c.add(r * ldc));
+                hi[r] = _mm512_maskz_loadu_ps(m1, c.add(r * ldc + 16));
+            }
+        }
+        for kk in 0..block.depth {
+            let w0 = _mm512_load_ps(b.add(kk * NR));
+            let w1 = _mm512_load_ps(b.add(kk * NR + 16));
+            for r in 0..R {
+                let x = _mm512_set1_ps(*a.add(kk * MR + r));
+                lo[r] = _mm512_fmadd_ps(x, w0, lo[r]);
+                hi[r] = _mm512_fmadd_ps(x, w1, hi[r]);
+            }
+        }
+        for r in 0..R {
+            _mm512_mask_storeu_ps(c.add(r * ldc), m0, lo[r]);
+            _mm512_mask_storeu_ps(c.add(r * ldc + 16), m1, hi[r]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn values(n: usize, seed: u64) -> Vec<f32> {
+        // A small LCG: deterministic, no dependency.
+        let mut s = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+        (0..n)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((s >> 40) as f32 / (1u64 << 24) as f32) - 0.5
+            })
+            .collect()
+    }
+
+    fn reference(
+        x: &[f32],
+        xs: usize,
+        rows: usize,
+        w: &[f32],
+        b: &[f32],
+        n: usize,
+        k: usize,
+    ) -> Vec<f64> {
+        let mut y = vec![0.0; rows * n];
+        for r in 0..rows {
+            for j in 0..n {
+                let dot: f64 = (0..k)
+                    .map(|kk| f64::from(x[r * xs + kk]) * f64::from(w[j * k + kk]))
+                    .sum();
+                y[r * n + j] = dot + f64::from(b[j]);
+            }
+        }
+        y
+    }
+
+    /// Odd sizes cover row tails (rows % 12), column tails (n % 32, n < 16) and depth passes
+    /// (k > 512), with strided input and output.
+    #[test]
+    fn every_kernel_matches_a_float64_reference() {
+        let mut kernels = vec![Kernel::Portable];
+        if Kernel::detect() == Kernel::Avx512 {
+            kernels.push(Kernel::Avx512);
+        }
+        for &(rows, k, n) in &[
+            (1, 3, 5),
+            (12, 64, 32),
+            (13, 135, 132),
+            (25, 600, 16),
+            (7, 1100, 47),
+        ] {
+            let (xs, ys) = (k + 3, n + 5);
+            let x = values(rows * xs, 1);
+            let w = values(n * k, 2);
+            let b = values(n, 3);
+            let want = reference(&x, xs, rows, &w, &b, n, k);
+            for &kernel in &kernels {
+                let layer = PackedLinear::new(&w, &b, n, k, kernel);
+                let mut y = vec![f32::NAN; rows * ys];
+                layer.forward(&x, xs, rows, &mut y, ys, &mut Vec::new());
+                for r in 0..rows {
+                    for j in 0..n {
+                        let got = f64::from(y[r * ys + j]);
+                        let err = (got - want[r * n + j]).abs();
+                        assert!(
+                            err < 1e-4,
+                            "{kernel:?} {rows}x{k}x{n} [{r},{j}] off by {err}"
+                        );
+                    }
+                    // Columns between n and the stride are never written.
+                    assert!(y[r * ys + n..(r + 1) * ys].iter().all(|v| v.is_nan()));
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,313 @@
+//! The network written out by hand over packed weights (`weights.npz`): the same step as the ONNX
+//! graph, without a graph runtime's per-operator overhead or batch padding. One frame at a time,
+//! so a multi-frame call is exactly as many single steps.
+
+mod linear;
+mod ops;
+mod weights;
+
+use std::sync::Arc;
+
+pub use linear::Kernel;
+use linear::PackedLinear;
+
+use super::{ModelDir, ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME};
+use super::{NUM_LSTM, POSE6D_PER_FRAME};
+
+/// Part tokens per frame (head, hands, lower legs, pelvis, hands in the head frame).
+const PARTS: usize = 8;
+/// LayerNorm epsilons: the backbone's shared norm sets 1e-6, the transformer layers keep
+/// PyTorch's default.
+const BACKBONE_EPS: f32 = 1e-6;
+const ENCODER_EPS: f32 = 1e-5;
+
+/// The loaded, packed network; shared read-only by every worker thread.
+pub struct NativeNetwork {
+    hidden: usize,
+    heads: usize,
+    embed: PackedLinear,
+    norm: (Vec<f32>, Vec<f32>),
+    blocks: Vec<Block>,
+    pose1: PackedLinear,
+    pose2: PackedLinear,
+    shape1: PackedLinear,
+    shape2: PackedLinear,
+    kernel: Kernel,
+}
+
+/// 8 LSTMs (one per part token) then the transformer layers that mix the tokens of a frame.
+struct Block {
+    lstms: Vec<Lstm>,
+    layers: Vec<EncoderLayer>,
+}
+
+/// Gates of `[x | h]` in one product: weights `[4H, 2H]`, bias `b_ih + b_hh`.
+struct Lstm {
+    gates: PackedLinear,
+}
+
+/// PyTorch `TransformerEncoderLayer`, post-norm, ReLU feed-forward.
+struct EncoderLayer {
+    qkv: PackedLinear,
+    out: PackedLinear,
+    norm1: (Vec<f32>, Vec<f32>),
+    ff1: PackedLinear,
+    ff2: PackedLinear,
+    norm2: (Vec<f32>, Vec<f32>),
+}
+
+impl std::fmt::Debug for NativeNetwork {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NativeNetwork")
+            .field("hidden", &self.hidden)
+            .field("blocks", &self.blocks.len())
+            .field("kernel", &self.kernel)
+            .finish()
+    }
+}
+
+impl NativeNetwork {
+    /// Reads and packs the directory's `weights.npz` with the fastest kernel of this CPU.
+    pub fn load(dir: &ModelDir) -> Result<Self, ModelError> {
+        Self::load_with(dir, Kernel::detect())
+    }
+
+    pub fn load_with(dir: &ModelDir, kernel: Kernel) -> Result<Self, ModelError> {
+        let bytes = dir.weights_bytes()?;
+        let network = weights::load(dir, &bytes, kernel)?;
+        if network.blocks.len() * PARTS != NUM_LSTM {
+            return Err(dir.invalid(
+                "config.block_num",
+                format!(
+                    "{} blocks x 8 parts is not {NUM_LSTM} LSTMs",
+                    network.blocks.len()
+                ),
+            ));
+        }
+        Ok(network)
+    }
+
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+
+    /// Advances every request by `frames` frames. The caller has validated the requests
+    /// (lengths, finite inputs); on a non-finite result nothing is written back.
+    pub fn step(
+        &self,
+        frames: usize,
+        batch: &mut [StepRequest<'_>],
+        outputs: &mut [StepOutput],
+        s: &mut Scratch,
+    ) -> Result<(), ModelError> {
+        let (n, h) = (batch.len(), self.hidden);
+        s.size(self, n);
+        // Working copies of the state, LSTM-major ([k][session][H]), so one LSTM's rows are
+        // contiguous for its product; written back only when every value came out finite.
+        for (i, request) in batch.iter().enumerate() {
+            for k in 0..NUM_LSTM {
+                let row = (k * n + i) * h;
+                s.h[row..row + h].copy_from_slice(&request.state.h[k * h..(k + 1) * h]);
+                s.c[row..row + h].copy_from_slice(&request.state.c[k * h..(k + 1) * h]);
+            }
+        }
+        for out in outputs.iter_mut() {
+            out.pose6d.resize(frames * POSE6D_PER_FRAME, 0.0);
+            out.betas.resize(frames * BETAS_PER_FRAME, 0.0);
+        }
+        for t in 0..frames {
+            for (i, request) in batch.iter().enumerate() {
+                let src = &request.features[t * FEATURES_PER_FRAME..(t + 1) * FEATURES_PER_FRAME];
+                s.x[i * FEATURES_PER_FRAME..(i + 1) * FEATURES_PER_FRAME].copy_from_slice(src);
+            }
+            self.frame(n, s);
+            for (i, out) in outputs.iter_mut().enumerate() {
+                let pose = &s.pose[i * POSE6D_PER_FRAME..(i + 1) * POSE6D_PER_FRAME];
+                let betas = &s.betas[i * BETAS_PER_FRAME..(i + 1) * BETAS_PER_FRAME];
+                for (output, values) in [("pose6d", pose), ("betas", betas)] {
+                    if !values.iter().all(|v| v.is_finite()) {
+                        return Err(ModelError::NonFiniteOutput { output, index: i });
+                    }
+                }
+                out.pose6d[t * POSE6D_PER_FRAME..(t + 1) * POSE6D_PER_FRAME].copy_from_slice(pose);
+                out.betas[t * BETAS_PER_FRAME..(t + 1) * BETAS_PER_FRAME].copy_from_slice(betas);
+            }
+        }
+        for i in 0..n {
+            for (output, state) in [("hn", &s.h), ("cn", &s.c)] {
+                let finite = (0..NUM_LSTM).all(|k| {
+                    let row = (k * n + i) * h;
+                    state[row..row + h].iter().all(|v| v.is_finite())
+                });
+                if !finite {
+                    return Err(ModelError::NonFiniteOutput { output, index: i });
+                }
+            }
+        }
+        for (i, request) in batch.iter_mut().enumerate() {
+            for k in 0..NUM_LSTM {
+                let row = (k * n + i) * h;
+                request.state.h[k * h..(k + 1) * h].copy_from_slice(&s.h[row..row + h]);
+                request.state.c[k * h..(k + 1) * h].copy_from_slice(&s.c[row..row + h]);
+            }
+        }
+        Ok(())
+    }
+
+    /// One frame for `n` sessions: `s.x` in, `s.pose` / `s.betas` out, `s.h` / `s.c` advanced.
+    fn frame(&self, n: usize, s: &mut Scratch) {
+        let h = self.hidden;
+        let width = PARTS * h;
+        let tokens = n * PARTS;
+        self.embed.forward(
+            &s.x,
+            FEATURES_PER_FRAME,
+            n,
+            &mut s.tokens,
+            width,
+            &mut s.pack,
+        );
+        ops::leaky_relu(&mut s.tokens);
+        ops::layer_norm(&mut s.tokens, h, &self.norm.0, &self.norm.1, BACKBONE_EPS);
+        for (b, block) in self.blocks.iter().enumerate() {
+            for (p, lstm) in block.lstms.iter().enumerate() {
+                let k = b * PARTS + p;
+                let state = k * n * h..(k + 1) * n * h;
+                for i in 0..n {
+                    let row = &mut s.lstm_in[i * 2 * h..(i + 1) * 2 * h];
+                    row[..h].copy_from_slice(&s.tokens[i * width + p * h..][..h]);
+                    row[h..].copy_from_slice(&s.h[state.start + i * h..][..h]);
+                }
+                lstm.gates
+                    .forward(&s.lstm_in, 2 * h, n, &mut s.gates, 4 * h, &mut s.pack);
+                ops::lstm_cell(
+                    &s.gates,
+                    &mut s.h[state.clone()],
+                    &mut s.c[state.clone()],
+                    h,
+                );
+                // The part's token is no longer needed as input: its LSTM output replaces it.
+                for i in 0..n {
+                    s.tokens[i * width + p * h..][..h]
+                        .copy_from_slice(&s.h[state.start + i * h..][..h]);
+                }
+            }
+            for layer in &block.layers {
+                let f = layer.ff1.n;
+                layer
+                    .qkv
+                    .forward(&s.tokens, h, tokens, &mut s.qkv, 3 * h, &mut s.pack);
+                ops::attention(&s.qkv, &mut s.attn, PARTS, h, self.heads);
+                layer
+                    .out
+                    .forward(&s.attn, h, tokens, &mut s.proj, h, &mut s.pack);
+                ops::add_assign(&mut s.tokens, &s.proj);
+                ops::layer_norm(
+                    &mut s.tokens,
+                    h,
+                    &layer.norm1.0,
+                    &layer.norm1.1,
+                    ENCODER_EPS,
+                );
+                layer
+                    .ff1
+                    .forward(&s.tokens, h, tokens, &mut s.ff, f, &mut s.pack);
+                ops::relu(&mut s.ff);
+                layer
+                    .ff2
+                    .forward(&s.ff, f, tokens, &mut s.proj, h, &mut s.pack);
+                ops::add_assign(&mut s.tokens, &s.proj);
+                ops::layer_norm(
+                    &mut s.tokens,
+                    h,
+                    &layer.norm2.0,
+                    &layer.norm2.1,
+                    ENCODER_EPS,
+                );
+            }
+        }
+        let hh = self.pose1.n;
+        for (first, second, out, width_out) in [
+            (&self.pose1, &self.pose2, &mut s.pose, POSE6D_PER_FRAME),
+            (&self.shape1, &self.shape2, &mut s.betas, BETAS_PER_FRAME),
+        ] {
+            first.forward(&s.tokens, width, n, &mut s.head, hh, &mut s.pack);
+            ops::leaky_relu(&mut s.head);
+            second.forward(&s.head, hh, n, out, width_out, &mut s.pack);
+        }
+    }
+}
+
+/// A worker's buffers, grown to the largest batch seen and then reused: a step allocates nothing.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    x: Vec<f32>,
+    tokens: Vec<f32>,
+    lstm_in: Vec<f32>,
+    gates: Vec<f32>,
+    h: Vec<f32>,
+    c: Vec<f32>,
+    qkv: Vec<f32>,
+    attn: Vec<f32>,
+    proj: Vec<f32>,
+    ff: Vec<f32>,
+    head: Vec<f32>,
+    pose: Vec<f32>,
+    betas: Vec<f32>,
+    pack: Vec<f32>,
+}
+
+impl Scratch {
+    /// Exactly `n` sessions' worth in every buffer (shrinking keeps the capacity).
+    fn size(&mut self, net: &NativeNetwork, n: usize) {
+        let h = net.hidden;
+        let f = net
+            .blocks
+            .first()
+            .and_then(|b| b.layers.first())
+            .map_or(0, |l| l.ff1.n);
+        let tokens = n * PARTS;
+        for (buffer, len) in [
+            (&mut self.x, n * FEATURES_PER_FRAME),
+            (&mut self.tokens, tokens * h),
+            (&mut self.lstm_in, n * 2 * h),
+            (&mut self.gates, n * 4 * h),
+            (&mut self.h, NUM_LSTM * n * h),
+            (&mut self.c, NUM_LSTM * n * h),
+            (&mut self.qkv, tokens * 3 * h),
+            (&mut self.attn, tokens * h),
+            (&mut self.proj, tokens * h),
+            (&mut self.ff, tokens * f),
+            (&mut self.head, n * net.pose1.n),
+            (&mut self.pose, n * POSE6D_PER_FRAME),
+            (&mut self.betas, n * BETAS_PER_FRAME),
+        ] {
+            buffer.resize(len, 0.0);
+        }
+    }
+}
+
+/// A shared network plus one thread's scratch.
+#[derive(Debug)]
+pub struct NativeWorker {
+    network: Arc<NativeNetwork>,
+    scratch: Scratch,
+}
+
+impl NativeWorker {
+    pub fn new(network: Arc<NativeNetwork>) -> Self {
+        Self {
+            network,
+            scratch: Scratch::default(),
+        }
+    }
+
+    pub fn step_into(
+        &mut self,
+        frames: usize,
+        batch: &mut [StepRequest<'_>],
+        outputs: &mut [StepOutput],
+    ) -> Result<(), ModelError> {
+        self.network.step(frames, batch, outputs, &mut self.scratch)
+    }
+}
