@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from hmdposer_model import TINY, HMDPoserNet, export_model_dir, synthetic_features
-from hmdposer_model.randomize import randomize_
+from hmdposer_model import TINY, export_model_dir, synthetic_features
+from hmdposer_model.randomize import seeded_model
 
 REPO = Path(__file__).resolve().parents[2]
 SEED = 20240601
@@ -26,8 +26,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=REPO / "tests" / "fixtures" / "model-tiny")
     args = parser.parse_args()
 
-    torch.manual_seed(SEED)
-    model = randomize_(HMDPoserNet(TINY), SEED).eval()
+    model = seeded_model(TINY, SEED)
     rng = np.random.default_rng(SEED)
     features = np.concatenate([synthetic_features(rng, 1, FRAMES, s) for s in SCENARIOS], axis=0)
 

@@ -8,11 +8,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import torch
 
-from hmdposer_model import OFFICIAL, TINY, HMDPoserNet, export_model_dir
+from hmdposer_model import OFFICIAL, TINY, export_model_dir
 from hmdposer_model.manifest import BODY_MODEL_KINDS
-from hmdposer_model.randomize import randomize_
+from hmdposer_model.randomize import seeded_model
 
 PRESETS = {"official": OFFICIAL, "tiny": TINY}
 
@@ -25,8 +24,7 @@ def main() -> None:
     parser.add_argument("--body-model", choices=BODY_MODEL_KINDS, default="smplh-neutral")
     args = parser.parse_args()
 
-    torch.manual_seed(args.seed)
-    model = randomize_(HMDPoserNet(PRESETS[args.preset]), args.seed).eval()
+    model = seeded_model(PRESETS[args.preset], args.seed)
     provenance = {
         "source": "random-init",
         "tool": "tools/model/make_random.py",

@@ -1,4 +1,4 @@
-"""Export of the streaming network to ONNX and assembly of a model directory."""
+"""Export of the streaming network to ONNX and assembly of a model directory (ONNX, weights, manifest)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,9 @@ from typing import Optional
 import onnx
 import torch
 
-from .manifest import build_manifest, sha256_file, write_manifest
+from .manifest import build_manifest, sha256_file, weights_entry, write_manifest
 from .network import FEATURE_DIM, HMDPoserNet, PlainLSTM
+from .weights import WEIGHTS_FILE, encode_weights, model_weights
 
 INPUT_NAMES = ["features", "h0", "c0"]
 OUTPUT_NAMES = ["pose6d", "betas", "hn", "cn"]
@@ -103,11 +104,20 @@ def export_model_dir(
     body_model_kind: str,
     body_model_file: Optional[str] = None,
 ) -> dict:
-    """Write model.onnx and manifest.json into out_dir; returns the manifest."""
+    """Write model.onnx, weights.npz and manifest.json into out_dir; returns the manifest."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     onnx_path = out_dir / "model.onnx"
     export_onnx(model, onnx_path)
-    manifest = build_manifest(model.config, sha256_file(onnx_path), provenance, body_model_kind, body_model_file)
+    # Folded by the same fold_weight_norm as the ONNX initialisers: the same float32 numbers.
+    (out_dir / WEIGHTS_FILE).write_bytes(encode_weights(model_weights(model)))
+    manifest = build_manifest(
+        model.config,
+        sha256_file(onnx_path),
+        provenance,
+        body_model_kind,
+        body_model_file,
+        weights=weights_entry(out_dir),
+    )
     write_manifest(out_dir, manifest)
     return manifest

@@ -10,6 +10,9 @@ from typing import Optional
 
 from .config import ModelConfig
 from .network import BETAS_DIM, FEATURE_DIM, NUM_PARTS, POSE_DIM
+from .weights import LAYOUT as WEIGHTS_LAYOUT
+from .weights import WEIGHTS_FILE
+from .weights import WeightsError, check_weights, load_weights
 
 FORMAT = "hmdposer-model/1"
 ARCHITECTURE = "HMD_imu_HME_Universe"
@@ -59,7 +62,9 @@ def build_manifest(
     provenance: dict,
     body_model_kind: str,
     body_model_file: Optional[str] = None,
+    weights: Optional[dict] = None,
 ) -> dict:
+    """The manifest dict; `weights` is the entry of `weights_entry` (omitted when None)."""
     if body_model_kind not in BODY_MODEL_KINDS:
         raise ManifestError(f"body_model.kind '{body_model_kind}' is not one of {BODY_MODEL_KINDS}")
     if provenance.get("source") not in PROVENANCE_SOURCES:
@@ -68,7 +73,7 @@ def build_manifest(
     body_model = {"kind": body_model_kind}
     if body_model_file is not None:
         body_model["file"] = body_model_file
-    return {
+    manifest = {
         "format": FORMAT,
         "architecture": ARCHITECTURE,
         "config": config.to_json(),
@@ -84,12 +89,40 @@ def build_manifest(
         },
         "body_model": body_model,
         "provenance": {"created": utc_now(), **provenance},
-        "onnx_sha256": onnx_sha256,
     }
+    if weights is not None:
+        manifest["weights"] = weights
+    manifest["onnx_sha256"] = onnx_sha256
+    return manifest
+
+
+def weights_entry(model_dir: Path, file: str = WEIGHTS_FILE) -> dict:
+    """The manifest's `weights` field for a weights file already written into model_dir."""
+    return {"file": file, "sha256": sha256_file(Path(model_dir) / file), "layout": WEIGHTS_LAYOUT}
+
+
+def with_weights(manifest: dict, weights: dict) -> dict:
+    """A copy of manifest with `weights` set: in place if present, else just before `onnx_sha256`.
+
+    Every other field keeps its position, so the rewritten file differs only by the added entry.
+    """
+    if "weights" in manifest:
+        return {key: (weights if key == "weights" else value) for key, value in manifest.items()}
+    out: dict = {}
+    for key, value in manifest.items():
+        if key == "onnx_sha256":
+            out["weights"] = weights
+        out[key] = value
+    out.setdefault("weights", weights)  # no onnx_sha256 (invalid anyway): append
+    return out
+
+
+def manifest_text(manifest: dict) -> str:
+    return json.dumps(manifest, indent=2) + "\n"
 
 
 def write_manifest(model_dir: Path, manifest: dict) -> None:
-    (Path(model_dir) / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+    (Path(model_dir) / "manifest.json").write_text(manifest_text(manifest))
 
 
 def _expect(manifest: dict, field: str, wanted) -> None:
@@ -97,8 +130,11 @@ def _expect(manifest: dict, field: str, wanted) -> None:
         raise ManifestError(f"manifest field '{field}' is {manifest.get(field)!r}, expected {wanted!r}")
 
 
-def verify_model_dir(model_dir: Path) -> dict:
-    """Check manifest.json against the contract and the files beside it; returns the manifest."""
+def verify_model_dir(model_dir: Path, check_weights_file: bool = True) -> dict:
+    """Check manifest.json against the contract and the files beside it; returns the manifest.
+
+    check_weights_file=False skips the optional `weights` entry (add_weights.py replaces it).
+    """
     model_dir = Path(model_dir)
     try:
         manifest = json.loads((model_dir / "manifest.json").read_text())
@@ -128,4 +164,23 @@ def verify_model_dir(model_dir: Path) -> dict:
     actual = sha256_file(model_dir / "model.onnx")
     if manifest.get("onnx_sha256") != actual:
         raise ManifestError(f"manifest field 'onnx_sha256' is {manifest.get('onnx_sha256')!r}, model.onnx hashes to {actual}")
+    if check_weights_file and "weights" in manifest:  # optional: directories written before hmdposer-weights/1 lack it
+        _verify_weights(model_dir, manifest["weights"], config)
     return manifest
+
+
+def _verify_weights(model_dir: Path, entry, config: ModelConfig) -> None:
+    if not isinstance(entry, dict) or not isinstance(entry.get("file"), str):
+        raise ManifestError(f"manifest field 'weights' is {entry!r}, expected an object with 'file', 'sha256', 'layout'")
+    if entry.get("layout") != WEIGHTS_LAYOUT:
+        raise ManifestError(f"manifest field 'weights.layout' is {entry.get('layout')!r}, expected {WEIGHTS_LAYOUT!r}")
+    path = model_dir / entry["file"]
+    if not path.is_file():
+        raise ManifestError(f"manifest field 'weights.file' names missing file {entry['file']!r}")
+    actual = sha256_file(path)
+    if entry.get("sha256") != actual:
+        raise ManifestError(f"manifest field 'weights.sha256' is {entry.get('sha256')!r}, {entry['file']} hashes to {actual}")
+    try:
+        check_weights(load_weights(path), config)
+    except WeightsError as err:
+        raise ManifestError(f"manifest field 'weights.file': {entry['file']}: {err}") from err

@@ -43,3 +43,14 @@ def randomize_(model: HMDPoserNet, seed: int) -> HMDPoserNet:
                 uniform_(module.bias_ih_l0, 0.1)
                 uniform_(module.bias_hh_l0, 0.1)
     return model
+
+
+def seeded_model(config, seed: int) -> HMDPoserNet:
+    """The eval-mode random model make_random.py and make_fixtures.py export for (config, seed).
+
+    One definition, so add_weights.py can rebuild the same weights for an existing directory.
+    """
+    # The constructor's own draws are all overwritten; seeding it anyway keeps runs reproducible
+    # should a parameter ever escape randomize_.
+    torch.manual_seed(seed)
+    return randomize_(HMDPoserNet(config), seed).eval()
