@@ -99,4 +99,6 @@ def test_committed_fixture_is_consistent():
     pose, betas, hn, cn = session.run(None, {"features": golden["features"], "h0": h, "c0": h})
     for name, value in (("pose6d", pose), ("betas", betas), ("hn", hn), ("cn", cn)):
         assert np.abs(value - golden[name]).max() < 1e-5, name
-    assert sum(f.stat().st_size for f in FIXTURE.iterdir()) < 1_000_000
+    # model.onnx and weights.npz hold the same 175 k float32 weights twice (the native engine
+    # reads the latter); the rest is small.
+    assert sum(f.stat().st_size for f in FIXTURE.iterdir()) < 2_000_000
