@@ -1,12 +1,15 @@
 //! Batched network steps on the official-size model (random weights are as fast as trained
-//! ones): per-call time at B = 1, 8, 32 with one frame, and a 4-frame catch-up step at B = 8.
-//! The model directory comes from HMDPOSER_BENCH_MODEL (default models/local/official-random).
+//! ones), on each runtime: per-call time at B = 1, 8, 32 with one frame, and a 4-frame catch-up
+//! step at B = 8. The model directory comes from HMDPOSER_BENCH_MODEL (default
+//! models/local/official-random); the native runtime runs when it has weights.npz.
 
 use std::path::PathBuf;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use hmdposer::model::{LstmState, Model, StepOutput, StepRequest, FEATURES_PER_FRAME};
+use hmdposer::model::{
+    LstmState, Model, ModelDir, Runtime, StepOutput, StepRequest, FEATURES_PER_FRAME,
+};
 
 fn model_dir() -> PathBuf {
     std::env::var_os("HMDPOSER_BENCH_MODEL")
@@ -37,22 +40,38 @@ fn bench_steps(c: &mut Criterion) {
         );
         return;
     }
-    let model = Model::load(&dir).expect("load benchmark model");
+    let has_weights = ModelDir::open(&dir).expect("benchmark model").has_weights();
+    let runtimes: &[Runtime] = if has_weights {
+        &[Runtime::Native, Runtime::Tract]
+    } else {
+        &[Runtime::Tract]
+    };
+    let mut group = c.benchmark_group("model_step");
+    group
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(8));
+    for &runtime in runtimes {
+        bench_runtime(&mut group, &dir, runtime);
+    }
+    group.finish();
+}
+
+fn bench_runtime(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    dir: &std::path::Path,
+    runtime: Runtime,
+) {
+    let model = Model::load_with(dir, runtime).expect("load benchmark model");
     let cases = [(1, 1), (8, 1), (32, 1), (8, 4)];
     let started = std::time::Instant::now();
     for (sessions, frames) in cases {
         model.warm_up(&[sessions], &[frames]).expect("warm up");
     }
     eprintln!(
-        "model_step: {} plans optimised in {:.1?}",
+        "model_step: {runtime}: {} plans prepared in {:.1?}",
         cases.len(),
         started.elapsed()
     );
-
-    let mut group = c.benchmark_group("model_step");
-    group
-        .sample_size(20)
-        .measurement_time(Duration::from_secs(8));
     for (sessions, frames) in cases {
         let mut worker = model.worker();
         let inputs = features(sessions, frames);
@@ -63,7 +82,7 @@ fn bench_steps(c: &mut Criterion) {
         // One "element" is one session-frame, so criterion reports frames/s.
         group.throughput(Throughput::Elements((sessions * frames) as u64));
         group.bench_function(
-            BenchmarkId::new(format!("B{sessions}"), format!("T{frames}")),
+            BenchmarkId::new(format!("{runtime}/B{sessions}"), format!("T{frames}")),
             |b| {
                 b.iter(|| {
                     let mut batch: Vec<StepRequest> = states
@@ -78,7 +97,6 @@ fn bench_steps(c: &mut Criterion) {
             },
         );
     }
-    group.finish();
 }
 
 criterion_group!(benches, bench_steps);

@@ -11,10 +11,11 @@ use hmdposer::convention::Convention;
 use hmdposer::eval;
 use hmdposer::features::{Scenario, FEATURE_LEN};
 use hmdposer::kinematics::POSE6D_LEN;
-use hmdposer::model::{self, Model};
+use hmdposer::model::{self, Model, ModelDir, Runtime};
 use hmdposer::npy::{read_npy, write_npy, NdArray};
 use hmdposer::pose::Pose;
 use hmdposer::replay;
+use hmdposer::service::RuntimeArg;
 use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
 
 #[derive(Parser)]
@@ -105,6 +106,9 @@ struct ReplayArgs {
     /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
     #[arg(long)]
     model: Option<PathBuf>,
+    /// Engine stepping the network; auto: native when the directory has weights.npz.
+    #[arg(long, value_enum, default_value_t = RuntimeArg::Auto)]
+    runtime: RuntimeArg,
     /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
     #[arg(long)]
     body_model: Option<PathBuf>,
@@ -146,6 +150,9 @@ struct EvalArgs {
     /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
     #[arg(long)]
     model: Option<PathBuf>,
+    /// Engine stepping the network; auto: native when the directory has weights.npz.
+    #[arg(long, value_enum, default_value_t = RuntimeArg::Auto)]
+    runtime: RuntimeArg,
     /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
     #[arg(long)]
     body_model: Option<PathBuf>,
@@ -173,12 +180,21 @@ fn main() -> Result<()> {
     }
 }
 
-/// The model directory given, or the embedded default model.
-fn load_model(dir: Option<&Path>) -> Result<Model> {
-    match dir {
-        Some(dir) => Model::load(dir).with_context(|| format!("loading model {}", dir.display())),
-        None => model::default_model().context("loading the embedded default model"),
-    }
+/// The model directory given, or the embedded default model, on the runtime asked for.
+fn load_model(dir: Option<&Path>, runtime: RuntimeArg) -> Result<Model> {
+    let (model_dir, label) = match dir {
+        Some(dir) => (ModelDir::open(dir), dir.display().to_string()),
+        None => (
+            model::default_model_dir(),
+            model::DEFAULT_MODEL_LABEL.to_owned(),
+        ),
+    };
+    let model_dir = model_dir.with_context(|| format!("loading model {label}"))?;
+    let runtime = runtime
+        .chosen()
+        .unwrap_or_else(|| Runtime::preferred(&model_dir));
+    Model::from_dir_with(model_dir, runtime)
+        .with_context(|| format!("loading model {label} on the {runtime} runtime"))
 }
 
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
@@ -203,7 +219,7 @@ fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
 }
 
 fn run_replay(args: ReplayArgs) -> Result<()> {
-    let model = load_model(args.model.as_deref())?;
+    let model = load_model(args.model.as_deref(), args.runtime)?;
     let body = load_body(args.body_model.as_deref(), &model)?;
     let mut worker = model.worker();
     let scenario = args.scenario.map(Scenario::from);
@@ -279,7 +295,7 @@ fn run_kinematics(args: KinematicsArgs) -> Result<()> {
 }
 
 fn run_eval(args: EvalArgs) -> Result<()> {
-    let model = load_model(args.model.as_deref())?;
+    let model = load_model(args.model.as_deref(), args.runtime)?;
     let body = load_body(args.body_model.as_deref(), &model)?;
     let mut clips = Vec::new();
     for path in &args.data {

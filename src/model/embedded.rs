@@ -22,6 +22,10 @@ const BODY: &[u8] = include_bytes!(concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/models/default/body.npz"
 ));
+const WEIGHTS: &[u8] = include_bytes!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/models/default/weights.npz"
+));
 
 /// The embedded model's files, checked as `ModelDir::open` checks a directory (manifest
 /// contract, ONNX checksum); its manifest describes it (provenance, `onnx_sha256`).
@@ -31,11 +35,12 @@ pub fn default_model_dir() -> Result<ModelDir, ModelError> {
         manifest_json: Cow::Borrowed(MANIFEST),
         onnx: Cow::Borrowed(ONNX),
         body: Some(Cow::Borrowed(BODY)),
-        weights: None,
+        weights: Some(Cow::Borrowed(WEIGHTS)),
     })
 }
 
-/// The embedded model, loaded and typed like `Model::load("models/default")`.
+/// The embedded model on its preferred runtime (native: it ships weights.npz), as
+/// `Model::load("models/default")` loads the directory.
 pub fn default_model() -> Result<Model, ModelError> {
     Model::from_dir(default_model_dir()?)
 }

@@ -15,6 +15,17 @@ pub enum RuntimeArg {
     Tract,
 }
 
+impl RuntimeArg {
+    /// The runtime asked for; None for auto (`Runtime::preferred` of the directory).
+    pub fn chosen(self) -> Option<Runtime> {
+        match self {
+            RuntimeArg::Auto => None,
+            RuntimeArg::Native => Some(Runtime::Native),
+            RuntimeArg::Tract => Some(Runtime::Tract),
+        }
+    }
+}
+
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
 #[derive(Debug, Clone, clap::Args)]
 pub struct ServeArgs {
@@ -180,11 +191,7 @@ impl ServeArgs {
         };
         Ok(Config {
             model_dir: self.model_dir.clone(),
-            runtime: match self.runtime {
-                RuntimeArg::Auto => None,
-                RuntimeArg::Native => Some(Runtime::Native),
-                RuntimeArg::Tract => Some(Runtime::Tract),
-            },
+            runtime: self.runtime.chosen(),
             body_model: self.body_model.clone(),
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,

@@ -26,7 +26,7 @@ use tracing::{info, warn};
 
 use crate::body::{BodyModel, BodyModelError};
 use crate::model::{Model, ModelDir, ModelError, Runtime};
-pub use config::{Config, LogFormat, ServeArgs};
+pub use config::{Config, LogFormat, RuntimeArg, ServeArgs};
 use proto::pose_tracker_server::PoseTrackerServer;
 
 /// Whether the server should get traffic: a worker completed a real model step and the server

@@ -156,6 +156,23 @@ impl NativeNetwork {
 
     /// One frame for `n` sessions: `s.x` in, `s.pose` / `s.betas` out, `s.h` / `s.c` advanced.
     fn frame(&self, n: usize, s: &mut Scratch) {
+        #[cfg(target_arch = "x86_64")]
+        if self.kernel == Kernel::Avx512 {
+            // Safety: `Kernel::Avx512` is only chosen on CPUs that report AVX-512F.
+            return unsafe { self.frame_avx512(n, s) };
+        }
+        self.frame_body(n, s)
+    }
+
+    /// The same code built with AVX-512 enabled, so the inlined element-wise ops use 16 lanes.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn frame_avx512(&self, n: usize, s: &mut Scratch) {
+        self.frame_body(n, s)
+    }
+
+    #[inline(always)]
+    fn frame_body(&self, n: usize, s: &mut Scratch) {
         let h = self.hidden;
         let width = PARTS * h;
         let tokens = n * PARTS;

@@ -1,6 +1,7 @@
 //! The element-wise and per-token pieces of the network between its matrix products: activations,
 //! layer norm, the LSTM cell and attention over the 8 part tokens. Written branch-free over
-//! slices so the compiler vectorises them; `exp` is a polynomial, not a libm call per value.
+//! slices and always inlined, so they vectorise for whatever target features their caller
+//! enables (`NativeNetwork::frame` has an AVX-512 build); `exp` is a polynomial, not libm.
 
 /// `e^x` to ~2e-7 relative error: `x = n ln2 + r` with `|r| <= ln2 / 2`, then a degree-6
 /// polynomial for `e^r` and `2^n` from the exponent bits. Inputs are clamped to the finite range.
@@ -12,17 +13,18 @@ pub fn exp(x: f32) -> f32 {
     const LN2_LO: f32 = 1.428_606_8e-6;
     // Adding 1.5 * 2^23 rounds to an integer in the low mantissa bits.
     const ROUND: f32 = 12_582_912.0;
+    // Plain multiply-adds, not `mul_add`: without FMA in the build target that is a libm call.
     let x = x.clamp(-87.0, 88.0);
-    let t = x.mul_add(LOG2E, ROUND);
+    let t = x * LOG2E + ROUND;
     let n = t - ROUND;
     let r = x - n * LN2_HI - n * LN2_LO;
-    let p: f32 = 1.0 / 720.0;
-    let p = p.mul_add(r, 1.0 / 120.0);
-    let p = p.mul_add(r, 1.0 / 24.0);
-    let p = p.mul_add(r, 1.0 / 6.0);
-    let p = p.mul_add(r, 0.5);
-    let p = p.mul_add(r, 1.0);
-    let p = p.mul_add(r, 1.0);
+    let p = 1.0 / 720.0;
+    let p = p * r + 1.0 / 120.0;
+    let p = p * r + 1.0 / 24.0;
+    let p = p * r + 1.0 / 6.0;
+    let p = p * r + 0.5;
+    let p = p * r + 1.0;
+    let p = p * r + 1.0;
     let bits = (t.to_bits() as i32 - ROUND.to_bits() as i32 + 127) << 23;
     p * f32::from_bits(bits as u32)
 }
@@ -38,13 +40,50 @@ pub fn tanh(x: f32) -> f32 {
     1.0 - 2.0 / (exp(2.0 * x) + 1.0)
 }
 
+/// Lanes of the partial sums below: one AVX-512 register. Float addition is not associative,
+/// so the compiler never splits a single running sum by itself; these sums do it explicitly.
+const LANES: usize = 16;
+
+#[inline(always)]
+fn sum(values: &[f32]) -> f32 {
+    let mut acc = [0.0f32; LANES];
+    let chunks = values.chunks_exact(LANES);
+    let tail: f32 = chunks.remainder().iter().sum();
+    for chunk in chunks {
+        for (a, v) in acc.iter_mut().zip(chunk) {
+            *a += v;
+        }
+    }
+    acc.iter().sum::<f32>() + tail
+}
+
+#[inline(always)]
+fn dot(a: &[f32], b: &[f32]) -> f32 {
+    let mut acc = [0.0f32; LANES];
+    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let tail: f32 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for ((a, x), y) in acc.iter_mut().zip(x).zip(y) {
+            *a += x * y;
+        }
+    }
+    acc.iter().sum::<f32>() + tail
+}
+
 /// PyTorch's default negative slope.
+#[inline(always)]
 pub fn leaky_relu(values: &mut [f32]) {
     for v in values {
         *v = if *v < 0.0 { 0.01 * *v } else { *v };
     }
 }
 
+#[inline(always)]
 pub fn relu(values: &mut [f32]) {
     for v in values {
         *v = v.max(0.0);
@@ -53,18 +92,23 @@ pub fn relu(values: &mut [f32]) {
 
 /// Normalises each `width`-wide row of `rows` in place, then scales and shifts (PyTorch
 /// LayerNorm: biased variance, `eps` inside the square root).
+#[inline(always)]
 pub fn layer_norm(rows: &mut [f32], width: usize, gamma: &[f32], beta: &[f32], eps: f32) {
     for row in rows.chunks_exact_mut(width) {
-        let mean = row.iter().sum::<f32>() / width as f32;
-        let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / width as f32;
+        let mean = sum(row) / width as f32;
+        for v in row.iter_mut() {
+            *v -= mean;
+        }
+        let var = dot(row, row) / width as f32;
         let inv = 1.0 / (var + eps).sqrt();
         for ((v, g), b) in row.iter_mut().zip(gamma).zip(beta) {
-            *v = (*v - mean) * inv * g + b;
+            *v = *v * inv * g + b;
         }
     }
 }
 
 /// `x += y` row by row (the residual connections).
+#[inline(always)]
 pub fn add_assign(x: &mut [f32], y: &[f32]) {
     for (a, b) in x.iter_mut().zip(y) {
         *a += b;
@@ -73,6 +117,7 @@ pub fn add_assign(x: &mut [f32], y: &[f32]) {
 
 /// One LSTM step for every row: `gates` holds `[i, f, g, o]` pre-activations (PyTorch order) of
 /// width `4h` per row; `c` and `h` (width `h`) are updated in place.
+#[inline(always)]
 pub fn lstm_cell(gates: &[f32], h: &mut [f32], c: &mut [f32], hidden: usize) {
     for ((g, h), c) in gates
         .chunks_exact(4 * hidden)
@@ -96,6 +141,7 @@ pub const MAX_TOKENS: usize = 8;
 /// Multi-head self-attention among the `tokens` rows of each group (one group per frame of one
 /// session). `qkv` rows are `[q | k | v]`, each `width` wide; `out` rows get the heads' outputs
 /// side by side (before the output projection), as PyTorch's MultiheadAttention computes them.
+#[inline(always)]
 pub fn attention(qkv: &[f32], out: &mut [f32], tokens: usize, width: usize, heads: usize) {
     let d = width / heads;
     let scale = 1.0 / (d as f32).sqrt();
@@ -113,7 +159,7 @@ pub fn attention(qkv: &[f32], out: &mut [f32], tokens: usize, width: usize, head
                 let mut max = f32::NEG_INFINITY;
                 for (u, s) in scores.iter_mut().enumerate() {
                     let k = &group[u * 3 * width + k0..][..d];
-                    *s = q.iter().zip(k).map(|(a, b)| a * b).sum::<f32>() * scale;
+                    *s = dot(q, k) * scale;
                     max = max.max(*s);
                 }
                 let mut total = 0.0;
@@ -153,8 +199,8 @@ mod tests {
         assert!(worst[0] < 5e-7, "exp relative error {}", worst[0]);
         assert!(worst[1] < 2e-7, "sigmoid error {}", worst[1]);
         assert!(worst[2] < 5e-7, "tanh error {}", worst[2]);
-        // Saturation instead of overflow or NaN.
-        assert_eq!(sigmoid(-1000.0), 0.0);
+        // Saturation instead of overflow or NaN (exp clamps its input to +-88).
+        assert!((0.0..1e-30).contains(&sigmoid(-1000.0)));
         assert_eq!(sigmoid(1000.0), 1.0);
         assert_eq!(tanh(1000.0), 1.0);
         assert_eq!(tanh(-1000.0), -1.0);

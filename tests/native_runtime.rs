@@ -1,0 +1,298 @@
+//! The native runtime against tract on the same directories (golden agreement is in
+//! tests/model_fixture.rs, which runs every case on both), its two kernels against each other,
+//! and what it says about a weights file that is missing, tampered with or malformed.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use hmdposer::model::native::{Kernel, NativeNetwork, NativeWorker};
+use hmdposer::model::{
+    default_model_dir, LstmState, Model, ModelDir, ModelError, Runtime, StepOutput, StepRequest,
+    FEATURES_PER_FRAME,
+};
+use hmdposer::npy::{Npz, NpzOut};
+use sha2::Digest;
+
+/// Max abs difference allowed between the runtimes (float32, different summation orders).
+const RUNTIME_TOLERANCE: f32 = 1e-4;
+
+fn fixture_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
+}
+
+/// The tiny fixture's 2 x 24 golden feature frames: realistic inputs for any hidden size.
+fn golden_features() -> Vec<Vec<f32>> {
+    let mut npz = Npz::open(fixture_dir().join("golden.npz")).unwrap();
+    let features = npz.read::<f32>("features").unwrap();
+    let per = features.data.len() / features.shape[0];
+    features.data.chunks(per).map(<[f32]>::to_vec).collect()
+}
+
+fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
+}
+
+/// Streams every sequence frame by frame as one batch; per frame the concatenated outputs and
+/// states of all sequences.
+fn stream(
+    step: &mut dyn FnMut(&mut [StepRequest<'_>]) -> Vec<StepOutput>,
+    state_len: usize,
+) -> Vec<Vec<f32>> {
+    let features = golden_features();
+    let frames = features[0].len() / FEATURES_PER_FRAME;
+    let mut states = vec![LstmState::zeros(state_len); features.len()];
+    let mut per_frame = Vec::new();
+    for t in 0..frames {
+        let range = t * FEATURES_PER_FRAME..(t + 1) * FEATURES_PER_FRAME;
+        let mut batch: Vec<StepRequest> = states
+            .iter_mut()
+            .zip(&features)
+            .map(|(state, f)| StepRequest {
+                features: &f[range.clone()],
+                state,
+            })
+            .collect();
+        let outputs = step(&mut batch);
+        let mut all = Vec::new();
+        for out in outputs {
+            all.extend(out.pose6d);
+            all.extend(out.betas);
+        }
+        for state in &states {
+            all.extend(&state.h);
+            all.extend(&state.c);
+        }
+        per_frame.push(all);
+    }
+    per_frame
+}
+
+fn stream_model(model: &Model) -> Vec<Vec<f32>> {
+    let mut worker = model.worker();
+    stream(
+        &mut |batch| worker.step(1, batch).unwrap(),
+        model.state_len(),
+    )
+}
+
+#[test]
+fn native_equals_tract_on_the_embedded_default_model() {
+    let native = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
+    let tract = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Tract).unwrap();
+    assert_eq!(
+        hmdposer::model::default_model().unwrap().runtime(),
+        Runtime::Native
+    );
+    let (a, b) = (stream_model(&native), stream_model(&tract));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| max_abs_diff(x, y))
+        .fold(0.0, f32::max);
+    println!(
+        "default model, 24 carried frames x 2 sessions: native vs tract max abs diff {worst:e}"
+    );
+    assert!(
+        worst <= RUNTIME_TOLERANCE,
+        "native and tract differ by {worst}"
+    );
+}
+
+#[test]
+fn portable_kernel_equals_the_detected_one() {
+    let dir = default_model_dir().unwrap();
+    let state_len = Model::from_dir(dir.clone()).unwrap().state_len();
+    let run = |kernel: Kernel| {
+        let mut worker =
+            NativeWorker::new(Arc::new(NativeNetwork::load_with(&dir, kernel).unwrap()));
+        stream(
+            &mut |batch| {
+                let mut outputs = vec![StepOutput::default(); batch.len()];
+                worker.step_into(1, batch, &mut outputs).unwrap();
+                outputs
+            },
+            state_len,
+        )
+    };
+    let detected = Kernel::detect();
+    println!("kernel on this CPU: {detected:?}");
+    let (a, b) = (run(Kernel::Portable), run(detected));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| max_abs_diff(x, y))
+        .fold(0.0, f32::max);
+    println!("portable vs {detected:?}: max abs diff {worst:e}");
+    assert!(worst <= 1e-5, "kernels differ by {worst}");
+}
+
+/// A copy of the tiny fixture to tamper with, removed afterwards.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(name: &str) -> Self {
+        let dir =
+            std::env::temp_dir().join(format!("hmdposer-native-{}-{name}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        for file in ["model.onnx", "manifest.json", "weights.npz"] {
+            fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
+        }
+        Self(dir)
+    }
+
+    fn weights(&self) -> PathBuf {
+        self.0.join("weights.npz")
+    }
+
+    fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
+        let path = self.0.join("manifest.json");
+        let mut json: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        edit(&mut json);
+        fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
+    }
+
+    /// Rewrites weights.npz with `edit` applied to one array and records the new checksum, as
+    /// a careless exporter would: only the native runtime's own checks can catch it.
+    fn edit_array(&self, name: &str, edit: impl FnOnce(&mut Vec<usize>, &mut Vec<f32>)) {
+        let mut npz = Npz::open(self.weights()).unwrap();
+        let mut arrays: Vec<(String, Vec<usize>, Vec<f32>)> = npz
+            .names()
+            .into_iter()
+            .map(|n| {
+                let a = npz.read::<f32>(&n).unwrap();
+                (n, a.shape, a.data)
+            })
+            .collect();
+        drop(npz);
+        let (_, shape, data) = arrays
+            .iter_mut()
+            .find(|(n, ..)| n == name)
+            .expect("array present");
+        edit(shape, data);
+        let mut out = NpzOut::create(self.weights()).unwrap();
+        for (n, shape, data) in &arrays {
+            out.add(n, shape, data).unwrap();
+        }
+        out.finish().unwrap();
+        let sha = hex::encode(sha2::Sha256::digest(fs::read(self.weights()).unwrap()));
+        self.edit_manifest(|m| m["weights"]["sha256"] = sha.into());
+    }
+
+    fn native_error(&self) -> ModelError {
+        Model::load_with(&self.0, Runtime::Native).expect_err("tampered weights were accepted")
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn a_directory_without_weights_runs_on_tract_and_native_says_why_not() {
+    let scratch = Scratch::new("no-weights");
+    scratch.edit_manifest(|m| {
+        m.as_object_mut().unwrap().remove("weights");
+    });
+    fs::remove_file(scratch.weights()).unwrap();
+    let dir = ModelDir::open(&scratch.0).unwrap();
+    assert!(!dir.has_weights());
+    assert_eq!(Runtime::preferred(&dir), Runtime::Tract);
+    assert_eq!(Model::load(&scratch.0).unwrap().runtime(), Runtime::Tract);
+    let err = scratch.native_error();
+    assert_eq!(err.manifest_field(), Some("weights"), "{err}");
+    assert!(err.to_string().contains("add_weights.py"), "{err}");
+}
+
+#[test]
+fn a_flipped_weights_byte_fails_the_checksum() {
+    let scratch = Scratch::new("flip");
+    let mut bytes = fs::read(scratch.weights()).unwrap();
+    let middle = bytes.len() / 2;
+    bytes[middle] ^= 0x10;
+    fs::write(scratch.weights(), bytes).unwrap();
+    // Refused when the directory is opened, whichever runtime would run it.
+    let err = ModelDir::open(&scratch.0).unwrap_err();
+    assert_eq!(err.manifest_field(), Some("weights.sha256"), "{err}");
+    assert!(err.to_string().contains("weights.npz hashes to"), "{err}");
+}
+
+#[test]
+fn a_missing_weights_file_is_named() {
+    let scratch = Scratch::new("missing");
+    fs::remove_file(scratch.weights()).unwrap();
+    let err = ModelDir::open(&scratch.0).unwrap_err();
+    assert!(
+        matches!(&err, ModelError::Io { path, .. } if path.ends_with("weights.npz")),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_wrongly_shaped_array_is_named_with_both_shapes() {
+    let scratch = Scratch::new("shape");
+    scratch.edit_array("backbone.time_encoder.1.3.weight_hh_l0", |shape, _| {
+        shape.reverse()
+    });
+    let err = scratch.native_error();
+    assert_eq!(
+        err.manifest_field(),
+        Some("weights.npz[backbone.time_encoder.1.3.weight_hh_l0]"),
+        "{err}"
+    );
+    assert!(
+        err.to_string()
+            .contains("has shape [32, 128], the config needs [128, 32]"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_non_finite_weight_is_refused_at_load() {
+    let scratch = Scratch::new("nan");
+    scratch.edit_array("pose_est.2.bias", |_, data| data[3] = f32::NAN);
+    let err = scratch.native_error();
+    assert_eq!(
+        err.manifest_field(),
+        Some("weights.npz[pose_est.2.bias]"),
+        "{err}"
+    );
+    assert!(err.to_string().contains("value 3 is NaN"), "{err}");
+}
+
+#[test]
+fn a_missing_array_is_named() {
+    let scratch = Scratch::new("absent");
+    let mut npz = Npz::open(scratch.weights()).unwrap();
+    let names: Vec<String> = npz
+        .names()
+        .into_iter()
+        .filter(|n| n != "backbone.norm.bias")
+        .collect();
+    let arrays: Vec<_> = names
+        .iter()
+        .map(|n| (n.clone(), npz.read::<f32>(n).unwrap()))
+        .collect();
+    drop(npz);
+    let mut out = NpzOut::create(scratch.weights()).unwrap();
+    for (n, a) in &arrays {
+        out.add(n, &a.shape, &a.data).unwrap();
+    }
+    out.finish().unwrap();
+    let sha = hex::encode(sha2::Sha256::digest(fs::read(scratch.weights()).unwrap()));
+    scratch.edit_manifest(|m| m["weights"]["sha256"] = sha.into());
+    let err = scratch.native_error();
+    assert_eq!(
+        err.manifest_field(),
+        Some("weights.npz[backbone.norm.bias]"),
+        "{err}"
+    );
+}
