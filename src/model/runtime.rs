@@ -81,7 +81,7 @@ struct Inner {
 
 pub(crate) enum Backend {
     Native(Arc<NativeNetwork>),
-    Tract(TractGraph),
+    Tract(Box<TractGraph>),
 }
 
 pub(crate) struct TractGraph {
@@ -121,10 +121,10 @@ impl Model {
     pub fn from_dir_with(dir: ModelDir, runtime: Runtime) -> Result<Self, ModelError> {
         let backend = match runtime {
             Runtime::Native => Backend::Native(Arc::new(NativeNetwork::load(&dir)?)),
-            Runtime::Tract => Backend::Tract(TractGraph {
+            Runtime::Tract => Backend::Tract(Box::new(TractGraph {
                 graph: graph::load(&dir)?,
                 plans: Mutex::new(HashMap::new()),
-            }),
+            })),
         };
         Ok(Self {
             inner: Arc::new(Inner { dir, backend }),

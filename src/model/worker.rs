@@ -21,7 +21,7 @@ pub struct ModelWorker {
 }
 
 enum Engine {
-    Native(NativeWorker),
+    Native(Box<NativeWorker>),
     Tract(HashMap<PlanKey, Slot>),
 }
 
@@ -69,7 +69,9 @@ struct RunOutputs<'a> {
 impl ModelWorker {
     pub(crate) fn new(model: Model) -> Self {
         let engine = match model.backend() {
-            Backend::Native(network) => Engine::Native(NativeWorker::new(Arc::clone(network))),
+            Backend::Native(network) => {
+                Engine::Native(Box::new(NativeWorker::new(Arc::clone(network))))
+            }
             Backend::Tract(_) => Engine::Tract(HashMap::new()),
         };
         Self { model, engine }

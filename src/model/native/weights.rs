@@ -97,7 +97,7 @@ pub(super) fn load(
     let mut r = Reader { npz, dir };
     let config: NetworkConfig = dir.manifest().config.clone();
     let h = config.hidden_size;
-    if h % 4 != 0 || h <= 16 || h % config.nhead != 0 {
+    if !h.is_multiple_of(4) || h <= 16 || !h.is_multiple_of(config.nhead) {
         return Err(dir.invalid(
             "config.hidden_size",
             format!(
