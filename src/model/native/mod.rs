@@ -1,6 +1,6 @@
 //! The network written out by hand over packed weights (`weights.npz`): the same step as the ONNX
-//! graph, without a graph runtime's per-operator overhead or batch padding. One frame at a time,
-//! so a multi-frame call is exactly as many single steps.
+//! graph, without a graph runtime's per-operator overhead or batch padding. Only the LSTMs walk
+//! the frames of a chunk one by one; everything else runs over all T x B rows at once.
 
 mod linear;
 mod ops;
@@ -101,7 +101,7 @@ impl NativeNetwork {
         s: &mut Scratch,
     ) -> Result<(), ModelError> {
         let (n, h) = (batch.len(), self.hidden);
-        s.size(self, n);
+        s.size(self, n, frames);
         // Working copies of the state, LSTM-major ([k][session][H]), so one LSTM's rows are
         // contiguous for its product; written back only when every value came out finite.
         for (i, request) in batch.iter().enumerate() {
@@ -115,15 +115,20 @@ impl NativeNetwork {
             out.pose6d.resize(frames * POSE6D_PER_FRAME, 0.0);
             out.betas.resize(frames * BETAS_PER_FRAME, 0.0);
         }
+        // Rows are frame-major: row `t * n + i` is frame t of session i.
         for t in 0..frames {
             for (i, request) in batch.iter().enumerate() {
                 let src = &request.features[t * FEATURES_PER_FRAME..(t + 1) * FEATURES_PER_FRAME];
-                s.x[i * FEATURES_PER_FRAME..(i + 1) * FEATURES_PER_FRAME].copy_from_slice(src);
+                let row = t * n + i;
+                s.x[row * FEATURES_PER_FRAME..(row + 1) * FEATURES_PER_FRAME].copy_from_slice(src);
             }
-            self.frame(n, s);
+        }
+        self.chunk(n, frames, s);
+        for t in 0..frames {
             for (i, out) in outputs.iter_mut().enumerate() {
-                let pose = &s.pose[i * POSE6D_PER_FRAME..(i + 1) * POSE6D_PER_FRAME];
-                let betas = &s.betas[i * BETAS_PER_FRAME..(i + 1) * BETAS_PER_FRAME];
+                let row = t * n + i;
+                let pose = &s.pose[row * POSE6D_PER_FRAME..(row + 1) * POSE6D_PER_FRAME];
+                let betas = &s.betas[row * BETAS_PER_FRAME..(row + 1) * BETAS_PER_FRAME];
                 for (output, values) in [("pose6d", pose), ("betas", betas)] {
                     if !values.iter().all(|v| v.is_finite()) {
                         return Err(ModelError::NonFiniteOutput { output, index: i });
@@ -154,93 +159,75 @@ impl NativeNetwork {
         Ok(())
     }
 
-    /// One frame for `n` sessions: `s.x` in, `s.pose` / `s.betas` out, `s.h` / `s.c` advanced.
-    fn frame(&self, n: usize, s: &mut Scratch) {
+    /// `frames` frames for `n` sessions: `s.x` in, `s.pose` / `s.betas` out (frame-major rows),
+    /// `s.h` / `s.c` advanced by every frame.
+    fn chunk(&self, n: usize, frames: usize, s: &mut Scratch) {
         #[cfg(target_arch = "x86_64")]
         if self.kernel == Kernel::Avx512 {
             // Safety: `Kernel::Avx512` is only chosen on CPUs that report AVX-512F.
-            return unsafe { self.frame_avx512(n, s) };
+            return unsafe { self.chunk_avx512(n, frames, s) };
         }
-        self.frame_body(n, s)
+        self.chunk_body(n, frames, s)
     }
 
     /// The same code built with AVX-512 enabled, so the inlined element-wise ops use 16 lanes.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx2,fma")]
-    unsafe fn frame_avx512(&self, n: usize, s: &mut Scratch) {
-        self.frame_body(n, s)
+    unsafe fn chunk_avx512(&self, n: usize, frames: usize, s: &mut Scratch) {
+        self.chunk_body(n, frames, s)
     }
 
+    /// Only the LSTMs walk the frames one by one; the embeddings, the transformer layers and the
+    /// heads run over all `frames * n` rows at once. A row's arithmetic does not depend on the
+    /// other rows, so a T-frame chunk gives bit for bit what T single-frame calls give.
     #[inline(always)]
-    fn frame_body(&self, n: usize, s: &mut Scratch) {
+    fn chunk_body(&self, n: usize, frames: usize, s: &mut Scratch) {
         let h = self.hidden;
         let width = PARTS * h;
-        let tokens = n * PARTS;
-        self.embed.forward(
-            &s.x,
-            FEATURES_PER_FRAME,
-            n,
-            &mut s.tokens,
-            width,
-            &mut s.pack,
-        );
+        let rows = n * frames;
+        let tokens = rows * PARTS;
+        let pack = &mut s.pack;
+        self.embed
+            .forward(&s.x, FEATURES_PER_FRAME, rows, &mut s.tokens, width, pack);
         ops::leaky_relu(&mut s.tokens);
         ops::layer_norm(&mut s.tokens, h, &self.norm.0, &self.norm.1, BACKBONE_EPS);
         for (b, block) in self.blocks.iter().enumerate() {
             for (p, lstm) in block.lstms.iter().enumerate() {
                 let k = b * PARTS + p;
                 let state = k * n * h..(k + 1) * n * h;
-                for i in 0..n {
-                    let row = &mut s.lstm_in[i * 2 * h..(i + 1) * 2 * h];
-                    row[..h].copy_from_slice(&s.tokens[i * width + p * h..][..h]);
-                    row[h..].copy_from_slice(&s.h[state.start + i * h..][..h]);
-                }
-                lstm.gates
-                    .forward(&s.lstm_in, 2 * h, n, &mut s.gates, 4 * h, &mut s.pack);
-                ops::lstm_cell(
-                    &s.gates,
-                    &mut s.h[state.clone()],
-                    &mut s.c[state.clone()],
-                    h,
-                );
-                // The part's token is no longer needed as input: its LSTM output replaces it.
-                for i in 0..n {
-                    s.tokens[i * width + p * h..][..h]
-                        .copy_from_slice(&s.h[state.start + i * h..][..h]);
+                for t in 0..frames {
+                    for i in 0..n {
+                        let token = (t * n + i) * width + p * h;
+                        let input = &mut s.lstm_in[i * 2 * h..(i + 1) * 2 * h];
+                        input[..h].copy_from_slice(&s.tokens[token..token + h]);
+                        input[h..].copy_from_slice(&s.h[state.start + i * h..][..h]);
+                    }
+                    lstm.gates
+                        .forward(&s.lstm_in, 2 * h, n, &mut s.gates, 4 * h, pack);
+                    let (hs, cs) = (&mut s.h[state.clone()], &mut s.c[state.clone()]);
+                    ops::lstm_cell(&s.gates, hs, cs, h);
+                    // The part's token was this LSTM's input; its output replaces it.
+                    for i in 0..n {
+                        let token = (t * n + i) * width + p * h;
+                        s.tokens[token..token + h].copy_from_slice(&hs[i * h..(i + 1) * h]);
+                    }
                 }
             }
             for layer in &block.layers {
                 let f = layer.ff1.n;
+                let (norm1, norm2) = (&layer.norm1, &layer.norm2);
                 layer
                     .qkv
-                    .forward(&s.tokens, h, tokens, &mut s.qkv, 3 * h, &mut s.pack);
+                    .forward(&s.tokens, h, tokens, &mut s.qkv, 3 * h, pack);
                 ops::attention(&s.qkv, &mut s.attn, PARTS, h, self.heads);
-                layer
-                    .out
-                    .forward(&s.attn, h, tokens, &mut s.proj, h, &mut s.pack);
+                layer.out.forward(&s.attn, h, tokens, &mut s.proj, h, pack);
                 ops::add_assign(&mut s.tokens, &s.proj);
-                ops::layer_norm(
-                    &mut s.tokens,
-                    h,
-                    &layer.norm1.0,
-                    &layer.norm1.1,
-                    ENCODER_EPS,
-                );
-                layer
-                    .ff1
-                    .forward(&s.tokens, h, tokens, &mut s.ff, f, &mut s.pack);
+                ops::layer_norm(&mut s.tokens, h, &norm1.0, &norm1.1, ENCODER_EPS);
+                layer.ff1.forward(&s.tokens, h, tokens, &mut s.ff, f, pack);
                 ops::relu(&mut s.ff);
-                layer
-                    .ff2
-                    .forward(&s.ff, f, tokens, &mut s.proj, h, &mut s.pack);
+                layer.ff2.forward(&s.ff, f, tokens, &mut s.proj, h, pack);
                 ops::add_assign(&mut s.tokens, &s.proj);
-                ops::layer_norm(
-                    &mut s.tokens,
-                    h,
-                    &layer.norm2.0,
-                    &layer.norm2.1,
-                    ENCODER_EPS,
-                );
+                ops::layer_norm(&mut s.tokens, h, &norm2.0, &norm2.1, ENCODER_EPS);
             }
         }
         let hh = self.pose1.n;
@@ -248,9 +235,9 @@ impl NativeNetwork {
             (&self.pose1, &self.pose2, &mut s.pose, POSE6D_PER_FRAME),
             (&self.shape1, &self.shape2, &mut s.betas, BETAS_PER_FRAME),
         ] {
-            first.forward(&s.tokens, width, n, &mut s.head, hh, &mut s.pack);
+            first.forward(&s.tokens, width, rows, &mut s.head, hh, pack);
             ops::leaky_relu(&mut s.head);
-            second.forward(&s.head, hh, n, out, width_out, &mut s.pack);
+            second.forward(&s.head, hh, rows, out, width_out, pack);
         }
     }
 }
@@ -275,17 +262,18 @@ pub struct Scratch {
 }
 
 impl Scratch {
-    /// Exactly `n` sessions' worth in every buffer (shrinking keeps the capacity).
-    fn size(&mut self, net: &NativeNetwork, n: usize) {
+    /// Exactly `n` sessions x `frames` frames in every buffer (shrinking keeps the capacity).
+    fn size(&mut self, net: &NativeNetwork, n: usize, frames: usize) {
         let h = net.hidden;
         let f = net
             .blocks
             .first()
             .and_then(|b| b.layers.first())
             .map_or(0, |l| l.ff1.n);
-        let tokens = n * PARTS;
+        let rows = n * frames;
+        let tokens = rows * PARTS;
         for (buffer, len) in [
-            (&mut self.x, n * FEATURES_PER_FRAME),
+            (&mut self.x, rows * FEATURES_PER_FRAME),
             (&mut self.tokens, tokens * h),
             (&mut self.lstm_in, n * 2 * h),
             (&mut self.gates, n * 4 * h),
@@ -295,9 +283,9 @@ impl Scratch {
             (&mut self.attn, tokens * h),
             (&mut self.proj, tokens * h),
             (&mut self.ff, tokens * f),
-            (&mut self.head, n * net.pose1.n),
-            (&mut self.pose, n * POSE6D_PER_FRAME),
-            (&mut self.betas, n * BETAS_PER_FRAME),
+            (&mut self.head, rows * net.pose1.n),
+            (&mut self.pose, rows * POSE6D_PER_FRAME),
+            (&mut self.betas, rows * BETAS_PER_FRAME),
         ] {
             buffer.resize(len, 0.0);
         }

@@ -44,6 +44,19 @@ pub fn tanh(x: f32) -> f32 {
 /// so the compiler never splits a single running sum by itself; these sums do it explicitly.
 const LANES: usize = 16;
 
+/// Pairwise (tree) sum of the 16 lanes: four dependent vector adds instead of 16 scalar ones.
+#[inline(always)]
+fn lanes_sum(mut acc: [f32; LANES]) -> f32 {
+    let mut width = LANES / 2;
+    while width > 0 {
+        for i in 0..width {
+            acc[i] += acc[i + width];
+        }
+        width /= 2;
+    }
+    acc[0]
+}
+
 #[inline(always)]
 fn sum(values: &[f32]) -> f32 {
     let mut acc = [0.0f32; LANES];
@@ -54,7 +67,7 @@ fn sum(values: &[f32]) -> f32 {
             *a += v;
         }
     }
-    acc.iter().sum::<f32>() + tail
+    lanes_sum(acc) + tail
 }
 
 #[inline(always)]
@@ -72,7 +85,7 @@ fn dot(a: &[f32], b: &[f32]) -> f32 {
             *a += x * y;
         }
     }
-    acc.iter().sum::<f32>() + tail
+    lanes_sum(acc) + tail
 }
 
 /// PyTorch's default negative slope.
@@ -146,30 +159,38 @@ pub fn attention(qkv: &[f32], out: &mut [f32], tokens: usize, width: usize, head
     let d = width / heads;
     let scale = 1.0 / (d as f32).sqrt();
     assert!(tokens <= MAX_TOKENS, "{tokens} tokens per group");
-    let mut scores_buf = [0.0f32; MAX_TOKENS];
-    let scores = &mut scores_buf[..tokens];
     for (group, out) in qkv
         .chunks_exact(tokens * 3 * width)
         .zip(out.chunks_exact_mut(tokens * width))
     {
         for head in 0..heads {
             let (q0, k0, v0) = (head * d, width + head * d, 2 * width + head * d);
-            for t in 0..tokens {
-                let q = &group[t * 3 * width + q0..][..d];
-                let mut max = f32::NEG_INFINITY;
-                for (u, s) in scores.iter_mut().enumerate() {
-                    let k = &group[u * 3 * width + k0..][..d];
-                    *s = dot(q, k) * scale;
-                    max = max.max(*s);
+            // All tokens x tokens scores at once, depth outermost: 64 independent sums instead
+            // of 64 short dot products each ending in a serial reduction.
+            let mut scores = [[0.0f32; MAX_TOKENS]; MAX_TOKENS];
+            for j in 0..d {
+                let mut k = [0.0f32; MAX_TOKENS];
+                for (u, k) in k.iter_mut().enumerate().take(tokens) {
+                    *k = group[u * 3 * width + k0 + j];
                 }
+                for (t, row) in scores.iter_mut().enumerate().take(tokens) {
+                    let q = group[t * 3 * width + q0 + j];
+                    for (s, k) in row.iter_mut().zip(&k) {
+                        *s += q * k;
+                    }
+                }
+            }
+            for (t, row) in scores.iter_mut().enumerate().take(tokens) {
+                let row = &mut row[..tokens];
+                let max = row.iter().fold(f32::NEG_INFINITY, |m, &s| m.max(s * scale));
                 let mut total = 0.0;
-                for s in scores.iter_mut() {
-                    *s = exp(*s - max);
+                for s in row.iter_mut() {
+                    *s = exp(*s * scale - max);
                     total += *s;
                 }
                 let o = &mut out[t * width + head * d..][..d];
                 o.fill(0.0);
-                for (u, s) in scores.iter().enumerate() {
+                for (u, s) in row.iter().enumerate() {
                     let v = &group[u * 3 * width + v0..][..d];
                     let p = s / total;
                     for (o, v) in o.iter_mut().zip(v) {
