@@ -2,8 +2,11 @@
 //! tools/model): chunked stepping with carried state, batch padding, manifest/graph checks and
 //! the rule that nothing non-finite reaches an LSTM state.
 
+mod model_support;
+
 use std::fs;
-use std::path::{Path, PathBuf};
+
+use model_support::{fixture_dir, max_abs_diff, Scratch};
 
 use hmdposer::model::{
     LstmState, Model, ModelDir, ModelError, Runtime, StepRequest, BETAS_PER_FRAME,
@@ -16,10 +19,6 @@ const GOLDEN_TOLERANCE: f32 = 1e-4;
 
 /// Every behaviour below holds on both runtimes; each test runs on each.
 const RUNTIMES: [Runtime; 2] = [Runtime::Native, Runtime::Tract];
-
-fn fixture_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
-}
 
 fn load(runtime: Runtime) -> Model {
     let model = Model::load_with(fixture_dir(), runtime).expect("load fixture");
@@ -84,14 +83,6 @@ impl Golden {
         assert_eq!(self.hn[0].len(), state_len);
         self
     }
-}
-
-fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
-    assert_eq!(a.len(), b.len(), "length mismatch");
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f32::max)
 }
 
 /// Runs every golden sequence together in chunks of `chunks` frames, carrying state, and returns
@@ -443,37 +434,14 @@ fn request_lengths_are_validated_on(runtime: Runtime) {
     model.readiness_check().expect("readiness check");
 }
 
-/// A copy of the fixture to tamper with, removed afterwards.
-struct Scratch(PathBuf);
-
 impl Scratch {
-    fn new(name: &str) -> Self {
-        let dir =
-            std::env::temp_dir().join(format!("hmdposer-model-{}-{name}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).unwrap();
-        for file in ["model.onnx", "manifest.json", "weights.npz"] {
-            fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
-        }
-        Self(dir)
-    }
-
-    fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
-        let path = self.0.join("manifest.json");
-        let mut json: serde_json::Value =
-            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
-        edit(&mut json);
-        fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
-    }
-
     /// Rewrites the ONNX bytes and records their new checksum, as a careless exporter would.
     fn edit_onnx(&self, edit: impl FnOnce(&mut Vec<u8>)) {
         let path = self.0.join("model.onnx");
         let mut bytes = fs::read(&path).unwrap();
         edit(&mut bytes);
         fs::write(&path, &bytes).unwrap();
-        use sha2::Digest;
-        let sha = hex::encode(sha2::Sha256::digest(&bytes));
+        let sha = self.sha256("model.onnx");
         self.edit_manifest(|m| m["onnx_sha256"] = sha.into());
     }
 
@@ -482,12 +450,6 @@ impl Scratch {
     fn load_error(&self) -> ModelError {
         Model::load_with(&self.0, Runtime::Tract)
             .expect_err("tampered model directory was accepted")
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
     }
 }
 

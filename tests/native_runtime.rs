@@ -2,9 +2,13 @@
 //! tests/model_fixture.rs, which runs every case on both), its two kernels against each other,
 //! and what it says about a weights file that is missing, tampered with or malformed.
 
+mod model_support;
+
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
+
+use model_support::{fixture_dir, max_abs_diff, Scratch};
 
 use hmdposer::model::native::{Kernel, NativeNetwork, NativeWorker};
 use hmdposer::model::{
@@ -12,14 +16,9 @@ use hmdposer::model::{
     FEATURES_PER_FRAME,
 };
 use hmdposer::npy::{Npz, NpzOut};
-use sha2::Digest;
 
 /// Max abs difference allowed between the runtimes (float32, different summation orders).
 const RUNTIME_TOLERANCE: f32 = 1e-4;
-
-fn fixture_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
-}
 
 /// The tiny fixture's 2 x 24 golden feature frames: realistic inputs for any hidden size.
 fn golden_features() -> Vec<Vec<f32>> {
@@ -27,14 +26,6 @@ fn golden_features() -> Vec<Vec<f32>> {
     let features = npz.read::<f32>("features").unwrap();
     let per = features.data.len() / features.shape[0];
     features.data.chunks(per).map(<[f32]>::to_vec).collect()
-}
-
-fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f32::max)
 }
 
 /// Streams every sequence frame by frame as one batch; per frame the concatenated outputs and
@@ -131,31 +122,9 @@ fn portable_kernel_equals_the_detected_one() {
     assert!(worst <= 1e-5, "kernels differ by {worst}");
 }
 
-/// A copy of the tiny fixture to tamper with, removed afterwards.
-struct Scratch(PathBuf);
-
 impl Scratch {
-    fn new(name: &str) -> Self {
-        let dir =
-            std::env::temp_dir().join(format!("hmdposer-native-{}-{name}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).unwrap();
-        for file in ["model.onnx", "manifest.json", "weights.npz"] {
-            fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
-        }
-        Self(dir)
-    }
-
     fn weights(&self) -> PathBuf {
         self.0.join("weights.npz")
-    }
-
-    fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
-        let path = self.0.join("manifest.json");
-        let mut json: serde_json::Value =
-            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
-        edit(&mut json);
-        fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
     }
 
     /// Rewrites weights.npz with `edit` applied to one array and records the new checksum, as
@@ -181,18 +150,12 @@ impl Scratch {
             out.add(n, shape, data).unwrap();
         }
         out.finish().unwrap();
-        let sha = hex::encode(sha2::Sha256::digest(fs::read(self.weights()).unwrap()));
+        let sha = self.sha256("weights.npz");
         self.edit_manifest(|m| m["weights"]["sha256"] = sha.into());
     }
 
     fn native_error(&self) -> ModelError {
         Model::load_with(&self.0, Runtime::Native).expect_err("tampered weights were accepted")
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
     }
 }
 
@@ -287,7 +250,7 @@ fn a_missing_array_is_named() {
         out.add(n, &a.shape, &a.data).unwrap();
     }
     out.finish().unwrap();
-    let sha = hex::encode(sha2::Sha256::digest(fs::read(scratch.weights()).unwrap()));
+    let sha = scratch.sha256("weights.npz");
     scratch.edit_manifest(|m| m["weights"]["sha256"] = sha.into());
     let err = scratch.native_error();
     assert_eq!(

@@ -1,0 +1,58 @@
+//! Shared by the model tests: the tiny golden fixture directory, a throw-away copy of it to
+//! tamper with, and the max-abs-difference the tolerances are stated in.
+#![allow(dead_code)] // each test crate uses its own subset
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+pub fn fixture_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
+}
+
+pub fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
+    assert_eq!(a.len(), b.len(), "length mismatch");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
+}
+
+/// A copy of the fixture's files in a fresh temporary directory, removed when dropped.
+pub struct Scratch(pub PathBuf);
+
+impl Scratch {
+    /// `name` keeps concurrent tests (and test binaries) in separate directories.
+    pub fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!(
+            "hmdposer-fixture-{}-{}-{name}",
+            env!("CARGO_CRATE_NAME"),
+            std::process::id()
+        ));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        for file in ["model.onnx", "manifest.json", "weights.npz"] {
+            fs::copy(fixture_dir().join(file), dir.join(file)).unwrap();
+        }
+        Self(dir)
+    }
+
+    pub fn edit_manifest(&self, edit: impl FnOnce(&mut serde_json::Value)) {
+        let path = self.0.join("manifest.json");
+        let mut json: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        edit(&mut json);
+        fs::write(&path, serde_json::to_string_pretty(&json).unwrap()).unwrap();
+    }
+
+    /// The sha256 (hex) of one of the copy's files, as the manifest records it.
+    pub fn sha256(&self, file: &str) -> String {
+        use sha2::Digest;
+        hex::encode(sha2::Sha256::digest(fs::read(self.0.join(file)).unwrap()))
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
