@@ -122,52 +122,50 @@ fn tract_step(
     batch: &mut [StepRequest<'_>],
     outputs: &mut [StepOutput],
 ) -> Result<(), ModelError> {
-    {
-        let key = PlanKey {
-            batch: batch_bucket(batch.len()),
-            frames,
-        };
-        let slot = match slots.entry(key) {
-            Entry::Occupied(e) => e.into_mut(),
-            Entry::Vacant(e) => e.insert(Slot::new(model, key)?),
-        };
-        let run_error = |e: TractError| ModelError::Run {
-            batch: key.batch,
-            frames,
-            message: format!("{e:#}"),
-        };
+    let key = PlanKey {
+        batch: batch_bucket(batch.len()),
+        frames,
+    };
+    let slot = match slots.entry(key) {
+        Entry::Occupied(e) => e.into_mut(),
+        Entry::Vacant(e) => e.insert(Slot::new(model, key)?),
+    };
+    let run_error = |e: TractError| ModelError::Run {
+        batch: key.batch,
+        frames,
+        message: format!("{e:#}"),
+    };
 
-        let gathered = fill_rows(&mut slot.features, batch.iter().map(|r| r.features))
-            .and_then(|_| fill_rows(&mut slot.h0, batch.iter().map(|r| r.state.h.as_slice())))
-            .and_then(|_| fill_rows(&mut slot.c0, batch.iter().map(|r| r.state.c.as_slice())));
-        if let Err(e) = gathered {
+    let gathered = fill_rows(&mut slot.features, batch.iter().map(|r| r.features))
+        .and_then(|_| fill_rows(&mut slot.h0, batch.iter().map(|r| r.state.h.as_slice())))
+        .and_then(|_| fill_rows(&mut slot.c0, batch.iter().map(|r| r.state.c.as_slice())));
+    if let Err(e) = gathered {
+        return Err(run_error(e));
+    }
+    let inputs = tvec![
+        TValue::from_const(slot.features.clone()),
+        TValue::from_const(slot.h0.clone()),
+        TValue::from_const(slot.c0.clone()),
+    ];
+    if frames > 1 {
+        // tract 0.23 keeps the LSTM scan's inner state across runs of a multi-frame plan,
+        // so a second run would continue from the first one's final state instead of the
+        // h0/c0 given. A fresh state per run is cheap next to the scan itself.
+        let plan = slot.state.plan().clone();
+        slot.state = plan.spawn().map_err(run_error)?;
+    }
+    let values = match slot.state.run(inputs) {
+        Ok(values) => values,
+        Err(e) => {
+            // A failed turn leaves tract's state half-evaluated; start the next one afresh.
+            slots.remove(&key);
             return Err(run_error(e));
         }
-        let inputs = tvec![
-            TValue::from_const(slot.features.clone()),
-            TValue::from_const(slot.h0.clone()),
-            TValue::from_const(slot.c0.clone()),
-        ];
-        if frames > 1 {
-            // tract 0.23 keeps the LSTM scan's inner state across runs of a multi-frame plan,
-            // so a second run would continue from the first one's final state instead of the
-            // h0/c0 given. A fresh state per run is cheap next to the scan itself.
-            let plan = slot.state.plan().clone();
-            slot.state = plan.spawn().map_err(run_error)?;
-        }
-        let values = match slot.state.run(inputs) {
-            Ok(values) => values,
-            Err(e) => {
-                // A failed turn leaves tract's state half-evaluated; start the next one afresh.
-                slots.remove(&key);
-                return Err(run_error(e));
-            }
-        };
-        let run = RunOutputs::read(&values, key, model.state_len()).map_err(run_error)?;
-        run.check_finite(batch.len(), frames, model.state_len())?;
-        run.scatter(frames, model.state_len(), batch, outputs);
-        Ok(())
-    }
+    };
+    let run = RunOutputs::read(&values, key, model.state_len()).map_err(run_error)?;
+    run.check_finite(batch.len(), frames, model.state_len())?;
+    run.scatter(frames, model.state_len(), batch, outputs);
+    Ok(())
 }
 
 impl<'a> RunOutputs<'a> {
