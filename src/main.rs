@@ -11,7 +11,7 @@ use hmdposer::convention::Convention;
 use hmdposer::eval;
 use hmdposer::features::{Scenario, FEATURE_LEN};
 use hmdposer::kinematics::POSE6D_LEN;
-use hmdposer::model::{self, Model, ModelDir, Runtime};
+use hmdposer::model::{self, Model};
 use hmdposer::npy::{read_npy, write_npy, NdArray};
 use hmdposer::pose::Pose;
 use hmdposer::replay;
@@ -182,19 +182,10 @@ fn main() -> Result<()> {
 
 /// The model directory given, or the embedded default model, on the runtime asked for.
 fn load_model(dir: Option<&Path>, runtime: RuntimeArg) -> Result<Model> {
-    let (model_dir, label) = match dir {
-        Some(dir) => (ModelDir::open(dir), dir.display().to_string()),
-        None => (
-            model::default_model_dir(),
-            model::DEFAULT_MODEL_LABEL.to_owned(),
-        ),
-    };
-    let model_dir = model_dir.with_context(|| format!("loading model {label}"))?;
-    let runtime = runtime
-        .chosen()
-        .unwrap_or_else(|| Runtime::preferred(&model_dir));
-    Model::from_dir_with(model_dir, runtime)
-        .with_context(|| format!("loading model {label} on the {runtime} runtime"))
+    let label = dir.map_or(model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
+        d.display().to_string()
+    });
+    model::open_model(dir, runtime.chosen()).with_context(|| format!("loading model {label}"))
 }
 
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.

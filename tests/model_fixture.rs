@@ -6,7 +6,7 @@ mod model_support;
 
 use std::fs;
 
-use model_support::{fixture_dir, max_abs_diff, Scratch};
+use model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
 
 use hmdposer::model::{
     LstmState, Model, ModelDir, ModelError, Runtime, StepRequest, BETAS_PER_FRAME,
@@ -85,47 +85,6 @@ impl Golden {
     }
 }
 
-/// Runs every golden sequence together in chunks of `chunks` frames, carrying state, and returns
-/// per sequence the concatenated pose6d, betas and the final state.
-fn run_chunked(
-    model: &Model,
-    golden: &Golden,
-    chunks: &[usize],
-) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
-    assert_eq!(chunks.iter().sum::<usize>(), golden.frames);
-    let mut worker = model.worker();
-    let mut states: Vec<LstmState> = (0..golden.sequences)
-        .map(|_| LstmState::zeros(model.state_len()))
-        .collect();
-    let mut pose = vec![Vec::new(); golden.sequences];
-    let mut betas = vec![Vec::new(); golden.sequences];
-    let mut start = 0;
-    for &t in chunks {
-        let range = start * FEATURES_PER_FRAME..(start + t) * FEATURES_PER_FRAME;
-        let mut batch: Vec<StepRequest> = states
-            .iter_mut()
-            .zip(&golden.features)
-            .map(|(state, f)| StepRequest {
-                features: &f[range.clone()],
-                state,
-            })
-            .collect();
-        let outputs = worker.step(t, &mut batch).expect("step");
-        for (s, out) in outputs.into_iter().enumerate() {
-            assert_eq!(out.pose6d.len(), t * POSE6D_PER_FRAME);
-            assert_eq!(out.betas.len(), t * BETAS_PER_FRAME);
-            pose[s].extend(out.pose6d);
-            betas[s].extend(out.betas);
-        }
-        start += t;
-    }
-    pose.into_iter()
-        .zip(betas)
-        .zip(states)
-        .map(|((p, b), s)| (p, b, s))
-        .collect()
-}
-
 fn assert_matches_golden(label: &str, chunks: &[usize]) {
     for runtime in RUNTIMES {
         assert_runtime_matches_golden(runtime, &format!("{runtime} {label}"), chunks);
@@ -135,7 +94,7 @@ fn assert_matches_golden(label: &str, chunks: &[usize]) {
 fn assert_runtime_matches_golden(runtime: Runtime, label: &str, chunks: &[usize]) {
     let model = load(runtime);
     let golden = golden(&model);
-    let results = run_chunked(&model, &golden, chunks);
+    let results = run_chunked(&model, &golden.features, chunks);
     let mut worst = 0.0f32;
     for (s, (pose, betas, state)) in results.iter().enumerate() {
         let diffs = [

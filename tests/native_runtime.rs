@@ -8,7 +8,7 @@ use std::fs;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use model_support::{fixture_dir, max_abs_diff, Scratch};
+use model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
 
 use hmdposer::model::native::{Kernel, NativeNetwork, NativeWorker};
 use hmdposer::model::{
@@ -267,39 +267,14 @@ fn native_chunks_equal_single_steps_bit_for_bit() {
     let model = Model::load_with(fixture_dir(), Runtime::Native).unwrap();
     let features = golden_features();
     let frames = features[0].len() / FEATURES_PER_FRAME;
-    let run = |chunks: &[usize]| {
-        let mut worker = model.worker();
-        let mut states = vec![LstmState::zeros(model.state_len()); features.len()];
-        // Per session: all pose6d, then all betas (a chunk returns each frame-major).
-        let mut outputs = vec![(Vec::new(), Vec::new()); features.len()];
-        let mut start = 0;
-        for &t in chunks {
-            let range = start * FEATURES_PER_FRAME..(start + t) * FEATURES_PER_FRAME;
-            let mut batch: Vec<StepRequest> = states
-                .iter_mut()
-                .zip(&features)
-                .map(|(state, f)| StepRequest {
-                    features: &f[range.clone()],
-                    state,
-                })
-                .collect();
-            for (all, out) in outputs.iter_mut().zip(worker.step(t, &mut batch).unwrap()) {
-                all.0.extend(out.pose6d);
-                all.1.extend(out.betas);
-            }
-            start += t;
-        }
-        assert_eq!(start, frames);
-        (outputs, states)
-    };
+    let run = |chunks: &[usize]| run_chunked(&model, &features, chunks);
     let single = run(&vec![1; frames]);
     for chunks in [vec![frames], vec![5, 8, 3, 8], vec![2; frames / 2]] {
         let chunked = run(&chunks);
         let worst = chunked
-            .0
             .iter()
-            .zip(&single.0)
-            .map(|((p, b), (sp, sb))| max_abs_diff(p, sp).max(max_abs_diff(b, sb)))
+            .zip(&single)
+            .map(|((p, b, _), (sp, sb, _))| max_abs_diff(p, sp).max(max_abs_diff(b, sb)))
             .fold(0.0, f32::max);
         assert!(
             chunked == single,

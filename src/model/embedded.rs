@@ -2,10 +2,11 @@
 //! `replay` work from any directory with nothing to download. Loaded from memory, no temp files.
 
 use std::borrow::Cow;
+use std::path::Path;
 
 use crate::body::{BodyModel, BodyModelError};
 
-use super::{Model, ModelDir, ModelError, ModelParts};
+use super::{Model, ModelDir, ModelError, ModelParts, Runtime};
 
 /// What errors and `/info` call the embedded model in place of a directory path.
 pub const DEFAULT_MODEL_LABEL: &str = "<embedded default>";
@@ -43,6 +44,17 @@ pub fn default_model_dir() -> Result<ModelDir, ModelError> {
 /// `Model::load("models/default")` loads the directory.
 pub fn default_model() -> Result<Model, ModelError> {
     Model::from_dir(default_model_dir()?)
+}
+
+/// The model directory `dir`, or the embedded model when `None`, on `runtime` (`None`: the
+/// directory's preferred one): how `serve`, `replay` and `eval` load their model.
+pub fn open_model(dir: Option<&Path>, runtime: Option<Runtime>) -> Result<Model, ModelError> {
+    let dir = match dir {
+        Some(dir) => ModelDir::open(dir)?,
+        None => default_model_dir()?,
+    };
+    let runtime = runtime.unwrap_or_else(|| Runtime::preferred(&dir));
+    Model::from_dir_with(dir, runtime)
 }
 
 /// The open body shipped with the embedded model (`models/default/body.npz`).

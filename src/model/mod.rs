@@ -10,7 +10,9 @@ mod worker;
 
 use std::path::PathBuf;
 
-pub use embedded::{default_body, default_model, default_model_dir, DEFAULT_MODEL_LABEL};
+pub use embedded::{
+    default_body, default_model, default_model_dir, open_model, DEFAULT_MODEL_LABEL,
+};
 pub use manifest::{
     BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, ModelParts, NetworkConfig, Provenance,
     ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,

@@ -25,7 +25,7 @@ use tonic::transport::server::TcpIncoming;
 use tracing::{info, warn};
 
 use crate::body::{BodyModel, BodyModelError};
-use crate::model::{Model, ModelDir, ModelError, Runtime};
+use crate::model::{Model, ModelError};
 pub use config::{Config, LogFormat, RuntimeArg, ServeArgs};
 use proto::pose_tracker_server::PoseTrackerServer;
 
@@ -273,21 +273,15 @@ async fn load(config: &Config) -> Result<(Model, BodyModel, String), ServeError>
     let (dir, body_file) = (config.model_dir.clone(), config.body_model.clone());
     let runtime = config.runtime;
     tokio::task::spawn_blocking(move || {
-        let model = match &dir {
-            Some(dir) => ModelDir::open(dir),
-            None => crate::model::default_model_dir(),
-        }
-        .and_then(|dir| {
-            let runtime = runtime.unwrap_or_else(|| Runtime::preferred(&dir));
-            Model::from_dir_with(dir, runtime)
-        })
-        .map_err(|source| ServeError::Model {
-            label: dir
-                .as_ref()
-                .map_or(crate::model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
-                    d.display().to_string()
-                }),
-            source,
+        let model = crate::model::open_model(dir.as_deref(), runtime).map_err(|source| {
+            ServeError::Model {
+                label: dir
+                    .as_ref()
+                    .map_or(crate::model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
+                        d.display().to_string()
+                    }),
+                source,
+            }
         })?;
         let (body, label) = match &body_file {
             Some(path) => {

@@ -5,6 +5,10 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use hmdposer::model::{
+    LstmState, Model, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
+};
+
 pub fn fixture_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
 }
@@ -15,6 +19,50 @@ pub fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f32::max)
+}
+
+/// Runs every sequence (frame-major features, the same length each) together in chunks of
+/// `chunks` frames from zero state, carrying state; per sequence the concatenated pose6d, the
+/// concatenated betas and the final state.
+pub fn run_chunked(
+    model: &Model,
+    features: &[Vec<f32>],
+    chunks: &[usize],
+) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
+    assert_eq!(
+        chunks.iter().sum::<usize>() * FEATURES_PER_FRAME,
+        features[0].len(),
+        "chunks must cover every frame"
+    );
+    let mut worker = model.worker();
+    let mut states = vec![LstmState::zeros(model.state_len()); features.len()];
+    let mut pose = vec![Vec::new(); features.len()];
+    let mut betas = vec![Vec::new(); features.len()];
+    let mut start = 0;
+    for &t in chunks {
+        let range = start * FEATURES_PER_FRAME..(start + t) * FEATURES_PER_FRAME;
+        let mut batch: Vec<StepRequest> = states
+            .iter_mut()
+            .zip(features)
+            .map(|(state, f)| StepRequest {
+                features: &f[range.clone()],
+                state,
+            })
+            .collect();
+        let outputs = worker.step(t, &mut batch).expect("step");
+        for (s, out) in outputs.into_iter().enumerate() {
+            assert_eq!(out.pose6d.len(), t * POSE6D_PER_FRAME);
+            assert_eq!(out.betas.len(), t * BETAS_PER_FRAME);
+            pose[s].extend(out.pose6d);
+            betas[s].extend(out.betas);
+        }
+        start += t;
+    }
+    pose.into_iter()
+        .zip(betas)
+        .zip(states)
+        .map(|((p, b), s)| (p, b, s))
+        .collect()
 }
 
 /// A copy of the fixture's files in a fresh temporary directory, removed when dropped.

@@ -164,10 +164,10 @@ struct Block {
 }
 
 /// Copies `rows` rows of `x[.., k0..k0 + depth]` into MR-row blocks, depth-major inside a block
-/// (`a[kk * MR + r]`), zero-filling the rows past `rows` of the last block.
+/// (`a[kk * MR + r]`). The slots past `rows` in the last block keep whatever they held: both
+/// kernels store only a block's real rows, so those values never reach an output.
 fn pack_rows(x: &[f32], stride: usize, rows: usize, k0: usize, depth: usize, a: &mut Vec<f32>) {
     let blocks = rows.div_ceil(MR);
-    a.clear();
     a.resize(blocks * depth * MR, 0.0);
     for rb in 0..blocks {
         let dst = &mut a[rb * depth * MR..(rb + 1) * depth * MR];

@@ -74,21 +74,7 @@ impl NativeNetwork {
 
     pub fn load_with(dir: &ModelDir, kernel: Kernel) -> Result<Self, ModelError> {
         let bytes = dir.weights_bytes()?;
-        let network = weights::load(dir, &bytes, kernel)?;
-        if network.blocks.len() * PARTS != NUM_LSTM {
-            return Err(dir.invalid(
-                "config.block_num",
-                format!(
-                    "{} blocks x 8 parts is not {NUM_LSTM} LSTMs",
-                    network.blocks.len()
-                ),
-            ));
-        }
-        Ok(network)
-    }
-
-    pub fn kernel(&self) -> Kernel {
-        self.kernel
+        weights::load(dir, &bytes, kernel)
     }
 
     /// Advances every request by `frames` frames. The caller has validated the requests

@@ -1,7 +1,7 @@
 //! The element-wise and per-token pieces of the network between its matrix products: activations,
 //! layer norm, the LSTM cell and attention over the 8 part tokens. Written branch-free over
 //! slices and always inlined, so they vectorise for whatever target features their caller
-//! enables (`NativeNetwork::frame` has an AVX-512 build); `exp` is a polynomial, not libm.
+//! enables (`NativeNetwork::chunk` has an AVX-512 build); `exp` is a polynomial, not libm.
 
 /// `e^x` to ~2e-7 relative error: `x = n ln2 + r` with `|r| <= ln2 / 2`, then a degree-6
 /// polynomial for `e^r` and `2^n` from the exponent bits. Inputs are clamped to the finite range.

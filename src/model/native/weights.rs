@@ -6,7 +6,8 @@ use crate::npy::{NdArray, Npz};
 use super::linear::{Kernel, PackedLinear};
 use super::{Block, EncoderLayer, Lstm, NativeNetwork, PARTS};
 use crate::model::{
-    ModelDir, ModelError, NetworkConfig, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
+    ModelDir, ModelError, NetworkConfig, BETAS_PER_FRAME, FEATURES_PER_FRAME, NUM_LSTM,
+    POSE6D_PER_FRAME,
 };
 
 /// Feature ranges each part token embeds, in the order of its embedding list (as the official
@@ -95,7 +96,17 @@ pub(super) fn load(
         )
     })?;
     let mut r = Reader { npz, dir };
-    let config: NetworkConfig = dir.manifest().config.clone();
+    let config: &NetworkConfig = &dir.manifest().config;
+    // Checked before anything is read or packed.
+    if config.block_num * PARTS != NUM_LSTM {
+        return Err(dir.invalid(
+            "config.block_num",
+            format!(
+                "{} blocks x 8 parts is not the {NUM_LSTM} LSTMs the state carries",
+                config.block_num
+            ),
+        ));
+    }
     let h = config.hidden_size;
     if !h.is_multiple_of(4) || h <= 16 || !h.is_multiple_of(config.nhead) {
         return Err(dir.invalid(
