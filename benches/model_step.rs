@@ -1,7 +1,8 @@
 //! Batched network steps on the official-size model (random weights are as fast as trained
 //! ones), on each runtime: per-call time at B = 1, 8, 32 with one frame, and a 4-frame catch-up
 //! step at B = 8. The model directory comes from HMDPOSER_BENCH_MODEL (default
-//! models/local/official-random); the native runtime runs when it has weights.npz.
+//! models/local/official-random); the native runtimes run when it has weights.npz (bf16 only
+//! where the CPU has AMX-BF16).
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -41,16 +42,20 @@ fn bench_steps(c: &mut Criterion) {
         return;
     }
     let has_weights = ModelDir::open(&dir).expect("benchmark model").has_weights();
-    let runtimes: &[Runtime] = if has_weights {
-        &[Runtime::Native, Runtime::Tract]
-    } else {
-        &[Runtime::Tract]
-    };
+    let mut runtimes = vec![Runtime::Tract];
+    if has_weights {
+        runtimes.insert(0, Runtime::Native);
+        // bf16 needs AMX-BF16; elsewhere its load fails and the bench says why.
+        match Model::load_with(&dir, Runtime::NativeBf16) {
+            Ok(_) => runtimes.insert(1, Runtime::NativeBf16),
+            Err(e) => eprintln!("model_step: native-bf16 skipped: {e}"),
+        }
+    }
     let mut group = c.benchmark_group("model_step");
     group
         .sample_size(20)
         .measurement_time(Duration::from_secs(8));
-    for &runtime in runtimes {
+    for runtime in runtimes {
         bench_runtime(&mut group, &dir, runtime);
     }
     group.finish();

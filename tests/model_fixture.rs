@@ -16,9 +16,31 @@ use hmdposer::npy::Npz;
 
 /// Max abs difference allowed against the PyTorch golden outputs (float32 kernels differ).
 const GOLDEN_TOLERANCE: f32 = 1e-4;
+/// native-bf16 rounds the factors of its LSTM and transformer products to 8 significant bits,
+/// so its bound is relative: this share of the output's largest magnitude (at least 1). On
+/// this fixture's random weights the worst measured is 1.2 % (hn), pose6d 0.7 %, cn 0.4 % (cn
+/// reaches 14.4).
+const BF16_GOLDEN_RELATIVE: f32 = 2.5e-2;
 
-/// Every behaviour below holds on both runtimes; each test runs on each.
-const RUNTIMES: [Runtime; 2] = [Runtime::Native, Runtime::Tract];
+fn golden_tolerance(runtime: Runtime, golden: &[f32]) -> f32 {
+    match runtime {
+        Runtime::NativeBf16 => {
+            BF16_GOLDEN_RELATIVE * golden.iter().fold(1.0f32, |m, v| m.max(v.abs()))
+        }
+        _ => GOLDEN_TOLERANCE,
+    }
+}
+
+/// Every behaviour below holds on every runtime; each test runs on each. native-bf16 joins
+/// where the CPU has AMX-BF16.
+fn runtimes() -> Vec<Runtime> {
+    let mut all = vec![Runtime::Native, Runtime::Tract];
+    match Model::load_with(fixture_dir(), Runtime::NativeBf16) {
+        Ok(_) => all.push(Runtime::NativeBf16),
+        Err(e) => println!("native-bf16 not tested here: {e}"),
+    }
+    all
+}
 
 fn load(runtime: Runtime) -> Model {
     let model = Model::load_with(fixture_dir(), runtime).expect("load fixture");
@@ -86,7 +108,7 @@ impl Golden {
 }
 
 fn assert_matches_golden(label: &str, chunks: &[usize]) {
-    for runtime in RUNTIMES {
+    for runtime in runtimes() {
         assert_runtime_matches_golden(runtime, &format!("{runtime} {label}"), chunks);
     }
 }
@@ -97,22 +119,20 @@ fn assert_runtime_matches_golden(runtime: Runtime, label: &str, chunks: &[usize]
     let results = run_chunked(&model, &golden.features, chunks);
     let mut worst = 0.0f32;
     for (s, (pose, betas, state)) in results.iter().enumerate() {
-        let diffs = [
-            ("pose6d", max_abs_diff(pose, &golden.pose6d[s])),
-            ("betas", max_abs_diff(betas, &golden.betas[s])),
-            ("hn", max_abs_diff(&state.h, &golden.hn[s])),
-            ("cn", max_abs_diff(&state.c, &golden.cn[s])),
+        let pairs = [
+            ("pose6d", pose, &golden.pose6d[s]),
+            ("betas", betas, &golden.betas[s]),
+            ("hn", &state.h, &golden.hn[s]),
+            ("cn", &state.c, &golden.cn[s]),
         ];
-        println!("{label}: sequence {s}: max abs diff {diffs:?}");
-        for (name, d) in diffs {
-            assert!(
-                d <= GOLDEN_TOLERANCE,
-                "{label}: sequence {s} {name} differs by {d}"
-            );
+        for (name, got, want) in pairs {
+            let (d, bound) = (max_abs_diff(got, want), golden_tolerance(runtime, want));
+            println!("{label}: sequence {s} {name}: max abs diff {d:e} (tolerance {bound:e})");
+            assert!(d <= bound, "{label}: sequence {s} {name} differs by {d}");
             worst = worst.max(d);
         }
     }
-    println!("{label}: worst max abs diff {worst:e} (tolerance {GOLDEN_TOLERANCE:e})");
+    println!("{label}: worst max abs diff {worst:e}");
 }
 
 #[test]
@@ -156,7 +176,7 @@ fn run_batch(
 
 #[test]
 fn batched_sessions_equal_each_session_alone() {
-    for runtime in RUNTIMES {
+    for runtime in runtimes() {
         batched_sessions_equal_each_session_alone_on(runtime);
     }
 }
@@ -178,12 +198,9 @@ fn batched_sessions_equal_each_session_alone_on(runtime: Runtime) {
             println!(
                 "{runtime} batch {sequences:?}: sequence {s} differs from running alone by {d:e}"
             );
-            // Native rows never mix (same per-row arithmetic whatever the batch): exactly equal.
-            let bound = if runtime == Runtime::Native {
-                0.0
-            } else {
-                1e-6
-            };
+            // Native rows never mix (same per-row arithmetic whatever the batch, on either
+            // kernel): exactly equal.
+            let bound = if runtime == Runtime::Tract { 1e-6 } else { 0.0 };
             assert!(
                 d <= bound,
                 "{runtime}: batching changed sequence {s} by {d}"
@@ -192,7 +209,7 @@ fn batched_sessions_equal_each_session_alone_on(runtime: Runtime) {
     }
     let plans = match runtime {
         Runtime::Tract => vec![(1, frames), (2, frames), (4, frames)],
-        Runtime::Native => vec![],
+        Runtime::Native | Runtime::NativeBf16 => vec![],
     };
     assert_eq!(model.cached_plans(), plans);
 }
@@ -201,7 +218,7 @@ fn batched_sessions_equal_each_session_alone_on(runtime: Runtime) {
 /// worker must start every run from the h0/c0 it is given, not from the previous run's end.
 #[test]
 fn repeated_multi_frame_runs_start_from_the_given_state() {
-    for runtime in RUNTIMES {
+    for runtime in runtimes() {
         repeated_multi_frame_runs_start_from_the_given_state_on(runtime);
     }
 }
@@ -240,12 +257,19 @@ fn repeated_multi_frame_runs_start_from_the_given_state_on(runtime: Runtime) {
         max_abs_diff(&first.2.c, &stepped.2.c),
     ];
     println!("T={frames} vs T=1 x {frames}: max abs diff (pose6d, betas, h, c) {diffs:?}");
-    assert!(diffs.iter().all(|&d| d <= GOLDEN_TOLERANCE), "{diffs:?}");
+    // Both paths run the same per-row arithmetic on the native kernels: no tolerance needed
+    // there, and tract's is the fp32 one.
+    let bound = if runtime == Runtime::Tract {
+        GOLDEN_TOLERANCE
+    } else {
+        0.0
+    };
+    assert!(diffs.iter().all(|&d| d <= bound), "{runtime}: {diffs:?}");
 }
 
 #[test]
 fn non_finite_input_is_rejected_and_state_kept() {
-    for runtime in RUNTIMES {
+    for runtime in runtimes() {
         non_finite_input_is_rejected_and_state_kept_on(runtime);
     }
 }
@@ -352,7 +376,7 @@ fn non_finite_input_is_rejected_and_state_kept_on(runtime: Runtime) {
 
 #[test]
 fn request_lengths_are_validated() {
-    for runtime in RUNTIMES {
+    for runtime in runtimes() {
         request_lengths_are_validated_on(runtime);
     }
 }

@@ -1,5 +1,5 @@
 //! The native runtime against tract on the same directories (golden agreement is in
-//! tests/model_fixture.rs, which runs every case on both), its two kernels against each other,
+//! tests/model_fixture.rs, which runs every case on each), its kernels against each other,
 //! and what it says about a weights file that is missing, tampered with or malformed.
 
 mod model_support;
@@ -19,6 +19,9 @@ use hmdposer::npy::{Npz, NpzOut};
 
 /// Max abs difference allowed between the runtimes (float32, different summation orders).
 const RUNTIME_TOLERANCE: f32 = 1e-4;
+/// Max abs difference allowed between native-bf16 and native fp32 on the default model's
+/// outputs (6D rotation entries and betas); measured 3.4e-2.
+const BF16_TOLERANCE: f32 = 6e-2;
 
 /// The tiny fixture's 2 x 24 golden feature frames: realistic inputs for any hidden size.
 fn golden_features() -> Vec<Vec<f32>> {
@@ -91,6 +94,45 @@ fn native_equals_tract_on_the_embedded_default_model() {
     assert!(
         worst <= RUNTIME_TOLERANCE,
         "native and tract differ by {worst}"
+    );
+}
+
+/// True (with a note) where the CPU or OS cannot run AMX-BF16.
+fn bf16_unavailable() -> bool {
+    match Kernel::amx_bf16() {
+        Ok(_) => false,
+        Err(reason) => {
+            println!("native-bf16 not tested here: {reason}");
+            true
+        }
+    }
+}
+
+/// native-bf16 is opt-in because it is less exact; this pins how much less on the trained
+/// default model over 24 carried frames (outputs are 6D rotation entries and betas).
+#[test]
+fn native_bf16_stays_near_fp32_on_the_embedded_default_model() {
+    if bf16_unavailable() {
+        return;
+    }
+    let dir = default_model_dir().unwrap();
+    let bf16 = Model::from_dir_with(dir.clone(), Runtime::NativeBf16).unwrap();
+    assert_eq!(bf16.runtime(), Runtime::NativeBf16);
+    let fp32 = Model::from_dir_with(dir, Runtime::Native).unwrap();
+    let (a, b) = (stream_model(&bf16), stream_model(&fp32));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| max_abs_diff(x, y))
+        .fold(0.0, f32::max);
+    println!("default model: native-bf16 vs native max abs diff {worst:e}");
+    assert!(
+        worst > 0.0,
+        "bf16 rounding left no trace: was the AMX kernel used?"
+    );
+    assert!(
+        worst <= BF16_TOLERANCE,
+        "native-bf16 drifts {worst} from fp32"
     );
 }
 
@@ -264,7 +306,20 @@ fn a_missing_array_is_named() {
 /// arithmetic does not depend on the other rows, so chunking changes nothing, not even a bit.
 #[test]
 fn native_chunks_equal_single_steps_bit_for_bit() {
-    let model = Model::load_with(fixture_dir(), Runtime::Native).unwrap();
+    assert_chunks_equal_single_steps(Runtime::Native);
+}
+
+/// The AMX kernel's row blocks overlap at the tail; still no row depends on another.
+#[test]
+fn native_bf16_chunks_equal_single_steps_bit_for_bit() {
+    if bf16_unavailable() {
+        return;
+    }
+    assert_chunks_equal_single_steps(Runtime::NativeBf16);
+}
+
+fn assert_chunks_equal_single_steps(runtime: Runtime) {
+    let model = Model::load_with(fixture_dir(), runtime).unwrap();
     let features = golden_features();
     let frames = features[0].len() / FEATURES_PER_FRAME;
     let run = |chunks: &[usize]| run_chunked(&model, &features, chunks);
@@ -278,7 +333,7 @@ fn native_chunks_equal_single_steps_bit_for_bit() {
             .fold(0.0, f32::max);
         assert!(
             chunked == single,
-            "chunks {chunks:?} differ from single steps (max abs diff {worst:e})"
+            "{runtime}: chunks {chunks:?} differ from single steps (max abs diff {worst:e})"
         );
     }
 }

@@ -36,7 +36,8 @@ pub enum Command {
     Run(RunArgs),
     /// Growing session counts until one misses the rate or latency criteria (the knee).
     Ramp(RampArgs),
-    /// The same ONNX through tract (the server's runtime) and onnxruntime, side by side.
+    /// The network on the project's runtimes (native, native-bf16 where the CPU has AMX, tract)
+    /// and on onnxruntime over the same ONNX, side by side.
     Model(ModelArgs),
 }
 
@@ -180,7 +181,8 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = 1)]
     pub frames_per_call: usize,
 
-    /// onnxruntime intra-op threads (tract runs single-threaded, one worker per thread).
+    /// onnxruntime intra-op threads (the project's runtimes run single-threaded, one worker per
+    /// thread, as the server does).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
 

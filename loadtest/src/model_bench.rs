@@ -1,5 +1,6 @@
 //! `hmdposer-loadtest model`: the same network stepped through the project's runtimes (native
-//! over weights.npz, tract over the ONNX; state fed back) and through onnxruntime
+//! over weights.npz in fp32 and, where the CPU has AMX, in bf16; tract over the ONNX; state fed
+//! back) and through onnxruntime
 //! (tools/model/bench_ort.py) on the same ONNX, side by side in one run.
 
 use std::io::{Read, Write};
@@ -48,6 +49,10 @@ pub struct ModelBenchReport {
     pub seconds_per_batch: f64,
     /// Empty when the directory has no weights.npz.
     pub native: Vec<BenchRow>,
+    /// The native step on AMX bf16 tiles; empty when skipped.
+    pub native_bf16: Vec<BenchRow>,
+    /// Why native-bf16 was not measured (no weights.npz, no AMX-BF16).
+    pub native_bf16_skipped: Option<String>,
     pub tract: Vec<BenchRow>,
     pub ort: Vec<BenchRow>,
     /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
@@ -178,10 +183,25 @@ pub fn bench_ort(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, String> {
 
 /// Both halves; onnxruntime's absence is reported, not an error.
 pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestError> {
-    let native = if ModelDir::open(&spec.model_dir)?.has_weights() {
+    let has_weights = ModelDir::open(&spec.model_dir)?.has_weights();
+    let native = if has_weights {
         bench_runtime(spec, Runtime::Native)?
     } else {
         Vec::new()
+    };
+    let (native_bf16, native_bf16_skipped) = if !has_weights {
+        (
+            Vec::new(),
+            Some("the directory has no weights.npz".to_owned()),
+        )
+    } else {
+        match bench_runtime(spec, Runtime::NativeBf16) {
+            Ok(rows) => (rows, None),
+            Err(LoadtestError::Model(e @ hmdposer::model::ModelError::Unsupported { .. })) => {
+                (Vec::new(), Some(e.to_string()))
+            }
+            Err(e) => return Err(e),
+        }
     };
     let tract = bench_runtime(spec, Runtime::Tract)?;
     let (ort, ort_skipped) = match bench_ort(spec) {
@@ -194,6 +214,8 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         ort_threads: spec.threads,
         seconds_per_batch: spec.seconds,
         native,
+        native_bf16,
+        native_bf16_skipped,
         tract,
         ort,
         ort_skipped,
@@ -203,22 +225,25 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
 pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::Result<()> {
     writeln!(
         out,
-        "{}: {} frame(s) per call; native and tract 1 thread, onnxruntime {} thread(s)",
+        "{}: {} frame(s) per call; native, native-bf16 and tract 1 thread, onnxruntime {} thread(s)",
         report.model_dir.display(),
         report.frames_per_call,
         report.ort_threads
     )?;
     writeln!(
         out,
-        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>10}",
+        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>9} {:>10}",
         "batch",
         "native ms",
+        "fr/s",
+        "bf16 ms",
         "fr/s",
         "tract ms",
         "fr/s",
         "ORT ms",
         "fr/s",
         "native/ORT",
+        "bf16/ORT",
         "tract/ORT"
     )?;
     let find = |rows: &[BenchRow], batch: usize| rows.iter().find(|r| r.batch == batch).cloned();
@@ -235,21 +260,27 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     };
     for t in &report.tract {
         let native = find(&report.native, t.batch);
+        let bf16 = find(&report.native_bf16, t.batch);
         let tract = Some(t.clone());
         let ort = find(&report.ort, t.batch);
         let (n_ms, n_fps) = cells(&native);
+        let (b_ms, b_fps) = cells(&bf16);
         let (t_ms, t_fps) = cells(&tract);
         let (o_ms, o_fps) = cells(&ort);
         writeln!(
             out,
-            "{:>6} {n_ms:>10} {n_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {:>11} {:>10}",
+            "{:>6} {n_ms:>10} {n_fps:>9} {b_ms:>10} {b_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {:>11} {:>9} {:>10}",
             t.batch,
             ratio(&native, &ort),
+            ratio(&bf16, &ort),
             ratio(&tract, &ort),
         )?;
     }
     if report.native.is_empty() {
         writeln!(out, "native skipped: the directory has no weights.npz")?;
+    }
+    if let Some(reason) = &report.native_bf16_skipped {
+        writeln!(out, "native-bf16 skipped: {reason}")?;
     }
     if let Some(reason) = &report.ort_skipped {
         writeln!(out, "onnxruntime skipped: {reason}")?;
@@ -276,6 +307,8 @@ mod tests {
             ort_threads: 1,
             seconds_per_batch: 1.0,
             native: vec![row(1, 1, 5, Duration::from_millis(10))],
+            native_bf16: vec![],
+            native_bf16_skipped: Some("no AMX".into()),
             tract: vec![row(1, 1, 10, Duration::from_millis(10))],
             ort: vec![],
             ort_skipped: Some("no onnxruntime".into()),
@@ -287,6 +320,7 @@ mod tests {
             text.contains("onnxruntime skipped: no onnxruntime"),
             "{text}"
         );
+        assert!(text.contains("native-bf16 skipped: no AMX"), "{text}");
         let first = text.lines().nth(2).unwrap();
         assert!(first.trim_start().starts_with('1'), "{text}");
         // native 2 ms/call next to tract 1 ms/call, no ORT column values.

@@ -101,6 +101,12 @@ pub enum ModelError {
         frames: usize,
         message: String,
     },
+    /// The runtime asked for needs hardware or OS support this machine lacks.
+    #[error("the {runtime} runtime cannot run here: {reason}")]
+    Unsupported {
+        runtime: &'static str,
+        reason: String,
+    },
     #[error("a step must advance at least one frame")]
     NoFrames,
     /// A caller-side mistake in one request; nothing was run and no state changed.

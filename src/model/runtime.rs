@@ -10,7 +10,7 @@ use tract_onnx::prelude::*;
 
 use super::graph::{self, SymbolicGraph};
 use super::manifest::{Manifest, ModelDir};
-use super::native::NativeNetwork;
+use super::native::{Kernel, NativeNetwork};
 use super::worker::ModelWorker;
 use super::{LstmState, ModelError, StepRequest, FEATURES_PER_FRAME, NUM_LSTM};
 
@@ -32,13 +32,19 @@ pub(crate) type Plan = Arc<TypedSimplePlan>;
 /// Built at most once; concurrent callers wanting the same sizes wait for the first one.
 type PlanSlot = Arc<Mutex<Option<Plan>>>;
 
-/// Which engine steps the network. Both compute the same function of the same weights (tested
-/// to 1e-4 against each other and against the PyTorch golden outputs).
+/// Which engine steps the network. Native and tract compute the same function of the same
+/// weights (tested to 1e-4 against each other and against the PyTorch golden outputs);
+/// native-bf16 rounds the factors of every product to bf16 and is tested to its own bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Runtime {
     /// Hand-written step over `weights.npz` (`model::native`): no graph interpreter, no batch
     /// padding, AVX-512 where the CPU has it.
     Native,
+    /// The native step with the LSTM and transformer products on Intel AMX tiles in bf16
+    /// (fp32 sums; embedding and heads stay fp32), opt-in: about twice the fp32 throughput at
+    /// a measured accuracy cost (docs/performance.md). Needs AMX-BF16 (Xeon 4th generation or
+    /// later) and Linux.
+    NativeBf16,
     /// tract-onnx over `model.onnx`: the reference runtime, and the one for directories without
     /// `weights.npz`.
     Tract,
@@ -48,11 +54,12 @@ impl Runtime {
     pub fn name(self) -> &'static str {
         match self {
             Runtime::Native => "native",
+            Runtime::NativeBf16 => "native-bf16",
             Runtime::Tract => "tract",
         }
     }
 
-    /// Native when the directory has its weights file, tract otherwise.
+    /// Native (fp32) when the directory has its weights file, tract otherwise.
     pub fn preferred(dir: &ModelDir) -> Self {
         if dir.has_weights() {
             Runtime::Native
@@ -121,6 +128,9 @@ impl Model {
     pub fn from_dir_with(dir: ModelDir, runtime: Runtime) -> Result<Self, ModelError> {
         let backend = match runtime {
             Runtime::Native => Backend::Native(Arc::new(NativeNetwork::load(&dir)?)),
+            Runtime::NativeBf16 => {
+                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::AmxBf16)?))
+            }
             Runtime::Tract => Backend::Tract(Box::new(TractGraph {
                 graph: graph::load(&dir)?,
                 plans: Mutex::new(HashMap::new()),
@@ -132,7 +142,8 @@ impl Model {
     }
 
     pub fn runtime(&self) -> Runtime {
-        match self.inner.backend {
+        match &self.inner.backend {
+            Backend::Native(net) if net.kernel() == Kernel::AmxBf16 => Runtime::NativeBf16,
             Backend::Native(_) => Runtime::Native,
             Backend::Tract(_) => Runtime::Tract,
         }
@@ -171,7 +182,7 @@ impl Model {
         if frames.contains(&0) {
             return Err(ModelError::NoFrames);
         }
-        if self.runtime() == Runtime::Native {
+        if self.runtime() != Runtime::Tract {
             return Ok(());
         }
         for &b in batch_sizes {

@@ -12,6 +12,9 @@ use crate::model::Runtime;
 pub enum RuntimeArg {
     Auto,
     Native,
+    /// The native step on AMX bf16 tiles (opt-in: faster, less exact).
+    #[value(name = "native-bf16")]
+    NativeBf16,
     Tract,
 }
 
@@ -21,6 +24,7 @@ impl RuntimeArg {
         match self {
             RuntimeArg::Auto => None,
             RuntimeArg::Native => Some(Runtime::Native),
+            RuntimeArg::NativeBf16 => Some(Runtime::NativeBf16),
             RuntimeArg::Tract => Some(Runtime::Tract),
         }
     }
@@ -49,8 +53,9 @@ pub struct ServeArgs {
     pub body_model: Option<PathBuf>,
 
     /// Engine that steps the network: native (hand-written kernels over the directory's
-    /// weights.npz), tract (model.onnx through tract-onnx), or auto: native when the directory
-    /// has weights.npz, tract otherwise.
+    /// weights.npz), native-bf16 (the same on Intel AMX tiles in bf16: faster, less exact;
+    /// needs AMX-BF16), tract (model.onnx through tract-onnx), or auto: native when the
+    /// directory has weights.npz, tract otherwise.
     #[arg(long, env = "HMDPOSER_RUNTIME", value_enum, default_value_t = RuntimeArg::Auto)]
     pub runtime: RuntimeArg,
 

@@ -1,5 +1,9 @@
 //! Dense layers `y = x W^T + b` with W packed once at load into 32-column panels, so a step only
-//! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, portable otherwise.
+//! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, portable otherwise;
+//! AMX bf16 tiles when asked for (`amx`).
+
+#[cfg(target_arch = "x86_64")]
+use super::amx;
 
 /// Output columns per packed panel: two 16-lane AVX-512 registers.
 const NR: usize = 32;
@@ -16,6 +20,9 @@ pub enum Kernel {
     Avx512,
     /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
     Portable,
+    /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
+    /// it rounds every product's factors to 8 significant bits.
+    AmxBf16,
 }
 
 impl Kernel {
@@ -27,6 +34,44 @@ impl Kernel {
         }
         Kernel::Portable
     }
+
+    /// The AMX-BF16 kernel, or why this CPU or OS cannot run it.
+    pub fn amx_bf16() -> Result<Self, String> {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if !std::is_x86_feature_detected!("avx512f") {
+                return Err("this CPU has no AVX-512".into());
+            }
+            amx::available().map(|()| Kernel::AmxBf16)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        Err("AMX-BF16 exists only on x86-64".into())
+    }
+
+    /// Whether this CPU (and OS) runs the kernel; the reason when not. Every way of building
+    /// layers goes through this, so a kernel named by hand cannot reach an unsupported
+    /// instruction.
+    pub fn runnable(self) -> Result<(), String> {
+        match self {
+            Kernel::Portable => Ok(()),
+            Kernel::Avx512 if Kernel::detect() == Kernel::Avx512 => Ok(()),
+            Kernel::Avx512 => Err("this CPU has no AVX-512".into()),
+            Kernel::AmxBf16 => Kernel::amx_bf16().map(|_| ()),
+        }
+    }
+
+    /// The fp32 kernel of the same CPU, for the layers a bf16 network keeps exact.
+    pub fn fp32(self) -> Self {
+        match self {
+            Kernel::AmxBf16 => Kernel::Avx512,
+            other => other,
+        }
+    }
+
+    /// Whether the element-wise ops may be built for AVX-512 (every AMX CPU has it too).
+    pub fn avx512(self) -> bool {
+        matches!(self, Kernel::Avx512 | Kernel::AmxBf16)
+    }
 }
 
 /// A linear layer's weights in panel order plus its bias.
@@ -34,12 +79,18 @@ pub struct PackedLinear {
     /// Inputs (K) and outputs (N).
     pub k: usize,
     pub n: usize,
+    body: Body,
+    bias: Vec<f32>,
+    kernel: Kernel,
+}
+
+enum Body {
     /// Panel `p`, depth `kk`, lane `j` at `panels[(p * k + kk) * NR + j]` = `W[p * NR + j, kk]`;
     /// the columns past `n` in the last panel are zero. Stored in 64-byte units so every
     /// 16-lane load is aligned.
-    panels: Vec<Aligned>,
-    bias: Vec<f32>,
-    kernel: Kernel,
+    Panels(Vec<Aligned>),
+    #[cfg(target_arch = "x86_64")]
+    Amx(amx::AmxWeights),
 }
 
 #[derive(Clone, Copy)]
@@ -61,6 +112,16 @@ impl PackedLinear {
     pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize, kernel: Kernel) -> Self {
         assert_eq!(weight.len(), n * k, "weight shape");
         assert_eq!(bias.len(), n, "bias length");
+        #[cfg(target_arch = "x86_64")]
+        if kernel == Kernel::AmxBf16 {
+            return Self {
+                k,
+                n,
+                body: Body::Amx(amx::AmxWeights::new(weight, bias, n, k)),
+                bias: bias.to_vec(),
+                kernel,
+            };
+        }
         let panel_count = n.div_ceil(NR);
         let mut flat = vec![0.0f32; panel_count * k * NR];
         for p in 0..panel_count {
@@ -78,14 +139,10 @@ impl PackedLinear {
         Self {
             k,
             n,
-            panels,
+            body: Body::Panels(panels),
             bias: bias.to_vec(),
             kernel,
         }
-    }
-
-    fn panel_ptr(&self) -> *const f32 {
-        self.panels.as_ptr().cast()
     }
 
     /// `y[r * y_stride + j] = b[j] + sum_kk x[r * x_stride + kk] W[j, kk]` for `rows` rows.
@@ -105,6 +162,16 @@ impl PackedLinear {
         assert!(x_stride >= self.k && y_stride >= self.n, "strides");
         assert!(x.len() >= (rows - 1) * x_stride + self.k, "x too short");
         assert!(y.len() >= (rows - 1) * y_stride + self.n, "y too short");
+        let panels = match &self.body {
+            Body::Panels(panels) => panels.as_ptr().cast::<f32>(),
+            #[cfg(target_arch = "x86_64")]
+            // Safety: an `Amx` body is only built for `Kernel::AmxBf16`, which `amx_bf16()`
+            // hands out on AVX-512 CPUs once the process may use the tiles; the asserts bound
+            // the slices.
+            Body::Amx(tiles) => {
+                return unsafe { tiles.forward(x, x_stride, rows, y, y_stride, scratch) }
+            }
+        };
         let row_blocks = rows.div_ceil(MR);
         let mut k0 = 0;
         while k0 < self.k {
@@ -123,7 +190,7 @@ impl PackedLinear {
                     // Safety: the asserts above bound every row and column the block touches;
                     // the panel holds `k` depths of `NR` lanes for panel `p`.
                     unsafe {
-                        let b = self.panel_ptr().add((p * self.k + k0) * NR);
+                        let b = panels.add((p * self.k + k0) * NR);
                         let c = y.as_mut_ptr().add(rb * MR * y_stride + p * NR);
                         let bias = self.bias.as_ptr().add(p * NR);
                         self.block(block, a.as_ptr(), b, bias, c, y_stride);
@@ -336,19 +403,42 @@ mod tests {
         if Kernel::detect() == Kernel::Avx512 {
             kernels.push(Kernel::Avx512);
         }
+        match Kernel::amx_bf16() {
+            Ok(amx) => kernels.push(amx),
+            Err(reason) => eprintln!("AMX-BF16 kernel not tested: {reason}"),
+        }
         for &(rows, k, n) in &[
             (1, 3, 5),
             (12, 64, 32),
             (13, 135, 132),
             (25, 600, 16),
             (7, 1100, 47),
+            // AMX row-block pairs (rows > 16), overlapping at the tail, with a column spill.
+            (40, 70, 47),
+            (20, 64, 20),
         ] {
             let (xs, ys) = (k + 3, n + 5);
             let x = values(rows * xs, 1);
             let w = values(n * k, 2);
             let b = values(n, 3);
-            let want = reference(&x, xs, rows, &w, &b, n, k);
+            let exact = reference(&x, xs, rows, &w, &b, n, k);
+            // bf16 kernels see rounded factors; their products are then exact in fp32.
+            #[cfg(target_arch = "x86_64")]
+            let rounded = {
+                let round = |v: &[f32]| -> Vec<f32> {
+                    v.iter().map(|&v| amx::from_bf16(amx::to_bf16(v))).collect()
+                };
+                reference(&round(&x), xs, rows, &round(&w), &b, n, k)
+            };
             for &kernel in &kernels {
+                #[cfg(target_arch = "x86_64")]
+                let want = if kernel == Kernel::AmxBf16 {
+                    &rounded
+                } else {
+                    &exact
+                };
+                #[cfg(not(target_arch = "x86_64"))]
+                let want = &exact;
                 let layer = PackedLinear::new(&w, &b, n, k, kernel);
                 let mut y = vec![f32::NAN; rows * ys];
                 layer.forward(&x, xs, rows, &mut y, ys, &mut Vec::new());

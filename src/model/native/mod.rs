@@ -2,6 +2,8 @@
 //! graph, without a graph runtime's per-operator overhead or batch padding. Only the LSTMs walk
 //! the frames of a chunk one by one; everything else runs over all T x B rows at once.
 
+#[cfg(target_arch = "x86_64")]
+mod amx;
 mod linear;
 mod ops;
 mod weights;
@@ -72,9 +74,25 @@ impl NativeNetwork {
         Self::load_with(dir, Kernel::detect())
     }
 
+    /// The same with a chosen kernel: an error, before anything is read, where this CPU or OS
+    /// cannot run it.
     pub fn load_with(dir: &ModelDir, kernel: Kernel) -> Result<Self, ModelError> {
+        kernel
+            .runnable()
+            .map_err(|reason| ModelError::Unsupported {
+                runtime: match kernel {
+                    Kernel::AmxBf16 => "native-bf16",
+                    _ => "native",
+                },
+                reason,
+            })?;
         let bytes = dir.weights_bytes()?;
         weights::load(dir, &bytes, kernel)
+    }
+
+    /// The inner loop every layer runs.
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
     }
 
     /// Advances every request by `frames` frames. The caller has validated the requests
@@ -149,8 +167,8 @@ impl NativeNetwork {
     /// `s.h` / `s.c` advanced by every frame.
     fn chunk(&self, n: usize, frames: usize, s: &mut Scratch) {
         #[cfg(target_arch = "x86_64")]
-        if self.kernel == Kernel::Avx512 {
-            // Safety: `Kernel::Avx512` is only chosen on CPUs that report AVX-512F.
+        if self.kernel.avx512() {
+            // Safety: both AVX-512 kernels are only chosen on CPUs that report AVX-512F.
             return unsafe { self.chunk_avx512(n, frames, s) };
         }
         self.chunk_body(n, frames, s)

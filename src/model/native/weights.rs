@@ -141,7 +141,11 @@ pub(super) fn load(
             row += width;
         }
     }
-    let embed = PackedLinear::new(&embed_w, &embed_b, PARTS * h, FEATURES_PER_FRAME, kernel);
+    // The embedding and the heads stay fp32 under bf16: they are ~1 % of the products, and
+    // rounding in the heads reached the output as frame-to-frame jitter (held-out MPJVE
+    // 9.15 -> 11.05 cm/s with them in bf16, 9.23 without; docs/performance.md).
+    let exact = kernel.fp32();
+    let embed = PackedLinear::new(&embed_w, &embed_b, PARTS * h, FEATURES_PER_FRAME, exact);
     let norm = (
         r.array("backbone.norm.weight", &[h])?,
         r.array("backbone.norm.bias", &[h])?,
@@ -198,10 +202,10 @@ pub(super) fn load(
         embed,
         norm,
         blocks,
-        pose1: r.linear("pose_est.0", hh, flat, kernel)?,
-        pose2: r.linear("pose_est.2", POSE6D_PER_FRAME, hh, kernel)?,
-        shape1: r.linear("shape_est.0", hh, flat, kernel)?,
-        shape2: r.linear("shape_est.2", BETAS_PER_FRAME, hh, kernel)?,
+        pose1: r.linear("pose_est.0", hh, flat, exact)?,
+        pose2: r.linear("pose_est.2", POSE6D_PER_FRAME, hh, exact)?,
+        shape1: r.linear("shape_est.0", hh, flat, exact)?,
+        shape2: r.linear("shape_est.2", BETAS_PER_FRAME, hh, exact)?,
         kernel,
     })
 }
