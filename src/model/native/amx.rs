@@ -139,8 +139,12 @@ impl AmxWeights {
         // One spare cache line per row: with a power-of-two row pitch (K = 2048: 4 KB) the 16
         // rows of an activation tile would share one L1 set and evict each other.
         let kp = self.depth_steps * TK + TK;
-        // Two bf16 per f32 slot: the scratch is reused as the bf16 activation buffer.
-        scratch.resize((rows * kp).div_ceil(2), 0.0);
+        // Two bf16 per f32 slot: the scratch is reused as the bf16 activation buffer. Grown,
+        // never shrunk: every layer shares it, and regrowing would zero-fill it per call.
+        let slots = (rows * kp).div_ceil(2);
+        if scratch.len() < slots {
+            scratch.resize(slots, 0.0);
+        }
         let a = std::slice::from_raw_parts_mut(scratch.as_mut_ptr().cast::<u16>(), rows * kp);
         pack_activations(x, x_stride, rows, self.k, kp, a);
         let tile_rows = rows.min(TM);

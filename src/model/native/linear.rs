@@ -235,7 +235,10 @@ struct Block {
 /// kernels store only a block's real rows, so those values never reach an output.
 fn pack_rows(x: &[f32], stride: usize, rows: usize, k0: usize, depth: usize, a: &mut Vec<f32>) {
     let blocks = rows.div_ceil(MR);
-    a.resize(blocks * depth * MR, 0.0);
+    // Grown, never shrunk (layers of every depth share it; regrowing would zero-fill it).
+    if a.len() < blocks * depth * MR {
+        a.resize(blocks * depth * MR, 0.0);
+    }
     for rb in 0..blocks {
         let dst = &mut a[rb * depth * MR..(rb + 1) * depth * MR];
         for r in 0..MR.min(rows - rb * MR) {

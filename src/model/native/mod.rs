@@ -249,24 +249,56 @@ impl NativeNetwork {
 /// A worker's buffers, grown to the largest batch seen and then reused: a step allocates nothing.
 #[derive(Debug, Default)]
 pub struct Scratch {
-    x: Vec<f32>,
-    tokens: Vec<f32>,
-    lstm_in: Vec<f32>,
-    gates: Vec<f32>,
-    h: Vec<f32>,
-    c: Vec<f32>,
-    qkv: Vec<f32>,
-    attn: Vec<f32>,
-    proj: Vec<f32>,
-    ff: Vec<f32>,
-    head: Vec<f32>,
-    pose: Vec<f32>,
-    betas: Vec<f32>,
+    x: Buffer,
+    tokens: Buffer,
+    lstm_in: Buffer,
+    gates: Buffer,
+    h: Buffer,
+    c: Buffer,
+    qkv: Buffer,
+    attn: Buffer,
+    proj: Buffer,
+    ff: Buffer,
+    head: Buffer,
+    pose: Buffer,
+    betas: Buffer,
     pack: Vec<f32>,
 }
 
+/// A buffer that reads as exactly the current step's length but never gives back what it has
+/// grown to: the server's batch size changes from call to call, and a `Vec` resized down and
+/// up again zero-fills the regrown part every time (up to a megabyte per call at the
+/// official size). Every value a step reads it has written first in the same step.
+#[derive(Debug, Default)]
+struct Buffer {
+    storage: Vec<f32>,
+    len: usize,
+}
+
+impl Buffer {
+    fn set_len(&mut self, len: usize) {
+        if self.storage.len() < len {
+            self.storage.resize(len, 0.0);
+        }
+        self.len = len;
+    }
+}
+
+impl std::ops::Deref for Buffer {
+    type Target = [f32];
+    fn deref(&self) -> &[f32] {
+        &self.storage[..self.len]
+    }
+}
+
+impl std::ops::DerefMut for Buffer {
+    fn deref_mut(&mut self) -> &mut [f32] {
+        &mut self.storage[..self.len]
+    }
+}
+
 impl Scratch {
-    /// Exactly `n` sessions x `frames` frames in every buffer (shrinking keeps the capacity).
+    /// Exactly `n` sessions x `frames` frames in every buffer.
     fn size(&mut self, net: &NativeNetwork, n: usize, frames: usize) {
         let h = net.hidden;
         let f = net
@@ -291,7 +323,7 @@ impl Scratch {
             (&mut self.pose, rows * POSE6D_PER_FRAME),
             (&mut self.betas, rows * BETAS_PER_FRAME),
         ] {
-            buffer.resize(len, 0.0);
+            buffer.set_len(len);
         }
     }
 }
