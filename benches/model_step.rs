@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use hmdposer::model::native::Kernel;
 use hmdposer::model::{
     LstmState, Model, ModelDir, Runtime, StepOutput, StepRequest, FEATURES_PER_FRAME,
 };
@@ -46,9 +47,9 @@ fn bench_steps(c: &mut Criterion) {
     if has_weights {
         runtimes.insert(0, Runtime::Native);
         // bf16 needs AMX-BF16; elsewhere its load fails and the bench says why.
-        match Model::load_with(&dir, Runtime::NativeBf16) {
+        match Kernel::amx_bf16() {
             Ok(_) => runtimes.insert(1, Runtime::NativeBf16),
-            Err(e) => eprintln!("model_step: native-bf16 skipped: {e}"),
+            Err(reason) => eprintln!("model_step: native-bf16 skipped: {reason}"),
         }
     }
     let mut group = c.benchmark_group("model_step");

@@ -37,7 +37,8 @@ fn runtimes() -> Vec<Runtime> {
     let mut all = vec![Runtime::Native, Runtime::Tract];
     match Model::load_with(fixture_dir(), Runtime::NativeBf16) {
         Ok(_) => all.push(Runtime::NativeBf16),
-        Err(e) => println!("native-bf16 not tested here: {e}"),
+        Err(e @ ModelError::Unsupported { .. }) => println!("native-bf16 not tested here: {e}"),
+        Err(e) => panic!("native-bf16 failed to load the fixture: {e}"),
     }
     all
 }

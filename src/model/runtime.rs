@@ -1,6 +1,7 @@
-//! The loaded network, shared by every worker thread, on one of two runtimes: the native engine
-//! over `weights.npz`, or tract over `model.onnx` (the symbolic graph plus a cache of plans
-//! optimised for concrete (batch bucket, frames) sizes, which tract runs markedly faster).
+//! The loaded network, shared by every worker thread, on one of its runtimes: the native engine
+//! over `weights.npz` (fp32, or bf16 on AMX), or tract over `model.onnx` (the symbolic graph plus
+//! a cache of plans optimised for concrete (batch bucket, frames) sizes, which tract runs
+//! markedly faster).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -40,7 +41,7 @@ pub enum Runtime {
     /// Hand-written step over `weights.npz` (`model::native`): no graph interpreter, no batch
     /// padding, AVX-512 where the CPU has it.
     Native,
-    /// The native step with the LSTM and transformer products on Intel AMX tiles in bf16
+    /// The native step with the LSTM gate and transformer linear layers on Intel AMX tiles in bf16
     /// (fp32 sums; embedding and heads stay fp32), opt-in: about twice the fp32 throughput at
     /// a measured accuracy cost (docs/performance.md). Needs AMX-BF16 (Xeon 4th generation or
     /// later) and Linux.

@@ -1,6 +1,12 @@
 //! bf16 products on Intel AMX tiles (opt-in, `Runtime::NativeBf16`, for the LSTM and
 //! transformer layers): weights rounded to bf16 once at load in the order the tile unit reads
 //! them, activations rounded per call, fp32 sums. Factors keep 8 significant bits, not 24.
+//!
+//! The tile registers and their configuration live across separate `asm!` blocks within one
+//! `forward` call. That holds because nothing else in the process touches AMX state: Rust is
+//! built without the `amx-tile` target feature, so it never allocates tmm registers, and
+//! libc's memcpy does not use them. `forward` loads the configuration first and releases the
+//! tiles last.
 
 use std::arch::asm;
 use std::sync::OnceLock;
@@ -17,11 +23,14 @@ const GROUP: usize = 4;
 /// Bytes in one tile row, and the stride of every packed weight tile.
 const ROW_BYTES: usize = 64;
 
-/// One 16 x 32 bf16 weight tile, the layout `tdpbf16ps` takes for its second source: row `kp`
-/// holds depths `2kp` and `2kp + 1` of 16 columns, interleaved.
+/// Rows of a weight tile: one per depth pair.
+const DEPTH_PAIRS: usize = TK / 2;
+
+/// One weight tile, the layout `tdpbf16ps` takes for its second source: row `kp` holds depths
+/// `2kp` and `2kp + 1` of 16 columns, interleaved (16 rows x 32 bf16).
 #[derive(Clone, Copy)]
 #[repr(C, align(64))]
-struct WeightTile([u16; TM * TK]);
+struct WeightTile([u16; DEPTH_PAIRS * 2 * TN]);
 
 /// One 16 x 16 fp32 accumulator tile as stored to memory.
 #[derive(Clone, Copy)]
@@ -38,6 +47,9 @@ pub fn available() -> Result<(), String> {
 #[cfg(target_os = "linux")]
 fn request_tile_state() -> Result<(), String> {
     // CPUID leaf 7, sub-leaf 0, EDX: bit 22 AMX-BF16, bit 24 AMX-TILE.
+    if std::arch::x86_64::__get_cpuid_max(0).0 < 7 {
+        return Err("this CPU has no AMX-BF16 (its CPUID stops before leaf 7)".into());
+    }
     let leaf = std::arch::x86_64::__cpuid_count(7, 0);
     if (leaf.edx >> 22) & 1 == 0 || (leaf.edx >> 24) & 1 == 0 {
         return Err("this CPU has no AMX-BF16 (Intel Xeon 4th generation or later has it)".into());
@@ -66,8 +78,10 @@ fn request_tile_state() -> Result<(), String> {
     Err("AMX tiles are only enabled on Linux".into())
 }
 
-/// Rounds to the nearest bf16, ties to even (what `vcvtneps2bf16` does). Finite inputs only
-/// reach here; an overflow rounds to infinity, which the step's finiteness check then refuses.
+/// Rounds to the nearest bf16, ties to even (what `vcvtneps2bf16` does). Only finite values
+/// reach here: the weights are checked at load, and features and state before a step (some NaN
+/// bit patterns would round to infinity or zero). An overflow rounds to infinity, which the
+/// step's finiteness check then refuses.
 #[inline(always)]
 pub fn to_bf16(v: f32) -> u16 {
     let bits = v.to_bits();
@@ -96,7 +110,7 @@ impl AmxWeights {
     pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize) -> Self {
         let depth_steps = k.div_ceil(TK);
         let column_tiles = n.div_ceil(TN);
-        let mut tiles = vec![WeightTile([0; TM * TK]); column_tiles * depth_steps];
+        let mut tiles = vec![WeightTile([0; DEPTH_PAIRS * 2 * TN]); column_tiles * depth_steps];
         for tile in 0..column_tiles {
             let (group, c) = (tile / GROUP, tile % GROUP);
             let in_group = GROUP.min(column_tiles - group * GROUP);
@@ -105,7 +119,7 @@ impl AmxWeights {
                 for j in 0..TN.min(n - tile * TN) {
                     let row = &weight[(tile * TN + j) * k..][..k];
                     for d in 0..TK.min(k - step * TK) {
-                        dst[(d / 2) * ROW_BYTES / 2 + 2 * j + d % 2] = to_bf16(row[step * TK + d]);
+                        dst[(d / 2) * (2 * TN) + 2 * j + d % 2] = to_bf16(row[step * TK + d]);
                     }
                 }
             }
@@ -124,9 +138,9 @@ impl AmxWeights {
     /// `y[r * y_stride + j] = b[j] + sum_kk x[r * x_stride + kk] W[j, kk]`, as
     /// `PackedLinear::forward`; `scratch` holds the bf16 activations.
     ///
-    /// Safety: `available()` returned Ok on this process, the CPU has AVX-512F, and the slices
-    /// hold `rows` rows at their strides (checked by the caller).
-    #[target_feature(enable = "avx512f,avx512bw")]
+    /// Safety: `available()` returned Ok on this process, the CPU has AVX-512F, `rows` >= 1,
+    /// and the slices hold `rows` rows at their strides (checked by the caller).
+    #[target_feature(enable = "avx512f")]
     pub unsafe fn forward(
         &self,
         x: &[f32],
@@ -136,9 +150,8 @@ impl AmxWeights {
         y_stride: usize,
         scratch: &mut Vec<f32>,
     ) {
-        // One spare cache line per row: with a power-of-two row pitch (K = 2048: 4 KB) the 16
-        // rows of an activation tile would share one L1 set and evict each other.
-        let kp = self.depth_steps * TK + TK;
+        debug_assert!(rows >= 1, "a zero-row tile configuration faults");
+        let kp = self.depth_steps * TK;
         // Two bf16 per f32 slot: the scratch is reused as the bf16 activation buffer. Grown,
         // never shrunk: every layer shares it, and regrowing would zero-fill it per call.
         let slots = (rows * kp).div_ceil(2);
@@ -156,17 +169,19 @@ impl AmxWeights {
         // block of a pair).
         let mut spill = [OutTile([0.0; TM * TN]); 2];
         let blocks = rows.div_ceil(TM);
+        // Every output pointer derives from this one, and the spill copies go through it too.
+        let y_ptr = y.as_mut_ptr();
         for group in 0..column_tiles.div_ceil(GROUP) {
             let in_group = GROUP.min(column_tiles - group * GROUP);
             let b = self.tiles.as_ptr().add(group * GROUP * self.depth_steps);
             let bias = self.bias.as_ptr().add(group * GROUP * TN);
             // Row blocks of 16; the last one is shifted back to end at `rows`, so every block is
             // full and the rows two blocks share are computed twice, identically.
-            let start = |block: usize| (block * TM).min(rows - tile_rows);
+            let block_start = |block: usize| (block * TM).min(rows - tile_rows);
             let mut block = 0;
             while block < blocks {
                 let pair = block + 1 < blocks;
-                let starts = [start(block), start(block + usize::from(pair))];
+                let starts = [block_start(block), block_start(block + usize::from(pair))];
                 // Two row blocks share each weight tile (half the weight-tile loads per
                 // product); a lone block takes the group's 4 column tiles at once instead.
                 let width = if pair { 2 } else { GROUP };
@@ -178,7 +193,7 @@ impl AmxWeights {
                         for (c, out) in outs[slot].iter_mut().enumerate().take(cols) {
                             let col0 = (group * GROUP + c0 + c) * TN;
                             *out = if col0 + TN <= self.n {
-                                (y.as_mut_ptr().add(r0 * y_stride + col0), y_bytes)
+                                (y_ptr.add(r0 * y_stride + col0), y_bytes)
                             } else {
                                 spilled = Some(col0);
                                 (spill[slot].0.as_mut_ptr(), TN * 4)
@@ -205,8 +220,11 @@ impl AmxWeights {
                         let cols = self.n - col0;
                         for (slot, &r0) in starts.iter().enumerate().take(1 + usize::from(pair)) {
                             for r in 0..tile_rows {
-                                y[(r0 + r) * y_stride + col0..][..cols]
-                                    .copy_from_slice(&spill[slot].0[r * TN..r * TN + cols]);
+                                std::ptr::copy_nonoverlapping(
+                                    spill[slot].0.as_ptr().add(r * TN),
+                                    y_ptr.add((r0 + r) * y_stride + col0),
+                                    cols,
+                                );
                             }
                         }
                     }
@@ -261,15 +279,15 @@ struct Tiles {
 /// stored to its `(pointer, row stride in bytes)`.
 #[inline(always)]
 unsafe fn pass<const C: usize>(t: &Tiles, outs: &[(*mut f32, usize); GROUP]) {
-    start::<0>(t.bias);
+    init_from_bias::<0>(t.bias);
     if C > 1 {
-        start::<1>(t.bias.add(TN));
+        init_from_bias::<1>(t.bias.add(TN));
     }
     if C > 2 {
-        start::<2>(t.bias.add(2 * TN));
+        init_from_bias::<2>(t.bias.add(2 * TN));
     }
     if C > 3 {
-        start::<3>(t.bias.add(3 * TN));
+        init_from_bias::<3>(t.bias.add(3 * TN));
     }
     for step in 0..t.depth_steps {
         let w = t.b.add(step * t.step_tiles);
@@ -305,11 +323,11 @@ unsafe fn pass<const C: usize>(t: &Tiles, outs: &[(*mut f32, usize); GROUP]) {
 /// second, tmm4/5 hold their activations and tmm6/7 the weight tiles both use.
 #[inline(always)]
 unsafe fn pass_pair<const C: usize>(t: &Tiles, outs: &[[(*mut f32, usize); GROUP]; 2]) {
-    start::<0>(t.bias);
-    start::<2>(t.bias);
+    init_from_bias::<0>(t.bias);
+    init_from_bias::<2>(t.bias);
     if C > 1 {
-        start::<1>(t.bias.add(TN));
-        start::<3>(t.bias.add(TN));
+        init_from_bias::<1>(t.bias.add(TN));
+        init_from_bias::<3>(t.bias.add(TN));
     }
     for step in 0..t.depth_steps {
         let w = t.b.add(step * t.step_tiles);
@@ -332,7 +350,7 @@ unsafe fn pass_pair<const C: usize>(t: &Tiles, outs: &[[(*mut f32, usize); GROUP
     }
 }
 
-/// tmm`T` = 16 rows of 64 bytes from `p`, `stride` bytes apart.
+/// tmm`T` = its configured rows of 64 bytes from `p`, `stride` bytes apart.
 #[inline(always)]
 unsafe fn load<const T: u8>(p: *const u8, stride: usize) {
     asm!(
@@ -358,7 +376,7 @@ unsafe fn dot<const ACC: u8, const A: u8, const B: u8>() {
 
 /// tmm`ACC` = 16 copies of the 16 bias values at `bias` (a tile load with row stride 0).
 #[inline(always)]
-unsafe fn start<const ACC: u8>(bias: *const f32) {
+unsafe fn init_from_bias<const ACC: u8>(bias: *const f32) {
     asm!(
         "tileloadd tmm{acc}, [{p} + {s}]",
         acc = const ACC,

@@ -21,15 +21,19 @@ pub enum Kernel {
     /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
     Portable,
     /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
-    /// it rounds every product's factors to 8 significant bits.
+    /// it rounds the factors of every product to 8 significant bits.
     AmxBf16,
 }
 
 impl Kernel {
-    /// The fastest kernel this CPU runs.
+    /// The fastest kernel this CPU runs. The AVX-512 build of a step also enables AVX2 and
+    /// FMA (`NativeNetwork::chunk_avx512`), so all three are checked.
     pub fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx512f") {
+        if std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+        {
             return Kernel::Avx512;
         }
         Kernel::Portable
@@ -39,7 +43,7 @@ impl Kernel {
     pub fn amx_bf16() -> Result<Self, String> {
         #[cfg(target_arch = "x86_64")]
         {
-            if !std::is_x86_feature_detected!("avx512f") {
+            if Kernel::detect() != Kernel::Avx512 {
                 return Err("this CPU has no AVX-512".into());
             }
             amx::available().map(|()| Kernel::AmxBf16)
@@ -48,9 +52,9 @@ impl Kernel {
         Err("AMX-BF16 exists only on x86-64".into())
     }
 
-    /// Whether this CPU (and OS) runs the kernel; the reason when not. Every way of building
-    /// layers goes through this, so a kernel named by hand cannot reach an unsupported
-    /// instruction.
+    /// Whether this CPU (and OS) runs the kernel; the reason when not. Loading a network checks
+    /// it first (to report the reason), and `PackedLinear::new` asserts it (the check is
+    /// cached), so a kernel named by hand cannot reach an unsupported instruction.
     pub fn runnable(self) -> Result<(), String> {
         match self {
             Kernel::Portable => Ok(()),
@@ -112,6 +116,11 @@ impl PackedLinear {
     pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize, kernel: Kernel) -> Self {
         assert_eq!(weight.len(), n * k, "weight shape");
         assert_eq!(bias.len(), n, "bias length");
+        // Safety net for the unsafe dispatch in `forward`: the network loader reports this
+        // error properly before any layer is built.
+        if let Err(reason) = kernel.runnable() {
+            panic!("{kernel:?} layer on a machine that cannot run it: {reason}");
+        }
         #[cfg(target_arch = "x86_64")]
         if kernel == Kernel::AmxBf16 {
             return Self {
@@ -165,9 +174,9 @@ impl PackedLinear {
         let panels = match &self.body {
             Body::Panels(panels) => panels.as_ptr().cast::<f32>(),
             #[cfg(target_arch = "x86_64")]
-            // Safety: an `Amx` body is only built for `Kernel::AmxBf16`, which `amx_bf16()`
-            // hands out on AVX-512 CPUs once the process may use the tiles; the asserts bound
-            // the slices.
+            // Safety: an `Amx` body is only built for `Kernel::AmxBf16` after `runnable()`
+            // (AVX-512 CPU, AMX-BF16 reported, tile state granted); the asserts above bound
+            // the slices and `rows` is at least 1.
             Body::Amx(tiles) => {
                 return unsafe { tiles.forward(x, x_stride, rows, y, y_stride, scratch) }
             }
@@ -419,6 +428,8 @@ mod tests {
             // AMX row-block pairs (rows > 16), overlapping at the tail, with a column spill.
             (40, 70, 47),
             (20, 64, 20),
+            // Pairs over several column groups (4, 4, 1 tiles) with odd depth and a spill.
+            (33, 135, 132),
         ] {
             let (xs, ys) = (k + 3, n + 5);
             let x = values(rows * xs, 1);
