@@ -10,8 +10,8 @@
 //!   -> resample                  device timeline -> exact 60 Hz model ticks
 //!   -> features                  the 135-value HMD-Poser input vector
 //!   -> session                   per-session resampler, feature history, LSTM state
-//!   -> model                     manifest + native (weights.npz) or tract (ONNX) runtime,
-//!                                batched stateful step
+//!   -> model                     manifest + native (weights.npz; fp32, or bf16 on AMX) or
+//!                                tract (ONNX) runtime, batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
 //!   -> pose                      what a client receives
 //! ```
