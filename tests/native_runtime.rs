@@ -66,6 +66,15 @@ fn stream(
     per_frame
 }
 
+/// The largest max abs difference over two runs' per-frame outputs.
+fn worst_frame_diff(a: &[Vec<f32>], b: &[Vec<f32>]) -> f32 {
+    assert_eq!(a.len(), b.len(), "runs of different lengths");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| max_abs_diff(x, y))
+        .fold(0.0, f32::max)
+}
+
 fn stream_model(model: &Model) -> Vec<Vec<f32>> {
     let mut worker = model.worker();
     stream(
@@ -83,11 +92,7 @@ fn native_equals_tract_on_the_embedded_default_model() {
         Runtime::Native
     );
     let (a, b) = (stream_model(&native), stream_model(&tract));
-    let worst = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| max_abs_diff(x, y))
-        .fold(0.0, f32::max);
+    let worst = worst_frame_diff(&a, &b);
     println!(
         "default model, 24 carried frames x 2 sessions: native vs tract max abs diff {worst:e}"
     );
@@ -120,11 +125,7 @@ fn native_bf16_stays_near_fp32_on_the_embedded_default_model() {
     assert_eq!(bf16.runtime(), Runtime::NativeBf16);
     let fp32 = Model::from_dir_with(dir, Runtime::Native).unwrap();
     let (a, b) = (stream_model(&bf16), stream_model(&fp32));
-    let worst = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| max_abs_diff(x, y))
-        .fold(0.0, f32::max);
+    let worst = worst_frame_diff(&a, &b);
     println!("default model: native-bf16 vs native max abs diff {worst:e}");
     assert!(
         worst > 0.0,
@@ -155,11 +156,7 @@ fn portable_kernel_equals_the_detected_one() {
     let detected = Kernel::detect();
     println!("kernel on this CPU: {detected:?}");
     let (a, b) = (run(Kernel::Portable), run(detected));
-    let worst = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| max_abs_diff(x, y))
-        .fold(0.0, f32::max);
+    let worst = worst_frame_diff(&a, &b);
     println!("portable vs {detected:?}: max abs diff {worst:e}");
     assert!(worst <= 1e-5, "kernels differ by {worst}");
 }

@@ -101,13 +101,10 @@ pub struct AmxWeights {
     n: usize,
     depth_steps: usize,
     tiles: Vec<WeightTile>,
-    /// The bias zero-padded to whole tiles: each accumulator tile starts as 16 copies of its
-    /// slice (a stride-0 tile load).
-    bias: Vec<f32>,
 }
 
 impl AmxWeights {
-    pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize) -> Self {
+    pub fn new(weight: &[f32], n: usize, k: usize) -> Self {
         let depth_steps = k.div_ceil(TK);
         let column_tiles = n.div_ceil(TN);
         let mut tiles = vec![WeightTile([0; DEPTH_PAIRS * 2 * TN]); column_tiles * depth_steps];
@@ -124,23 +121,23 @@ impl AmxWeights {
                 }
             }
         }
-        let mut padded = bias.to_vec();
-        padded.resize(column_tiles * TN, 0.0);
         Self {
             k,
             n,
             depth_steps,
             tiles,
-            bias: padded,
         }
     }
 
     /// `y[r * y_stride + j] = b[j] + sum_kk x[r * x_stride + kk] W[j, kk]`, as
-    /// `PackedLinear::forward`; `scratch` holds the bf16 activations.
+    /// `PackedLinear::forward`; `scratch` holds the bf16 activations. `bias` is zero-padded to
+    /// whole tiles: each accumulator tile starts as 16 copies of its slice (a stride-0 load).
     ///
     /// Safety: `available()` returned Ok on this process, the CPU has AVX-512F, `rows` >= 1,
-    /// and the slices hold `rows` rows at their strides (checked by the caller).
+    /// the slices hold `rows` rows at their strides (checked by the caller) and `bias` holds
+    /// `n` rounded up to a multiple of 16 values.
     #[target_feature(enable = "avx512f")]
+    #[allow(clippy::too_many_arguments)] // `PackedLinear::forward`'s arguments plus its bias
     pub unsafe fn forward(
         &self,
         x: &[f32],
@@ -148,16 +145,14 @@ impl AmxWeights {
         rows: usize,
         y: &mut [f32],
         y_stride: usize,
+        bias: &[f32],
         scratch: &mut Vec<f32>,
     ) {
         debug_assert!(rows >= 1, "a zero-row tile configuration faults");
+        debug_assert!(bias.len() >= self.n.next_multiple_of(TN), "bias not padded");
         let kp = self.depth_steps * TK;
-        // Two bf16 per f32 slot: the scratch is reused as the bf16 activation buffer. Grown,
-        // never shrunk: every layer shares it, and regrowing would zero-fill it per call.
-        let slots = (rows * kp).div_ceil(2);
-        if scratch.len() < slots {
-            scratch.resize(slots, 0.0);
-        }
+        // Two bf16 per f32 slot: the shared scratch is reused as the bf16 activation buffer.
+        super::linear::grow(scratch, (rows * kp).div_ceil(2));
         let a = std::slice::from_raw_parts_mut(scratch.as_mut_ptr().cast::<u16>(), rows * kp);
         pack_activations(x, x_stride, rows, self.k, kp, a);
         let tile_rows = rows.min(TM);
@@ -174,7 +169,7 @@ impl AmxWeights {
         for group in 0..column_tiles.div_ceil(GROUP) {
             let in_group = GROUP.min(column_tiles - group * GROUP);
             let b = self.tiles.as_ptr().add(group * GROUP * self.depth_steps);
-            let bias = self.bias.as_ptr().add(group * GROUP * TN);
+            let bias = bias.as_ptr().add(group * GROUP * TN);
             // Row blocks of 16; the last one is shifted back to end at `rows`, so every block is
             // full and the rows two blocks share are computed twice, identically.
             let block_start = |block: usize| (block * TM).min(rows - tile_rows);

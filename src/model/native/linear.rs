@@ -78,12 +78,22 @@ impl Kernel {
     }
 }
 
+/// Makes `buffer` at least `len` long and never shorter: scratch shared by layers (and steps)
+/// of every size would otherwise be truncated and zero-filled again on the next larger one.
+pub(super) fn grow(buffer: &mut Vec<f32>, len: usize) {
+    if buffer.len() < len {
+        buffer.resize(len, 0.0);
+    }
+}
+
 /// A linear layer's weights in panel order plus its bias.
 pub struct PackedLinear {
     /// Inputs (K) and outputs (N).
     pub k: usize,
     pub n: usize,
     body: Body,
+    /// Zero-padded to whole panels (`NR`, a multiple of the AMX tile width): both kernels read
+    /// it in 16-lane units.
     bias: Vec<f32>,
     kernel: Kernel,
 }
@@ -121,13 +131,15 @@ impl PackedLinear {
         if let Err(reason) = kernel.runnable() {
             panic!("{kernel:?} layer on a machine that cannot run it: {reason}");
         }
+        let mut padded_bias = bias.to_vec();
+        padded_bias.resize(n.div_ceil(NR) * NR, 0.0);
         #[cfg(target_arch = "x86_64")]
         if kernel == Kernel::AmxBf16 {
             return Self {
                 k,
                 n,
-                body: Body::Amx(amx::AmxWeights::new(weight, bias, n, k)),
-                bias: bias.to_vec(),
+                body: Body::Amx(amx::AmxWeights::new(weight, n, k)),
+                bias: padded_bias,
                 kernel,
             };
         }
@@ -149,7 +161,7 @@ impl PackedLinear {
             k,
             n,
             body: Body::Panels(panels),
-            bias: bias.to_vec(),
+            bias: padded_bias,
             kernel,
         }
     }
@@ -178,7 +190,9 @@ impl PackedLinear {
             // (AVX-512 CPU, AMX-BF16 reported, tile state granted); the asserts above bound
             // the slices and `rows` is at least 1.
             Body::Amx(tiles) => {
-                return unsafe { tiles.forward(x, x_stride, rows, y, y_stride, scratch) }
+                return unsafe {
+                    tiles.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch)
+                }
             }
         };
         let row_blocks = rows.div_ceil(MR);
@@ -244,10 +258,7 @@ struct Block {
 /// kernels store only a block's real rows, so those values never reach an output.
 fn pack_rows(x: &[f32], stride: usize, rows: usize, k0: usize, depth: usize, a: &mut Vec<f32>) {
     let blocks = rows.div_ceil(MR);
-    // Grown, never shrunk (layers of every depth share it; regrowing would zero-fill it).
-    if a.len() < blocks * depth * MR {
-        a.resize(blocks * depth * MR, 0.0);
-    }
+    grow(a, blocks * depth * MR);
     for rb in 0..blocks {
         let dst = &mut a[rb * depth * MR..(rb + 1) * depth * MR];
         for r in 0..MR.min(rows - rb * MR) {

@@ -14,7 +14,7 @@ pub use linear::Kernel;
 use linear::PackedLinear;
 
 use super::{ModelDir, ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME};
-use super::{NUM_LSTM, POSE6D_PER_FRAME};
+use super::{Runtime, NUM_LSTM, POSE6D_PER_FRAME};
 
 /// Part tokens per frame (head, hands, lower legs, pelvis, hands in the head frame).
 const PARTS: usize = 8;
@@ -81,8 +81,8 @@ impl NativeNetwork {
             .runnable()
             .map_err(|reason| ModelError::Unsupported {
                 runtime: match kernel {
-                    Kernel::AmxBf16 => "native-bf16",
-                    _ => "native",
+                    Kernel::AmxBf16 => Runtime::NativeBf16.name(),
+                    _ => Runtime::Native.name(),
                 },
                 reason,
             })?;
@@ -277,9 +277,7 @@ struct Buffer {
 
 impl Buffer {
     fn set_len(&mut self, len: usize) {
-        if self.storage.len() < len {
-            self.storage.resize(len, 0.0);
-        }
+        linear::grow(&mut self.storage, len);
         self.len = len;
     }
 }
