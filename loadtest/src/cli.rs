@@ -109,6 +109,12 @@ pub struct StreamArgs {
     /// A pose arriving later than this after its frame was sent counts as late, ms.
     #[arg(long, default_value_t = 33.0)]
     pub budget_ms: f64,
+
+    /// gRPC only: carry this many sessions on each `TrackMany` relay stream, as a backend
+    /// forwarding many users does (their frames leave together, one message per device tick).
+    /// 1: a `Track` stream per session.
+    #[arg(long, default_value_t = 1)]
+    pub sessions_per_stream: usize,
 }
 
 #[derive(Debug, Clone, clap::Args)]
@@ -304,6 +310,17 @@ impl StreamArgs {
     ) -> Result<LoadSpec, LoadtestError> {
         let rate_hz = within("rate-hz", self.rate_hz, 24.0, 240.0)?;
         let budget_ms = within("budget-ms", self.budget_ms, 1.0, 10_000.0)?;
+        let per_stream = count(
+            "sessions-per-stream",
+            self.sessions_per_stream,
+            MAX_SESSIONS,
+        )?;
+        if per_stream > 1 && !url.starts_with("grpc://") {
+            return Err(arg_error(
+                "sessions-per-stream",
+                "relay streams are gRPC (TrackMany): use a grpc:// URL or --transport grpc",
+            ));
+        }
         Ok(LoadSpec {
             url: url.to_owned(),
             encoding,
@@ -312,6 +329,7 @@ impl StreamArgs {
             rate_hz,
             budget: Duration::from_secs_f64(budget_ms / 1e3),
             motion: Arc::new(load_motion(self.frames.as_deref(), rate_hz)?),
+            per_stream,
         })
     }
 }

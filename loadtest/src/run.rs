@@ -7,7 +7,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use hmdposer::client::demo::demo_frames;
-use hmdposer::client::transport::WsEncoding;
+use hmdposer::client::transport::{Connection, WsEncoding};
 use hmdposer::frame::Frame;
 use serde::Serialize;
 use tokio::time::Instant;
@@ -44,13 +44,19 @@ pub struct LoadSpec {
     pub rate_hz: f64,
     pub budget: Duration,
     pub motion: Arc<Vec<Frame>>,
+    /// Sessions carried by one gRPC `TrackMany` relay stream; 1: a `Track` stream each.
+    pub per_stream: usize,
 }
 
 impl LoadSpec {
     /// Session `i` of `n`: phases spread evenly over one device period and motion offsets
     /// spread evenly over the motion, so the sessions neither tick in lockstep nor move alike.
+    /// Sessions sharing a relay stream share a phase: a backend forwards its users' frames
+    /// together, once per device tick.
     fn plan(&self, index: usize) -> SessionPlan {
         let n = self.sessions.max(1);
+        let per_stream = self.per_stream.max(1);
+        let streams = n.div_ceil(per_stream);
         let period = Duration::from_secs_f64(1.0 / self.rate_hz);
         SessionPlan {
             index,
@@ -60,7 +66,7 @@ impl LoadSpec {
             frames: (self.duration.as_secs_f64() * self.rate_hz).round() as usize,
             motion: Arc::clone(&self.motion),
             motion_offset: index * self.motion.len() / n,
-            phase: period.mul_f64(index as f64 / n as f64),
+            phase: period.mul_f64((index / per_stream) as f64 / streams as f64),
             budget: self.budget,
         }
     }
@@ -68,6 +74,7 @@ impl LoadSpec {
     /// The transport as reports name it.
     pub fn transport(&self) -> &'static str {
         match (self.url.starts_with("grpc://"), self.encoding) {
+            (true, _) if self.per_stream > 1 => "grpc-relay",
             (true, _) => "grpc",
             (false, WsEncoding::Json) => "ws-json",
             (false, WsEncoding::Protobuf) => "ws-protobuf",
@@ -100,6 +107,7 @@ pub struct RunReport {
     pub url: String,
     pub transport: &'static str,
     pub sessions: usize,
+    pub sessions_per_stream: usize,
     pub rate_hz: f64,
     pub duration_s: f64,
     pub budget_ms: f64,
@@ -107,20 +115,28 @@ pub struct RunReport {
     pub per_session: Vec<SessionReport>,
 }
 
-/// Connects all sessions at once, starts them on a common clock and waits for all to finish.
+/// Connects all sessions at once (each stream's concurrently), starts them on a common clock
+/// and waits for all to finish.
 pub async fn run_load(spec: &LoadSpec) -> RunReport {
     let plans: Vec<SessionPlan> = (0..spec.sessions).map(|i| spec.plan(i)).collect();
+    let per_stream = spec.per_stream.max(1);
     let connecting: Vec<_> = plans
-        .iter()
-        .cloned()
-        .map(|plan| tokio::spawn(async move { session::connect(&plan).await }))
+        .chunks(per_stream)
+        .map(|group| {
+            let (group, relayed) = (group.to_vec(), per_stream > 1);
+            tokio::spawn(async move { connect_group(&group, relayed).await })
+        })
         .collect();
     let mut connections = Vec::with_capacity(plans.len());
-    for task in connecting {
-        connections.push(
-            task.await
-                .unwrap_or_else(|e| Err(format!("connect task failed: {e}"))),
-        );
+    for (task, group) in connecting.into_iter().zip(plans.chunks(per_stream)) {
+        match task.await {
+            Ok(group_connections) => connections.extend(group_connections),
+            Err(e) => connections.extend(
+                group
+                    .iter()
+                    .map(|_| Err(format!("connect task failed: {e}"))),
+            ),
+        }
     }
     let epoch = Instant::now() + START_MARGIN;
     let mut running = Vec::with_capacity(plans.len());
@@ -144,12 +160,28 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
         url: spec.url.clone(),
         transport: spec.transport(),
         sessions: spec.sessions,
+        sessions_per_stream: spec.per_stream.max(1),
         rate_hz: spec.rate_hz,
         duration_s: spec.duration.as_secs_f64(),
         budget_ms: spec.budget.as_secs_f64() * 1e3,
         aggregate: aggregate(&outcomes),
         per_session: outcomes.into_iter().map(|o| o.report).collect(),
     }
+}
+
+/// Opens a stream per session, or one relay stream for the whole group.
+async fn connect_group(group: &[SessionPlan], relayed: bool) -> Vec<Result<Connection, String>> {
+    let relay = match relayed {
+        false => None,
+        true => match hmdposer::client::relay::connect(&group[0].url).await {
+            Ok(relay) => Some(relay),
+            Err(e) => return group.iter().map(|_| Err(e.to_string())).collect(),
+        },
+    };
+    let opening = group
+        .iter()
+        .map(|plan| session::connect(plan, relay.as_ref()));
+    futures_util::future::join_all(opening).await
 }
 
 /// Merges the sessions: latency percentiles over all poses, rates per session.
@@ -329,6 +361,7 @@ mod tests {
             rate_hz: 90.0,
             budget: Duration::from_millis(33),
             motion: Arc::new(demo_frames(DEMO_PERIOD_S, 90.0)),
+            per_stream: 1,
         };
         let plans: Vec<SessionPlan> = (0..4).map(|i| spec.plan(i)).collect();
         assert!(plans.iter().all(|p| p.frames == 180));
@@ -337,5 +370,19 @@ mod tests {
         assert!(plans[2].phase > plans[1].phase);
         assert_eq!(plans[2].motion_offset, 900);
         assert_eq!(spec.transport(), "grpc");
+
+        // Relayed: the sessions of one stream tick together, the streams spread out.
+        let relayed = LoadSpec {
+            sessions: 5,
+            per_stream: 2,
+            ..spec
+        };
+        let phases: Vec<Duration> = (0..5).map(|i| relayed.plan(i).phase).collect();
+        assert_eq!(phases[0], phases[1]);
+        assert_eq!(phases[2], phases[3]);
+        assert!(phases[0] < phases[2] && phases[2] < phases[4]);
+        assert!(phases[4] < Duration::from_secs_f64(1.0 / 90.0));
+        assert_ne!(relayed.plan(0).motion_offset, relayed.plan(1).motion_offset);
+        assert_eq!(relayed.transport(), "grpc-relay");
     }
 }

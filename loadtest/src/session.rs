@@ -5,6 +5,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
+use hmdposer::client::relay::Relay;
 use hmdposer::client::transport::{self, Connection, Received, WsEncoding};
 use hmdposer::convention::Convention;
 use hmdposer::frame::Frame;
@@ -71,13 +72,16 @@ impl SessionPlan {
     }
 }
 
-/// Opens the session and waits for `accepted`; Err says why the server refused or failed.
-pub async fn connect(plan: &SessionPlan) -> Result<Connection, String> {
+/// Opens the session on a stream of its own, or on a channel of `relay`, and waits for
+/// `accepted`; Err says why the server refused or failed.
+pub async fn connect(plan: &SessionPlan, relay: Option<&Relay>) -> Result<Connection, String> {
     let start = Inbound::Start(plan.start_params());
     let opening = async {
-        let mut connection = transport::connect(&plan.url, plan.encoding, start)
-            .await
-            .map_err(|e| e.to_string())?;
+        let opened = match relay {
+            Some(relay) => relay.open(start).await,
+            None => transport::connect(&plan.url, plan.encoding, start).await,
+        };
+        let mut connection = opened.map_err(|e| e.to_string())?;
         match connection.receive.recv().await {
             Some(Received::Message(JsonServerMessage::Accepted(_))) => Ok(connection),
             Some(Received::Message(JsonServerMessage::Error(e))) => {

@@ -1,6 +1,6 @@
 //! The load test against an in-process server with the tiny fixture model on loopback: short
-//! runs over gRPC and both WebSocket encodings keep 60 Hz with every tick delivered, and a
-//! two-step ramp reports its steps and plots them.
+//! runs over gRPC (a stream per session, and `TrackMany` relays) and both WebSocket encodings
+//! keep 60 Hz with every tick delivered, and a two-step ramp reports its steps and plots them.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -37,6 +37,7 @@ fn spec(url: String, encoding: WsEncoding, sessions: usize, seconds: f64) -> Loa
         // Generous: the point is completeness and plausible numbers, not this machine's speed.
         budget: Duration::from_millis(250),
         motion: Arc::new(load_motion(None, 90.0).unwrap()),
+        per_stream: 1,
     }
 }
 
@@ -85,13 +86,24 @@ async fn sessions_keep_sixty_hertz_over_every_transport() {
     let grpc = spec(server.url(Endpoint::Grpc), WsEncoding::Json, 3, 2.0);
     let ws_json = spec(server.url(Endpoint::Ws), WsEncoding::Json, 2, 2.0);
     let ws_binary = spec(server.url(Endpoint::Ws), WsEncoding::Protobuf, 2, 2.0);
-    // All three loads at once: seven sessions on one server, three transports.
-    let (grpc, ws_json, ws_binary) =
-        tokio::join!(run_load(&grpc), run_load(&ws_json), run_load(&ws_binary));
+    // Two TrackMany streams of two sessions each.
+    let relayed = LoadSpec {
+        per_stream: 2,
+        ..spec(server.url(Endpoint::Grpc), WsEncoding::Json, 4, 2.0)
+    };
+    // All four loads at once: eleven sessions on one server, four transports.
+    let (grpc, ws_json, ws_binary, relayed) = tokio::join!(
+        run_load(&grpc),
+        run_load(&ws_json),
+        run_load(&ws_binary),
+        run_load(&relayed)
+    );
     assert_eq!(grpc.transport, "grpc");
     assert_eq!(ws_json.transport, "ws-json");
     assert_eq!(ws_binary.transport, "ws-protobuf");
-    for report in [&grpc, &ws_json, &ws_binary] {
+    assert_eq!(relayed.transport, "grpc-relay");
+    assert_eq!(relayed.sessions_per_stream, 2);
+    for report in [&grpc, &ws_json, &ws_binary, &relayed] {
         assert_real_time(report);
     }
     server.stop().await.expect("the server stops cleanly");

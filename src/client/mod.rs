@@ -2,6 +2,7 @@
 //! motion to a server in real time over gRPC or WebSocket, and prints or saves the poses.
 
 pub mod demo;
+pub mod relay;
 pub mod transport;
 
 use std::io::Write;

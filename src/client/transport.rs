@@ -38,6 +38,8 @@ pub enum TransportError {
     Refused(#[from] tonic::Status),
     #[error("WebSocket connection: {0}")]
     WebSocket(#[from] tokio_tungstenite::tungstenite::Error),
+    #[error("the relay stream is closed")]
+    RelayClosed,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -46,9 +48,9 @@ pub enum WsEncoding {
     Protobuf,
 }
 
-const CHANNEL: usize = 256;
+pub(super) const CHANNEL: usize = 256;
 
-fn to_proto(message: Inbound) -> pb::ClientMessage {
+pub(super) fn to_proto(message: Inbound) -> pb::ClientMessage {
     use pb::client_message::Message as M;
     pb::ClientMessage {
         message: Some(match message {
@@ -70,7 +72,7 @@ fn to_json(message: Inbound) -> JsonClientMessage {
 }
 
 /// Decodes a protobuf server message into the JSON mirror the client prints.
-fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
+pub(super) fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
     use pb::server_message::Message as M;
     Some(match message.message? {
         M::Accepted(a) => JsonServerMessage::Accepted(wire::JsonAccepted {

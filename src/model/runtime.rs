@@ -21,6 +21,15 @@ pub fn batch_bucket(sessions: usize) -> usize {
     sessions.max(1).next_power_of_two()
 }
 
+/// Whether every value is finite. Every step checks its states and outputs (~32 K values per
+/// session at the official size): an early-exit `all` is a scalar loop, while OR-ing a flag
+/// over fixed blocks vectorises and still stops at the first bad block.
+pub(crate) fn all_finite(values: &[f32]) -> bool {
+    values
+        .chunks(256)
+        .all(|block| !block.iter().fold(false, |bad, v| bad | !v.is_finite()))
+}
+
 /// Sizes a plan is optimised for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) struct PlanKey {
@@ -275,6 +284,23 @@ impl TractGraph {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn all_finite_finds_any_non_finite_value_in_any_block() {
+        let mut values = vec![1.0f32; 1000];
+        values[3] = -0.0;
+        values[4] = f32::MIN_POSITIVE / 2.0; // subnormal
+        values[5] = f32::MAX;
+        assert!(all_finite(&values));
+        assert!(all_finite(&[]));
+        for at in [0, 255, 256, 999] {
+            for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+                let mut v = values.clone();
+                v[at] = bad;
+                assert!(!all_finite(&v), "{bad} at {at}");
+            }
+        }
+    }
 
     #[test]
     fn buckets_are_powers_of_two_covering_the_batch() {

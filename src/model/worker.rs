@@ -9,7 +9,7 @@ use tract_onnx::prelude::tract_data::internal::{ensure, TractErrorContext};
 use tract_onnx::prelude::*;
 
 use super::native::NativeWorker;
-use super::runtime::{batch_bucket, Backend, Model, PlanKey};
+use super::runtime::{all_finite, batch_bucket, Backend, Model, PlanKey};
 use super::{
     ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
 };
@@ -199,10 +199,7 @@ impl<'a> RunOutputs<'a> {
         ];
         for index in 0..sessions {
             for (output, values, len) in per_session {
-                if !values[index * len..(index + 1) * len]
-                    .iter()
-                    .all(|v| v.is_finite())
-                {
+                if !all_finite(&values[index * len..(index + 1) * len]) {
                     return Err(ModelError::NonFiniteOutput { output, index });
                 }
             }
@@ -258,11 +255,17 @@ fn validate(frames: usize, state_len: usize, batch: &[StepRequest<'_>]) -> Resul
                     values.len()
                 )));
             }
-            if let Some(j) = values.iter().position(|v| !v.is_finite()) {
+            if !all_finite(values) {
+                let j = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
                 return Err(problem(format!("{name}[{j}] is {}", values[j])));
             }
         }
-        if let Some(j) = request.features.iter().position(|v| !v.is_finite()) {
+        if !all_finite(request.features) {
+            let j = request
+                .features
+                .iter()
+                .position(|v| !v.is_finite())
+                .unwrap_or(0);
             return Err(problem(format!(
                 "features[{j}] (frame {}, index {}) is {}",
                 j / FEATURES_PER_FRAME,

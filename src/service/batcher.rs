@@ -2,7 +2,8 @@
 //! bookkeeping (no tasks, no clocks of its own) so the rules are unit-tested directly.
 //!
 //! A batch holds at most one request per session; a backlogged session sends its pending ticks
-//! as one multi-frame chunk, and all requests in a batch share the chunk length T.
+//! as one multi-frame chunk, and all requests in a batch share the chunk length T. Sessions
+//! ready together are shared across the idle workers, so a burst is stepped on every core.
 
 use std::collections::VecDeque;
 use std::time::Duration;
@@ -10,6 +11,11 @@ use std::time::Duration;
 use tokio::time::Instant;
 
 use crate::service::store::SessionId;
+
+/// Smallest batch worth splitting off for another idle worker. A model call streams every
+/// weight once whatever its rows, so below ~8 sessions halving a batch nearly doubles its cost
+/// per frame; above, two half batches on two cores finish in about half the time of one.
+pub const MIN_SHARED_BATCH: usize = 8;
 
 #[derive(Debug, Clone, Copy)]
 pub struct BatchPolicy {
@@ -25,6 +31,13 @@ impl BatchPolicy {
     pub fn chunk_len(&self, pending: usize) -> usize {
         let cap = pending.min(self.max_chunk).max(1);
         1 << (usize::BITS - 1 - cap.leading_zeros())
+    }
+
+    /// Most sessions for the next call when `queued` sessions wait and `idle_workers` workers
+    /// are free: an even share per worker, in parts of at least `MIN_SHARED_BATCH`.
+    pub fn share(&self, queued: usize, idle_workers: usize) -> usize {
+        let parts = idle_workers.min(queued.div_ceil(MIN_SHARED_BATCH)).max(1);
+        queued.div_ceil(parts).clamp(1, self.max_batch)
     }
 
     /// Every (batch sizes, chunk lengths) this policy can ask a model call for, so workers can
@@ -79,21 +92,24 @@ impl ReadyQueue {
         self.queue.len() >= policy.max_batch || self.deadline(policy).is_some_and(|d| d <= now)
     }
 
-    /// Takes the next batch: the oldest session fixes T, then the oldest sessions sharing that
-    /// chunk length join it up to `max_batch`. `pending` gives a queued session's ready ticks,
-    /// or None for a session that has gone (its entry is dropped).
+    /// Takes the next batch for one of `idle_workers` free workers: the oldest session fixes
+    /// T, then the oldest sessions sharing that chunk length join it up to the worker's share
+    /// (`BatchPolicy::share`). `pending` gives a queued session's ready ticks, or None for a
+    /// session that has gone (its entry is dropped).
     pub fn next_batch(
         &mut self,
         policy: &BatchPolicy,
+        idle_workers: usize,
         pending: impl Fn(SessionId) -> Option<usize>,
     ) -> Option<BatchPlan> {
         self.queue
             .retain(|(id, _)| pending(*id).is_some_and(|ticks| ticks > 0));
         let (first, _) = *self.queue.front()?;
         let frames = policy.chunk_len(pending(first)?);
-        let mut sessions = Vec::with_capacity(policy.max_batch.min(self.queue.len()));
+        let limit = policy.share(self.queue.len(), idle_workers);
+        let mut sessions = Vec::with_capacity(limit);
         self.queue.retain(|(id, _)| {
-            let joins = sessions.len() < policy.max_batch
+            let joins = sessions.len() < limit
                 && pending(*id).is_some_and(|p| policy.chunk_len(p) == frames);
             if joins {
                 sessions.push(*id);
@@ -170,15 +186,15 @@ mod tests {
             q.push(SessionId(id), t0);
         }
         let lookup = |id: SessionId| pending.get(&id).copied();
-        let first = q.next_batch(&p, lookup).unwrap();
+        let first = q.next_batch(&p, 1, lookup).unwrap();
         assert_eq!(first.frames, 1);
         assert_eq!(first.sessions, [SessionId(1), SessionId(3), SessionId(4)]);
-        let second = q.next_batch(&p, lookup).unwrap();
+        let second = q.next_batch(&p, 1, lookup).unwrap();
         assert_eq!(second.frames, 4);
         assert_eq!(second.sessions, [SessionId(2), SessionId(6)]);
-        let third = q.next_batch(&p, lookup).unwrap();
+        let third = q.next_batch(&p, 1, lookup).unwrap();
         assert_eq!(third.sessions, [SessionId(5)]);
-        assert!(q.next_batch(&p, lookup).is_none());
+        assert!(q.next_batch(&p, 1, lookup).is_none());
     }
 
     #[test]
@@ -186,7 +202,39 @@ mod tests {
         let p = policy();
         let mut q = ReadyQueue::default();
         q.push(SessionId(7), Instant::now());
-        assert!(q.next_batch(&p, |_| None).is_none());
+        assert!(q.next_batch(&p, 1, |_| None).is_none());
         assert!(q.is_empty());
+    }
+
+    #[test]
+    fn a_burst_is_shared_across_idle_workers_in_worthwhile_parts() {
+        let p = BatchPolicy {
+            max_batch: 64,
+            ..policy()
+        };
+        // 24 sessions ready at once (a relay's tick) on two idle workers: 12 each.
+        assert_eq!(p.share(24, 2), 12);
+        assert_eq!(p.share(25, 2), 13);
+        // Too few to split: one call.
+        assert_eq!(p.share(6, 2), 6);
+        assert_eq!(p.share(12, 4), 6);
+        // One idle worker takes up to max_batch; a share never exceeds it.
+        assert_eq!(p.share(24, 1), 24);
+        assert_eq!(p.share(200, 2), 64);
+        assert_eq!(p.share(0, 2), 1);
+
+        let mut q = ReadyQueue::default();
+        let t0 = Instant::now();
+        for id in 0..24 {
+            q.push(SessionId(id), t0);
+        }
+        let lookup = |_: SessionId| Some(1);
+        let first = q.next_batch(&p, 2, lookup).unwrap();
+        assert_eq!(first.sessions.len(), 12);
+        assert_eq!(first.sessions[0], SessionId(0));
+        // The second worker's turn: it is the last idle one and takes the rest.
+        let second = q.next_batch(&p, 1, lookup).unwrap();
+        assert_eq!(second.sessions.len(), 12);
+        assert_eq!(second.sessions[0], SessionId(12));
     }
 }

@@ -1,5 +1,5 @@
-//! The gRPC front end: `hmdposer.v1.PoseTracker` on tonic. Each `Track` stream is one session;
-//! decoding happens here, everything else in the session store.
+//! The gRPC front end: `hmdposer.v1.PoseTracker` on tonic. Each `Track` stream is one session
+//! (`TrackMany` streams are the relay's); decoding happens here, everything else in the store.
 
 use std::pin::Pin;
 use std::sync::Arc;
@@ -11,17 +11,24 @@ use tonic::{Request, Response, Status, Streaming};
 use crate::service::error::ServiceError;
 use crate::service::proto as pb;
 use crate::service::proto::pose_tracker_server::PoseTracker;
+use crate::service::relay;
 use crate::service::store::{SessionGuard, SessionId, StoreHandle, OUTBOUND_CAPACITY};
 use crate::service::wire::{self, Closing, Inbound, ModelInfo, Outbound};
+use crate::service::Readiness;
 
 pub struct TrackerService {
     store: StoreHandle,
     model_info: Arc<ModelInfo>,
+    readiness: Arc<Readiness>,
 }
 
 impl TrackerService {
-    pub fn new(store: StoreHandle, model_info: Arc<ModelInfo>) -> Self {
-        TrackerService { store, model_info }
+    pub fn new(store: StoreHandle, model_info: Arc<ModelInfo>, readiness: Arc<Readiness>) -> Self {
+        TrackerService {
+            store,
+            model_info,
+            readiness,
+        }
     }
 }
 
@@ -30,6 +37,7 @@ type ServerStream = Pin<Box<dyn Stream<Item = Result<pb::ServerMessage, Status>>
 #[tonic::async_trait]
 impl PoseTracker for TrackerService {
     type TrackStream = ServerStream;
+    type TrackManyStream = relay::RelayStream;
 
     async fn track(
         &self,
@@ -57,6 +65,18 @@ impl PoseTracker for TrackerService {
         let guard = self.store.guard(id);
         tokio::spawn(read_client(self.store.clone(), id, inbound));
         Ok(Response::new(Box::pin(server_stream(outbound, guard))))
+    }
+
+    async fn track_many(
+        &self,
+        request: Request<Streaming<pb::RelayClientMessage>>,
+    ) -> Result<Response<Self::TrackManyStream>, Status> {
+        let stream = relay::serve(
+            self.store.clone(),
+            Arc::clone(&self.readiness),
+            request.into_inner(),
+        );
+        Ok(Response::new(stream))
     }
 
     async fn get_model_info(

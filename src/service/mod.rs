@@ -10,6 +10,7 @@ pub mod grpc;
 pub mod http;
 pub mod metrics;
 pub mod proto;
+pub mod relay;
 pub mod store;
 pub mod wire;
 pub mod worker;
@@ -65,6 +66,20 @@ impl Readiness {
 
     pub fn is_ready(&self) -> bool {
         self.not_ready_reason().is_none()
+    }
+
+    pub fn is_draining(&self) -> bool {
+        self.draining.load(Ordering::Acquire)
+    }
+
+    /// Resolves once the server has started draining.
+    pub async fn draining(&self) {
+        let mut changes = self.changed.subscribe();
+        while !self.is_draining() {
+            if changes.changed().await.is_err() {
+                return std::future::pending().await;
+            }
+        }
     }
 
     pub(crate) fn worker_ready(&self) {
@@ -219,6 +234,7 @@ pub async fn run(
         .add_service(PoseTrackerServer::new(grpc::TrackerService::new(
             store.clone(),
             Arc::clone(&model_info),
+            Arc::clone(&readiness),
         )))
         .serve_with_incoming_shutdown(
             TcpIncoming::from(grpc).with_nodelay(Some(true)),

@@ -13,6 +13,7 @@ use std::sync::Arc;
 pub use linear::Kernel;
 use linear::PackedLinear;
 
+use super::runtime::all_finite;
 use super::{ModelDir, ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME};
 use super::{Runtime, NUM_LSTM, POSE6D_PER_FRAME};
 
@@ -134,7 +135,7 @@ impl NativeNetwork {
                 let pose = &s.pose[row * POSE6D_PER_FRAME..(row + 1) * POSE6D_PER_FRAME];
                 let betas = &s.betas[row * BETAS_PER_FRAME..(row + 1) * BETAS_PER_FRAME];
                 for (output, values) in [("pose6d", pose), ("betas", betas)] {
-                    if !values.iter().all(|v| v.is_finite()) {
+                    if !all_finite(values) {
                         return Err(ModelError::NonFiniteOutput { output, index: i });
                     }
                 }
@@ -146,7 +147,7 @@ impl NativeNetwork {
             for (output, state) in [("hn", &s.h), ("cn", &s.c)] {
                 let finite = (0..NUM_LSTM).all(|k| {
                     let row = (k * n + i) * h;
-                    state[row..row + h].iter().all(|v| v.is_finite())
+                    all_finite(&state[row..row + h])
                 });
                 if !finite {
                     return Err(ModelError::NonFiniteOutput { output, index: i });

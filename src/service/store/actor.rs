@@ -23,7 +23,7 @@ use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
 use crate::session::Session;
 
 use super::{
-    Command, Event, SessionId, StoreHandle, StoreParts, COMMAND_CAPACITY, OUTBOUND_CAPACITY,
+    Command, Event, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY,
 };
 
 /// Starts the worker threads and the store task.
@@ -71,7 +71,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
 struct Live {
     params: StartParams,
     session: Session,
-    out: mpsc::Sender<Outbound>,
+    out: Outlet,
     span: Span,
     /// When each pending tick became ready, oldest first.
     ready_at: VecDeque<Instant>,
@@ -88,16 +88,12 @@ impl Live {
         self.session.pending_ticks()
     }
 
-    /// Queues `message`, keeping one slot free for the final `Close`.
+    /// Queues `message`, keeping room for the final `Close`.
     fn send(&self, message: Outbound) -> Result<(), Retire> {
-        if self.out.capacity() <= 1 {
-            return Err(if self.out.is_closed() {
-                Retire::Gone
-            } else {
-                Retire::Error(ServiceError::SlowConsumer(OUTBOUND_CAPACITY))
-            });
-        }
-        self.out.try_send(message).map_err(|_| Retire::Gone)
+        self.out.send(message).map_err(|why| match why {
+            Undeliverable::Gone => Retire::Gone,
+            Undeliverable::Full(queued) => Retire::Error(ServiceError::SlowConsumer(queued)),
+        })
     }
 }
 
@@ -222,7 +218,7 @@ impl Store {
     fn open(
         &mut self,
         params: StartParams,
-        out: mpsc::Sender<Outbound>,
+        out: Outlet,
         reply: oneshot::Sender<Result<SessionId, ServiceError>>,
     ) {
         if let Some(refusal) = self.refusal() {
@@ -381,7 +377,9 @@ impl Store {
             let sessions = &self.sessions;
             let Some(plan) = self
                 .ready
-                .next_batch(&self.policy, |id| sessions.get(&id).map(Live::pending))
+                .next_batch(&self.policy, self.idle_workers.len(), |id| {
+                    sessions.get(&id).map(Live::pending)
+                })
             else {
                 break;
             };
@@ -588,7 +586,7 @@ impl Store {
             Retire::Draining => Closing::Draining,
             Retire::Error(e) => Closing::Error(e),
         };
-        // The slot kept free by `Live::send` makes room for this last message.
-        let _ = live.out.try_send(Outbound::Close(closing));
+        // The room kept free by `Live::send` takes this last message.
+        live.out.close(Outbound::Close(closing));
     }
 }

@@ -1,0 +1,150 @@
+//! The client side of `TrackMany`: one gRPC stream carrying many sessions, each handed out as an
+//! ordinary `Connection`, so code written for a stream per session runs over a relay unchanged.
+//! Messages that are ready together leave together, in one `RelayClientMessage`.
+
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Arc, Mutex};
+
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+
+use crate::service::proto as pb;
+use crate::service::proto::pose_tracker_client::PoseTrackerClient;
+use crate::service::wire::Inbound;
+
+use super::transport::{from_proto, to_proto, Connection, Received, TransportError, CHANNEL};
+
+/// Most channel messages packed into one `RelayClientMessage`.
+const MAX_PACKED: usize = 1024;
+
+type Routes = Arc<Mutex<HashMap<u32, mpsc::Sender<Received>>>>;
+
+/// An open `TrackMany` stream.
+pub struct Relay {
+    outgoing: mpsc::Sender<(u32, Inbound)>,
+    routes: Routes,
+    next_channel: AtomicU32,
+}
+
+/// Opens a relay stream to `url` (grpc://host:port).
+pub async fn connect(url: &str) -> Result<Relay, TransportError> {
+    let rest = url
+        .strip_prefix("grpc://")
+        .ok_or_else(|| TransportError::Url(url.to_owned()))?;
+    let mut client = PoseTrackerClient::connect(format!("http://{rest}")).await?;
+    let (outgoing, mut pending) = mpsc::channel::<(u32, Inbound)>(CHANNEL * 16);
+    let (packed_tx, packed_rx) = mpsc::channel(CHANNEL);
+    tokio::spawn(async move {
+        let mut ready = Vec::with_capacity(64);
+        while pending.recv_many(&mut ready, MAX_PACKED).await > 0 {
+            let messages = ready
+                .drain(..)
+                .map(|(channel, message)| pb::ChannelClientMessage {
+                    channel,
+                    message: Some(to_proto(message)),
+                })
+                .collect();
+            if packed_tx
+                .send(pb::RelayClientMessage { messages })
+                .await
+                .is_err()
+            {
+                return;
+            }
+        }
+    });
+    let incoming = client
+        .track_many(ReceiverStream::new(packed_rx))
+        .await?
+        .into_inner();
+    let routes = Routes::default();
+    tokio::spawn(route_incoming(incoming, Arc::clone(&routes)));
+    Ok(Relay {
+        outgoing,
+        routes,
+        next_channel: AtomicU32::new(0),
+    })
+}
+
+impl Relay {
+    /// Opens a session on a new channel with `start` as its first message; its acceptance (or
+    /// refusal) arrives on the connection like on a stream of its own.
+    pub async fn open(&self, start: Inbound) -> Result<Connection, TransportError> {
+        let channel = self.next_channel.fetch_add(1, Ordering::Relaxed);
+        let (received_tx, receive) = mpsc::channel(CHANNEL);
+        lock(&self.routes).insert(channel, received_tx);
+        let relay = self.outgoing.clone();
+        relay
+            .send((channel, start))
+            .await
+            .map_err(|_| TransportError::RelayClosed)?;
+        let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
+        tokio::spawn(async move {
+            while let Some(message) = outgoing.recv().await {
+                if relay.send((channel, message)).await.is_err() {
+                    return;
+                }
+            }
+        });
+        Ok(Connection { send, receive })
+    }
+}
+
+fn lock(routes: &Routes) -> std::sync::MutexGuard<'_, HashMap<u32, mpsc::Sender<Received>>> {
+    routes.lock().expect("relay routes poisoned")
+}
+
+/// Hands every channel's messages to its connection; when the stream ends, every connection
+/// still open hears how.
+async fn route_incoming(mut incoming: tonic::Streaming<pb::RelayServerMessage>, routes: Routes) {
+    use pb::channel_server_message::Body;
+    let ended = loop {
+        let packed = match incoming.message().await {
+            Ok(Some(packed)) => packed,
+            Ok(None) => break "relay stream ended (OK)".to_owned(),
+            Err(status) => break format!("relay stream ended: {status}"),
+        };
+        for relayed in packed.messages {
+            let (received, last) = match relayed.body {
+                Some(Body::Message(message)) => match from_proto(message) {
+                    Some(json) => (Received::Message(json), false),
+                    None => continue,
+                },
+                Some(Body::Closed(closed)) => (Received::Closed(closed_text(&closed)), true),
+                None => continue,
+            };
+            let route = {
+                let mut routes = lock(&routes);
+                if last {
+                    routes.remove(&relayed.channel)
+                } else {
+                    routes.get(&relayed.channel).cloned()
+                }
+            };
+            // A connection whose receiver is gone no longer listens.
+            if let Some(route) = route {
+                if route.send(received).await.is_err() {
+                    lock(&routes).remove(&relayed.channel);
+                }
+            }
+        }
+    };
+    let open: Vec<_> = lock(&routes).drain().map(|(_, route)| route).collect();
+    for route in open {
+        let _ = route.send(Received::Closed(ended.clone())).await;
+    }
+}
+
+/// The words a `Track` stream's end would give: "(OK)" for a normal end.
+fn closed_text(closed: &pb::ChannelClosed) -> String {
+    match &closed.error {
+        None => format!("channel closed (OK): {}", closed.reason),
+        Some(error) => {
+            let code = pb::ErrorCode::try_from(error.code)
+                .map(|c| c.as_str_name().to_owned())
+                .unwrap_or_else(|_| error.code.to_string());
+            format!("channel closed: {code}: {}", error.message)
+        }
+    }
+}

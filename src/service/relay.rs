@@ -1,0 +1,236 @@
+//! The gRPC relay front end (`TrackMany`): many sessions over one stream, one per client-chosen
+//! channel, for backends that forward many users. It adapts the same session store as `Track`;
+//! the gain is fewer, larger messages: one per device tick in, one per model call out.
+
+use std::collections::HashMap;
+use std::pin::Pin;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+use futures_util::Stream;
+use tokio::sync::mpsc;
+use tonic::{Status, Streaming};
+
+use crate::service::error::ServiceError;
+use crate::service::proto as pb;
+use crate::service::store::{
+    Outlet, RelayMessage, RelayOutlet, RelayQueue, SessionId, StoreHandle,
+};
+use crate::service::wire::{self, Closing, Inbound, Outbound};
+use crate::service::Readiness;
+
+/// Most channel messages packed into one `RelayServerMessage`.
+const MAX_PACKED: usize = 1024;
+
+pub type RelayStream = Pin<Box<dyn Stream<Item = Result<pb::RelayServerMessage, Status>> + Send>>;
+
+/// A channel's session, and whether the store has freed it (set when its outlet drops).
+struct Channel {
+    session: SessionId,
+    closed: Arc<AtomicBool>,
+}
+
+impl Channel {
+    fn open_session(&self) -> Option<SessionId> {
+        (!self.closed.load(Ordering::Acquire)).then_some(self.session)
+    }
+}
+
+/// The relay's channels, shared by its reader and by the guard that frees every session when
+/// the response stream is dropped (the client went away).
+#[derive(Clone, Default)]
+struct Channels(Arc<Mutex<HashMap<u32, Channel>>>);
+
+impl Channels {
+    fn open_session(&self, channel: u32) -> Option<SessionId> {
+        let channels = self.0.lock().expect("relay channel map poisoned");
+        channels.get(&channel).and_then(Channel::open_session)
+    }
+
+    /// Also forgets the closed channels, so a client cycling through channel numbers cannot
+    /// grow the map beyond its open sessions.
+    fn insert(&self, channel: u32, entry: Channel) {
+        let mut channels = self.0.lock().expect("relay channel map poisoned");
+        channels.retain(|_, c| c.open_session().is_some());
+        channels.insert(channel, entry);
+    }
+
+    fn open_sessions(&self) -> Vec<SessionId> {
+        let channels = self.0.lock().expect("relay channel map poisoned");
+        channels
+            .values()
+            .filter_map(Channel::open_session)
+            .collect()
+    }
+}
+
+struct RelayGuard {
+    store: StoreHandle,
+    channels: Channels,
+}
+
+impl Drop for RelayGuard {
+    fn drop(&mut self) {
+        for id in self.channels.open_sessions() {
+            self.store.disconnected(id);
+        }
+    }
+}
+
+/// Starts serving one `TrackMany` stream: a task reads the client's messages, and the returned
+/// stream carries every channel's messages back.
+pub fn serve(
+    store: StoreHandle,
+    readiness: Arc<Readiness>,
+    inbound: Streaming<pb::RelayClientMessage>,
+) -> RelayStream {
+    let (queue, outbound) = RelayQueue::new();
+    let channels = Channels::default();
+    let guard = RelayGuard {
+        store: store.clone(),
+        channels: channels.clone(),
+    };
+    let reader = Reader {
+        store,
+        queue: queue.clone(),
+        channels,
+    };
+    tokio::spawn(reader.run(inbound, readiness));
+    Box::pin(relay_stream(outbound, Arc::clone(&queue.queued), guard))
+}
+
+struct Reader {
+    store: StoreHandle,
+    /// The reader's own sender keeps the stream open while the client may still open sessions.
+    queue: RelayQueue,
+    channels: Channels,
+}
+
+impl Reader {
+    /// Forwards the client's messages channel by channel. A half-close ends every session like
+    /// `End`; a broken stream frees them; draining stops reading, so the stream ends once the
+    /// store has flushed and closed every session.
+    async fn run(self, mut inbound: Streaming<pb::RelayClientMessage>, readiness: Arc<Readiness>) {
+        let draining = readiness.draining();
+        tokio::pin!(draining);
+        loop {
+            let next = tokio::select! {
+                next = inbound.message() => next,
+                _ = &mut draining => return,
+            };
+            match next {
+                Ok(Some(relayed)) => {
+                    for message in relayed.messages {
+                        self.on_message(message).await;
+                    }
+                }
+                Ok(None) => {
+                    for id in self.channels.open_sessions() {
+                        self.store.forward(id, Ok(Inbound::End)).await;
+                    }
+                    return;
+                }
+                Err(status) => {
+                    tracing::debug!(%status, "relay stream broke");
+                    for id in self.channels.open_sessions() {
+                        self.store.disconnected(id);
+                    }
+                    return;
+                }
+            }
+        }
+    }
+
+    async fn on_message(&self, relayed: pb::ChannelClientMessage) {
+        let channel = relayed.channel;
+        let message = match relayed.message {
+            Some(message) => wire::inbound_from_proto(message),
+            None => Err(ServiceError::invalid_message(
+                "a channel message without a message",
+            )),
+        };
+        if let Some(id) = self.channels.open_session(channel) {
+            // Including a second `start`, which the store refuses as for `Track`.
+            return self.store.forward(id, message).await;
+        }
+        match message {
+            Ok(Inbound::Start(params)) => self.open(channel, params).await,
+            Ok(_) => {
+                let error = ServiceError::invalid_message(format!(
+                    "channel {channel} has no open session: send start first"
+                ));
+                let _ = self.queue.send(channel, Outbound::Error(error));
+            }
+            Err(error) => {
+                let _ = self.queue.send(channel, Outbound::Error(error));
+            }
+        }
+    }
+
+    async fn open(&self, channel: u32, params: wire::StartParams) {
+        let closed = Arc::new(AtomicBool::new(false));
+        let outlet = Outlet::Relay(RelayOutlet {
+            channel,
+            queue: self.queue.clone(),
+            closed: Arc::clone(&closed),
+        });
+        match self.store.open(params, outlet).await {
+            Ok(session) => self.channels.insert(channel, Channel { session, closed }),
+            Err(error) => {
+                let _ = self
+                    .queue
+                    .send(channel, Outbound::Close(Closing::Error(error)));
+            }
+        }
+    }
+}
+
+/// Every channel's messages, as many as are queued packed into one `RelayServerMessage`. It
+/// ends when every sender is gone: the reader (the client half-closed, or draining) and every
+/// session's outlet.
+fn relay_stream(
+    outbound: mpsc::UnboundedReceiver<RelayMessage>,
+    counter: Arc<AtomicUsize>,
+    guard: RelayGuard,
+) -> impl Stream<Item = Result<pb::RelayServerMessage, Status>> + Send {
+    let state = (outbound, counter, guard, Vec::with_capacity(64));
+    futures_util::stream::unfold(
+        state,
+        |(mut outbound, counter, guard, mut taken)| async move {
+            if outbound.recv_many(&mut taken, MAX_PACKED).await == 0 {
+                return None;
+            }
+            counter.fetch_sub(taken.len(), Ordering::AcqRel);
+            let messages = taken.drain(..).map(channel_message).collect();
+            let packed = pb::RelayServerMessage { messages };
+            Some((Ok(packed), (outbound, counter, guard, taken)))
+        },
+    )
+}
+
+fn channel_message(relayed: RelayMessage) -> pb::ChannelServerMessage {
+    use pb::channel_server_message::Body;
+    let body = match relayed.message {
+        Outbound::Close(closing) => Body::Closed(match closing {
+            Closing::Normal(reason) => pb::ChannelClosed {
+                error: None,
+                reason,
+            },
+            Closing::Draining => pb::ChannelClosed {
+                error: None,
+                reason: "server shutting down".into(),
+            },
+            Closing::Error(error) => pb::ChannelClosed {
+                reason: error.to_string(),
+                error: Some(wire::error_to_proto(&error)),
+            },
+        }),
+        message => {
+            Body::Message(wire::outbound_to_proto(&message).expect("only Close has no message"))
+        }
+    };
+    pb::ChannelServerMessage {
+        channel: relayed.channel,
+        body: Some(body),
+    }
+}
