@@ -10,7 +10,7 @@ use hmdposer::client::transport::WsEncoding;
 use crate::error::{arg_error, LoadtestError};
 use crate::model_bench::ModelBenchSpec;
 use crate::ramp::RampSpec;
-use crate::run::{load_motion, LoadSpec};
+use crate::run::{load_motion, LoadSpec, MetricsSource};
 use crate::server::{check_loopback, Endpoint, InProcessServer, ServerKnobs};
 
 /// Most sessions one run or ramp step opens.
@@ -59,6 +59,12 @@ pub struct TargetArgs {
     /// Allow a --url that is not a loopback address.
     #[arg(long)]
     pub allow_remote: bool,
+
+    /// The --url server's HTTP address (host:port, e.g. 127.0.0.1:8080), to report its CPU
+    /// split from /metrics: model calls against the rest of the process. An in-process server's
+    /// is used without asking.
+    #[arg(long, conflicts_with_all = ["serve", "serve_model"])]
+    pub metrics_addr: Option<std::net::SocketAddr>,
 
     /// Start the server in this process (127.0.0.1, port 0) on the model embedded in the
     /// binary, like `hmdposer serve` with no flags.
@@ -235,6 +241,7 @@ fn count(flag: &'static str, value: usize, max: usize) -> Result<usize, Loadtest
 pub struct Target {
     pub url: String,
     pub encoding: WsEncoding,
+    pub metrics: Option<MetricsSource>,
     pub server: Option<InProcessServer>,
 }
 
@@ -284,14 +291,25 @@ impl TargetArgs {
                 Ok(Target {
                     url: server.url(self.transport),
                     encoding,
+                    metrics: Some(MetricsSource {
+                        http: server.http,
+                        in_process: true,
+                    }),
                     server: Some(server),
                 })
             }
             (Some(url), false) => {
                 check_loopback(url, self.allow_remote)?;
+                if let Some(addr) = self.metrics_addr {
+                    check_loopback(&format!("http://{addr}"), self.allow_remote)?;
+                }
                 Ok(Target {
                     url: url.clone(),
                     encoding,
+                    metrics: self.metrics_addr.map(|http| MetricsSource {
+                        http,
+                        in_process: false,
+                    }),
                     server: None,
                 })
             }
@@ -303,11 +321,11 @@ impl TargetArgs {
 impl StreamArgs {
     fn load(
         &self,
-        url: &str,
-        encoding: WsEncoding,
+        target: &Target,
         sessions: usize,
         duration_s: f64,
     ) -> Result<LoadSpec, LoadtestError> {
+        let url = target.url.as_str();
         let rate_hz = within("rate-hz", self.rate_hz, 24.0, 240.0)?;
         let budget_ms = within("budget-ms", self.budget_ms, 1.0, 10_000.0)?;
         let per_stream = count(
@@ -323,13 +341,14 @@ impl StreamArgs {
         }
         Ok(LoadSpec {
             url: url.to_owned(),
-            encoding,
+            encoding: target.encoding,
             sessions,
             duration: Duration::from_secs_f64(duration_s),
             rate_hz,
             budget: Duration::from_secs_f64(budget_ms / 1e3),
             motion: Arc::new(load_motion(self.frames.as_deref(), rate_hz)?),
             per_stream,
+            metrics: target.metrics,
         })
     }
 }
@@ -345,8 +364,7 @@ impl RunArgs {
 
     pub fn load_spec(&self, target: &Target) -> Result<LoadSpec, LoadtestError> {
         self.check()?;
-        self.stream
-            .load(&target.url, target.encoding, self.sessions, self.duration_s)
+        self.stream.load(target, self.sessions, self.duration_s)
     }
 }
 
@@ -383,12 +401,7 @@ impl RampArgs {
     pub fn ramp_spec(&self, target: &Target) -> Result<RampSpec, LoadtestError> {
         self.check()?;
         Ok(RampSpec {
-            load: self.stream.load(
-                &target.url,
-                target.encoding,
-                self.start,
-                self.step_duration_s,
-            )?,
+            load: self.stream.load(target, self.start, self.step_duration_s)?,
             start: self.start,
             step: self.step,
             max: self.max,

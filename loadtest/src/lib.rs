@@ -7,6 +7,7 @@ pub mod model_bench;
 pub mod ramp;
 pub mod run;
 pub mod server;
+pub mod server_cpu;
 pub mod session;
 pub mod stats;
 pub mod svg;

@@ -144,6 +144,7 @@ mod tests {
             rate_hz: 90.0,
             duration_s: 5.0,
             budget_ms: 33.0,
+            server_cpu: None,
             aggregate: Aggregate {
                 sessions_refused: refused,
                 min_rate_hz: min_rate,
@@ -178,6 +179,7 @@ mod tests {
                 budget: Duration::from_millis(33),
                 motion: Default::default(),
                 per_stream: 1,
+                metrics: None,
             },
             start: 8,
             step: 8,

@@ -13,6 +13,7 @@ use serde::Serialize;
 use tokio::time::Instant;
 
 use crate::error::{arg_error, LoadtestError};
+use crate::server_cpu::{self, ServerCpu};
 use crate::session::{self, ServerTimings, SessionOutcome, SessionPlan, SessionReport};
 use crate::stats::{mean, LatencySummary};
 
@@ -46,6 +47,15 @@ pub struct LoadSpec {
     pub motion: Arc<Vec<Frame>>,
     /// Sessions carried by one gRPC `TrackMany` relay stream; 1: a `Track` stream each.
     pub per_stream: usize,
+    /// The server's HTTP address, to read its CPU split from `/metrics`, and whether it runs
+    /// in this process.
+    pub metrics: Option<MetricsSource>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct MetricsSource {
+    pub http: std::net::SocketAddr,
+    pub in_process: bool,
 }
 
 impl LoadSpec {
@@ -112,6 +122,8 @@ pub struct RunReport {
     pub duration_s: f64,
     pub budget_ms: f64,
     pub aggregate: Aggregate,
+    /// From the server's `/metrics` at the common start and after the last session.
+    pub server_cpu: Option<ServerCpu>,
     pub per_session: Vec<SessionReport>,
 }
 
@@ -139,6 +151,10 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
         }
     }
     let epoch = Instant::now() + START_MARGIN;
+    let cpu_before = match spec.metrics {
+        Some(source) => server_cpu::read(source.http).await,
+        None => None,
+    };
     let mut running = Vec::with_capacity(plans.len());
     for (plan, connection) in plans.into_iter().zip(connections) {
         let index = plan.index;
@@ -156,6 +172,12 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
             Err(refused) => refused,
         });
     }
+    let server_cpu = match (spec.metrics, cpu_before) {
+        (Some(source), Some(before)) => server_cpu::read(source.http)
+            .await
+            .and_then(|after| ServerCpu::between(&before, &after, source.in_process)),
+        _ => None,
+    };
     RunReport {
         url: spec.url.clone(),
         transport: spec.transport(),
@@ -165,6 +187,7 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
         duration_s: spec.duration.as_secs_f64(),
         budget_ms: spec.budget.as_secs_f64() * 1e3,
         aggregate: aggregate(&outcomes),
+        server_cpu,
         per_session: outcomes.into_iter().map(|o| o.report).collect(),
     }
 }
@@ -309,7 +332,24 @@ pub fn print_run(report: &RunReport, out: &mut impl Write) -> std::io::Result<()
         out,
         "     server timings (means): queue {:.0} us, inference {:.0} us, total {:.0} us",
         t.queue_us, t.inference_us, t.total_us
-    )
+    )?;
+    if let Some(cpu) = &report.server_cpu {
+        writeln!(
+            out,
+            "     server CPU: {:.2} cores; model calls {:.1} %, outside them {:.1} % \
+             ({:.0} us per tick){}",
+            cpu.cores,
+            cpu.model_share * 100.0,
+            (1.0 - cpu.model_share) * 100.0,
+            cpu.outside_model_us_per_tick,
+            if cpu.includes_load_generator {
+                " (in-process server: includes the load generator)"
+            } else {
+                ""
+            }
+        )?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -362,6 +402,7 @@ mod tests {
             budget: Duration::from_millis(33),
             motion: Arc::new(demo_frames(DEMO_PERIOD_S, 90.0)),
             per_stream: 1,
+            metrics: None,
         };
         let plans: Vec<SessionPlan> = (0..4).map(|i| spec.plan(i)).collect();
         assert!(plans.iter().all(|p| p.frames == 180));

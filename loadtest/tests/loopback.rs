@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use hmdposer::client::transport::WsEncoding;
 use hmdposer_loadtest::ramp::{run_ramp, RampSpec};
-use hmdposer_loadtest::run::{load_motion, run_load, LoadSpec, RunReport};
+use hmdposer_loadtest::run::{load_motion, run_load, LoadSpec, MetricsSource, RunReport};
 use hmdposer_loadtest::server::{Endpoint, InProcessServer, ServerKnobs};
 use hmdposer_loadtest::svg::ramp_svg;
 
@@ -38,6 +38,7 @@ fn spec(url: String, encoding: WsEncoding, sessions: usize, seconds: f64) -> Loa
         budget: Duration::from_millis(250),
         motion: Arc::new(load_motion(None, 90.0).unwrap()),
         per_stream: 1,
+        metrics: None,
     }
 }
 
@@ -89,6 +90,10 @@ async fn sessions_keep_sixty_hertz_over_every_transport() {
     // Two TrackMany streams of two sessions each.
     let relayed = LoadSpec {
         per_stream: 2,
+        metrics: Some(MetricsSource {
+            http: server.http,
+            in_process: true,
+        }),
         ..spec(server.url(Endpoint::Grpc), WsEncoding::Json, 4, 2.0)
     };
     // All four loads at once: eleven sessions on one server, four transports.
@@ -106,6 +111,13 @@ async fn sessions_keep_sixty_hertz_over_every_transport() {
     for report in [&grpc, &ws_json, &ws_binary, &relayed] {
         assert_real_time(report);
     }
+    // Read from the server's /metrics; the in-process server's CPU includes the load's.
+    let cpu = relayed.server_cpu.expect("a CPU split");
+    assert!(cpu.includes_load_generator);
+    assert!(cpu.cores > 0.0, "{cpu:?}");
+    assert!(cpu.model_share > 0.0 && cpu.model_share < 1.0, "{cpu:?}");
+    assert!(cpu.model_us_per_tick > 0.0 && cpu.outside_model_us_per_tick > 0.0);
+    assert!(grpc.server_cpu.is_none(), "no metrics address, no split");
     server.stop().await.expect("the server stops cleanly");
 }
 

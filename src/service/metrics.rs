@@ -1,15 +1,20 @@
 //! Prometheus metrics of the service (text exposition at `/metrics`): sessions, frames, model
-//! ticks, batching, latency. docs/api.md lists them.
+//! ticks, batching, latency, and CPU (the model calls' against the process's). docs/api.md lists
+//! them.
 
+use std::sync::atomic::AtomicU64;
+
+use prometheus_client::collector::Collector;
 use prometheus_client::encoding::text::encode;
-use prometheus_client::encoding::EncodeLabelSet;
-use prometheus_client::metrics::counter::Counter;
+use prometheus_client::encoding::{DescriptorEncoder, EncodeLabelSet, EncodeMetric};
+use prometheus_client::metrics::counter::{ConstCounter, Counter};
 use prometheus_client::metrics::family::Family;
 use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{exponential_buckets, Histogram};
 use prometheus_client::metrics::info::Info;
 use prometheus_client::registry::Registry;
 
+use crate::service::cpu;
 use crate::service::wire::ModelInfo;
 
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
@@ -42,8 +47,31 @@ pub struct Metrics {
     pub batch_frames: Histogram,
     pub queue_wait_seconds: Histogram,
     pub inference_seconds: Histogram,
+    /// CPU time of the model worker threads inside model calls.
+    pub model_cpu_seconds: Counter<f64, AtomicU64>,
     pub latency_seconds: Histogram,
     pub session_tick_rate_hz: Histogram,
+}
+
+/// The process's CPU time, read on each scrape (the Prometheus client convention's name, so
+/// dashboards find it).
+#[derive(Debug)]
+struct ProcessCpu;
+
+impl Collector for ProcessCpu {
+    fn encode(&self, mut encoder: DescriptorEncoder) -> Result<(), std::fmt::Error> {
+        let Some(spent) = cpu::process_time() else {
+            return Ok(());
+        };
+        let counter = ConstCounter::new(spent.as_secs_f64());
+        let metric = encoder.encode_descriptor(
+            "process_cpu_seconds",
+            "CPU time of the whole server process, user and system",
+            None,
+            counter.metric_type(),
+        )?;
+        counter.encode(metric)
+    }
 }
 
 fn latency_buckets() -> impl Iterator<Item = f64> {
@@ -70,6 +98,7 @@ impl Metrics {
             batch_frames: Histogram::new(exponential_buckets(1.0, 2.0, 7)),
             queue_wait_seconds: Histogram::new(latency_buckets()),
             inference_seconds: Histogram::new(latency_buckets()),
+            model_cpu_seconds: Counter::default(),
             latency_seconds: Histogram::new(latency_buckets()),
             session_tick_rate_hz: Histogram::new([
                 1.0, 10.0, 30.0, 50.0, 55.0, 58.0, 59.5, 60.5, 62.0, 65.0, 90.0,
@@ -146,6 +175,13 @@ impl Metrics {
             "Duration of one model call",
             m.inference_seconds.clone(),
         );
+        registry.register(
+            "hmdposer_model_cpu_seconds",
+            "CPU time the model worker threads spent in model calls (against \
+             process_cpu_seconds: the share of the server's CPU that is inference)",
+            m.model_cpu_seconds.clone(),
+        );
+        registry.register_collector(Box::new(ProcessCpu));
         registry.register(
             "hmdposer_latency_seconds",
             "From the frame completing a tick arriving to its pose being sent",

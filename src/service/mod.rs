@@ -4,6 +4,7 @@
 
 pub mod batcher;
 pub mod config;
+pub mod cpu;
 pub mod engine;
 pub mod error;
 pub mod grpc;

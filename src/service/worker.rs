@@ -11,6 +11,7 @@ use tokio::sync::mpsc;
 use tokio::time::Instant;
 
 use crate::model::{LstmState, Model, StepOutput, StepRequest};
+use crate::service::cpu;
 use crate::service::store::{Event, SessionId};
 use crate::session::TickMeta;
 
@@ -41,6 +42,8 @@ pub struct JobDone {
     pub job: Job,
     pub outputs: Result<Vec<StepOutput>, String>,
     pub inference: Duration,
+    /// CPU time the worker thread spent in the call (None where the OS cannot say).
+    pub inference_cpu: Option<Duration>,
 }
 
 /// The running worker threads.
@@ -142,6 +145,7 @@ fn serve_jobs(
     }
     while let Ok(mut job) = jobs.recv() {
         let started = Instant::now();
+        let cpu_started = cpu::thread_time();
         let mut requests: Vec<StepRequest> = job
             .items
             .iter_mut()
@@ -154,11 +158,15 @@ fn serve_jobs(
             .step(job.frames, &mut requests)
             .map_err(|e| e.to_string());
         drop(requests);
+        let inference_cpu = cpu_started
+            .zip(cpu::thread_time())
+            .map(|(start, end)| end.saturating_sub(start));
         let done = JobDone {
             worker: index,
             job,
             outputs,
             inference: started.elapsed(),
+            inference_cpu,
         };
         if events.send(Event::JobDone(Box::new(done))).is_err() {
             return;

@@ -452,6 +452,9 @@ impl Store {
         metrics
             .inference_seconds
             .observe(done.inference.as_secs_f64());
+        if let Some(cpu) = done.inference_cpu {
+            metrics.model_cpu_seconds.inc_by(cpu.as_secs_f64());
+        }
         let outputs = match done.outputs {
             Ok(outputs) => outputs,
             Err(message) => {
