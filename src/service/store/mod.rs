@@ -5,7 +5,6 @@
 //! messages leave in the order they are produced, and a session is never in two batches.
 
 use std::fmt;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 
 use tokio::sync::{mpsc, oneshot};
@@ -18,7 +17,7 @@ use crate::model::Model;
 use crate::service::config::Limits;
 use crate::service::error::ServiceError;
 use crate::service::metrics::Metrics;
-use crate::service::wire::{Inbound, ModelInfo, Outbound, StartParams};
+use crate::service::wire::{Inbound, ModelInfo, StartParams};
 use crate::service::worker::JobDone;
 use crate::service::Readiness;
 
@@ -26,9 +25,6 @@ use crate::service::Readiness;
 pub const OUTBOUND_CAPACITY: usize = 512;
 /// Commands queued from front ends before they wait (backpressure onto the sockets).
 const COMMAND_CAPACITY: usize = 1024;
-/// Messages a relay stream (many sessions) may have queued for its client before its sessions
-/// count as slow consumers: a second of 60 Hz poses for 256 sessions.
-pub const RELAY_OUTBOUND_CAPACITY: usize = 16_384;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct SessionId(pub u64);
@@ -36,119 +32,6 @@ pub struct SessionId(pub u64);
 impl fmt::Display for SessionId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "s{:06}", self.0)
-    }
-}
-
-/// Where a session's messages go: a stream of its own (gRPC `Track`, a WebSocket), or one
-/// channel of a relay stream shared with other sessions (gRPC `TrackMany`).
-#[derive(Debug)]
-pub enum Outlet {
-    Own(mpsc::Sender<Outbound>),
-    Relay(RelayOutlet),
-}
-
-impl From<mpsc::Sender<Outbound>> for Outlet {
-    fn from(sender: mpsc::Sender<Outbound>) -> Self {
-        Outlet::Own(sender)
-    }
-}
-
-/// Why a message could not be queued for the client.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Undeliverable {
-    /// The client's stream is gone.
-    Gone,
-    /// The client reads too slowly: this many messages wait (room stays for the final `Close`).
-    Full(usize),
-}
-
-impl Outlet {
-    /// Queues `message`, keeping room for the final `Close`.
-    pub fn send(&self, message: Outbound) -> Result<(), Undeliverable> {
-        match self {
-            Outlet::Own(out) => {
-                if out.capacity() <= 1 {
-                    return Err(if out.is_closed() {
-                        Undeliverable::Gone
-                    } else {
-                        Undeliverable::Full(OUTBOUND_CAPACITY)
-                    });
-                }
-                out.try_send(message).map_err(|_| Undeliverable::Gone)
-            }
-            Outlet::Relay(relay) => relay.send(message, false),
-        }
-    }
-
-    /// Queues the session's last message (into the room `send` kept free).
-    pub fn close(&self, message: Outbound) {
-        let _ = match self {
-            Outlet::Own(out) => out.try_send(message).map_err(|_| Undeliverable::Gone),
-            Outlet::Relay(relay) => relay.send(message, true),
-        };
-    }
-}
-
-/// A message for one channel of a relay stream.
-#[derive(Debug)]
-pub struct RelayMessage {
-    pub channel: u32,
-    pub message: Outbound,
-}
-
-/// The messages of every session of one relay stream, in one queue; `queued` counts what the
-/// stream has not yet taken, so the relay is bounded like a stream of its own.
-#[derive(Debug, Clone)]
-pub struct RelayQueue {
-    pub sender: mpsc::UnboundedSender<RelayMessage>,
-    pub queued: Arc<AtomicUsize>,
-}
-
-impl RelayQueue {
-    /// A queue and the receiving end its stream drains (subtracting from `queued` what it
-    /// took).
-    pub fn new() -> (RelayQueue, mpsc::UnboundedReceiver<RelayMessage>) {
-        let (sender, receiver) = mpsc::unbounded_channel();
-        let queue = RelayQueue {
-            sender,
-            queued: Arc::new(AtomicUsize::new(0)),
-        };
-        (queue, receiver)
-    }
-
-    /// Queues a message outside any session (a refused `start`, a message for no session).
-    pub fn send(&self, channel: u32, message: Outbound) -> Result<(), Undeliverable> {
-        self.queued.fetch_add(1, Ordering::AcqRel);
-        self.sender
-            .send(RelayMessage { channel, message })
-            .map_err(|_| Undeliverable::Gone)
-    }
-}
-
-/// One session's channel of a relay stream. Dropping it (the store freed the session) marks
-/// the channel free, so the relay front end opens a new session on its next `start`.
-#[derive(Debug)]
-pub struct RelayOutlet {
-    pub channel: u32,
-    pub queue: RelayQueue,
-    pub closed: Arc<AtomicBool>,
-}
-
-impl RelayOutlet {
-    fn send(&self, message: Outbound, last: bool) -> Result<(), Undeliverable> {
-        if self.queue.sender.is_closed() {
-            return Err(Undeliverable::Gone);
-        }
-        if !last && self.queue.queued.load(Ordering::Acquire) >= RELAY_OUTBOUND_CAPACITY {
-            return Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY));
-        }
-        self.queue.send(self.channel, message)
-    }
-}
-
-impl Drop for RelayOutlet {
-    fn drop(&mut self) {
-        self.closed.store(true, Ordering::Release);
     }
 }
 
@@ -276,4 +159,6 @@ pub struct StoreParts {
 }
 
 mod actor;
+mod outlet;
 pub use actor::spawn;
+pub use outlet::{Outlet, RelayMessage, RelayOutlet, RelayQueue, Undeliverable};
