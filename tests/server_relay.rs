@@ -1,6 +1,6 @@
 //! Whole-server tests of the gRPC relay (`TrackMany`): sessions on one stream equal replay's
 //! each, an error stays on its channel, channels are refused, reused and freed as the proto
-//! says, and draining ends the stream.
+//! says, draining ends the stream, and a client that never reads is cut off.
 
 mod server_support;
 
@@ -261,4 +261,41 @@ async fn draining_closes_every_channel_and_ends_the_stream() {
     closed_channels.sort();
     assert_eq!(closed_channels, [1, 2]);
     stopping.await.unwrap();
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_client_that_sends_but_never_reads_is_cut_off() {
+    use pb::client_message::Message;
+    let server = TestServer::start(limits()).await;
+    let mut relay = RawRelay::open(&server).await;
+    relay.start(0).await;
+    accepted_id(&relay.next().await.unwrap());
+    server.wait_metric("hmdposer_sessions_live", 1.0).await;
+    // Each message on a channel without a session earns an error the client never reads;
+    // past the relay's bound (16 384 queued) the server frees everything instead of queueing.
+    let frame = wire::frame_to_proto(&frames_90hz(1)[0]);
+    let spam = pb::RelayClientMessage {
+        messages: (0..1000)
+            .map(|_| pb::ChannelClientMessage {
+                channel: 1,
+                message: Some(pb::ClientMessage {
+                    message: Some(Message::Frame(frame)),
+                }),
+            })
+            .collect(),
+    };
+    // Enough to also fill what the HTTP/2 windows and buffers hold on both sides (a few MB).
+    // Once the server stops reading, a send blocks: the spam runs on its own task.
+    let sender = relay.send.clone();
+    let spamming = tokio::spawn(async move {
+        for _ in 0..200 {
+            if sender.send(spam.clone()).await.is_err() {
+                break;
+            }
+        }
+    });
+    server.wait_metric("hmdposer_sessions_live", 0.0).await;
+    spamming.abort();
+    drop(relay);
+    server.stop().await;
 }

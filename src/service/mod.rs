@@ -1,6 +1,7 @@
-//! The streaming service: gRPC (`hmdposer.v1.PoseTracker`) and WebSocket (`/v1/track`) front
-//! ends over one session store that batches ready ticks of all sessions into model calls on
-//! dedicated worker threads. All async code of the crate lives here and in `client`.
+//! The streaming service: gRPC (`hmdposer.v1.PoseTracker`: a stream per session, or many on a
+//! `TrackMany` relay) and WebSocket (`/v1/track`) front ends over one session store that
+//! batches ready ticks of all sessions into model calls on worker threads. All async code of
+//! the crate lives here and in `client`.
 
 pub mod batcher;
 pub mod config;

@@ -14,7 +14,7 @@ use tonic::{Status, Streaming};
 use crate::service::error::ServiceError;
 use crate::service::proto as pb;
 use crate::service::store::{
-    Outlet, RelayMessage, RelayOutlet, RelayQueue, SessionId, StoreHandle,
+    Outlet, RelayMessage, RelayOutlet, RelayQueue, SessionId, StoreHandle, Undeliverable,
 };
 use crate::service::wire::{self, Closing, Inbound, Outbound};
 use crate::service::Readiness;
@@ -121,7 +121,15 @@ impl Reader {
             match next {
                 Ok(Some(relayed)) => {
                     for message in relayed.messages {
-                        self.on_message(message).await;
+                        if self.on_message(message).await.is_err() {
+                            // The client sends but does not read: its answers have filled
+                            // the relay's bound. Free everything rather than queue more.
+                            tracing::debug!("relay client does not read its answers");
+                            for id in self.channels.open_sessions() {
+                                self.store.disconnected(id);
+                            }
+                            return;
+                        }
                     }
                 }
                 Ok(None) => {
@@ -141,7 +149,8 @@ impl Reader {
         }
     }
 
-    async fn on_message(&self, relayed: pb::ChannelClientMessage) {
+    /// Err when an answer of the relay's own could not be queued (the stream is full or gone).
+    async fn on_message(&self, relayed: pb::ChannelClientMessage) -> Result<(), Undeliverable> {
         let channel = relayed.channel;
         let message = match relayed.message {
             Some(message) => wire::inbound_from_proto(message),
@@ -151,7 +160,8 @@ impl Reader {
         };
         if let Some(id) = self.channels.open_session(channel) {
             // Including a second `start`, which the store refuses as for `Track`.
-            return self.store.forward(id, message).await;
+            self.store.forward(id, message).await;
+            return Ok(());
         }
         match message {
             Ok(Inbound::Start(params)) => self.open(channel, params).await,
@@ -159,15 +169,13 @@ impl Reader {
                 let error = ServiceError::invalid_message(format!(
                     "channel {channel} has no open session: send start first"
                 ));
-                let _ = self.queue.send(channel, Outbound::Error(error));
+                self.queue.send(channel, Outbound::Error(error))
             }
-            Err(error) => {
-                let _ = self.queue.send(channel, Outbound::Error(error));
-            }
+            Err(error) => self.queue.send(channel, Outbound::Error(error)),
         }
     }
 
-    async fn open(&self, channel: u32, params: wire::StartParams) {
+    async fn open(&self, channel: u32, params: wire::StartParams) -> Result<(), Undeliverable> {
         let closed = Arc::new(AtomicBool::new(false));
         let outlet = Outlet::Relay(RelayOutlet {
             channel,
@@ -175,12 +183,13 @@ impl Reader {
             closed: Arc::clone(&closed),
         });
         match self.store.open(params, outlet).await {
-            Ok(session) => self.channels.insert(channel, Channel { session, closed }),
-            Err(error) => {
-                let _ = self
-                    .queue
-                    .send(channel, Outbound::Close(Closing::Error(error)));
+            Ok(session) => {
+                self.channels.insert(channel, Channel { session, closed });
+                Ok(())
             }
+            Err(error) => self
+                .queue
+                .send(channel, Outbound::Close(Closing::Error(error))),
         }
     }
 }

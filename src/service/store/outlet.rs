@@ -91,8 +91,17 @@ impl RelayQueue {
         (queue, receiver)
     }
 
-    /// Queues a message outside any session (a refused `start`, a message for no session).
+    /// Queues a message unless the relay's bound is reached: a session's message, or one
+    /// outside any session (a refused `start`, a message for no session).
     pub fn send(&self, channel: u32, message: Outbound) -> Result<(), Undeliverable> {
+        if self.queued.load(Ordering::Acquire) >= RELAY_OUTBOUND_CAPACITY {
+            return Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY));
+        }
+        self.push(channel, message)
+    }
+
+    /// Queues past the bound: only a session's final `Close`, one per session.
+    fn push(&self, channel: u32, message: Outbound) -> Result<(), Undeliverable> {
         self.queued.fetch_add(1, Ordering::AcqRel);
         self.sender
             .send(RelayMessage { channel, message })
@@ -114,10 +123,10 @@ impl RelayOutlet {
         if self.queue.sender.is_closed() {
             return Err(Undeliverable::Gone);
         }
-        if !last && self.queue.queued.load(Ordering::Acquire) >= RELAY_OUTBOUND_CAPACITY {
-            return Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY));
+        match last {
+            true => self.queue.push(self.channel, message),
+            false => self.queue.send(self.channel, message),
         }
-        self.queue.send(self.channel, message)
     }
 }
 
@@ -165,6 +174,11 @@ mod tests {
         assert!(
             stream.try_recv().is_err(),
             "the refused message was not queued"
+        );
+        // The relay's own answers (no session) respect the bound too.
+        assert_eq!(
+            queue.send(9, notice()),
+            Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY))
         );
         // The store freeing the session frees the channel.
         assert!(!closed.load(Ordering::Acquire));
