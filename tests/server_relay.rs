@@ -202,6 +202,17 @@ async fn channels_are_refused_reused_and_freed() {
         other => panic!("expected an error, got {other:?}"),
     }
 
+    // A start that fails validation closes its channel's attempt, as it fails a `Track` call.
+    let mut bad_start = wire::start_to_proto(&start_params());
+    bad_start.fixed_betas = vec![0.0; 3];
+    relay.send(7, Message::Start(bad_start)).await;
+    let refused_start = relay.next().await.unwrap();
+    assert_eq!(refused_start.channel, 7);
+    let how = closed(&refused_start).expect("a refused start closes the channel");
+    let error = how.error.as_ref().expect("with the refusal");
+    assert_eq!(error.code, pb::ErrorCode::InvalidStart as i32, "{error:?}");
+    assert_eq!(error.field, "start.fixed_betas");
+
     relay.start(7).await;
     let first = accepted_id(&relay.next().await.unwrap());
     // A second start on an open channel is refused; the session goes on.
@@ -297,5 +308,26 @@ async fn a_client_that_sends_but_never_reads_is_cut_off() {
     server.wait_metric("hmdposer_sessions_live", 0.0).await;
     spamming.abort();
     drop(relay);
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_dropped_client_connection_ends_its_session_only() {
+    let server = TestServer::start(limits()).await;
+    let relay = relay::connect(&server.grpc_url()).await.unwrap();
+    let mut kept = relay.open(Inbound::Start(start_params())).await.unwrap();
+    let dropped = relay.open(Inbound::Start(start_params())).await.unwrap();
+    server.wait_metric("hmdposer_sessions_live", 2.0).await;
+    // Dropping a connection half-closes its channel, as dropping a `Track` stream would;
+    // the idle time-out (30 s) is far beyond the wait.
+    drop(dropped);
+    server.wait_metric("hmdposer_sessions_live", 1.0).await;
+    let accepted = kept.receive.recv().await.expect("the kept channel is open");
+    assert!(
+        matches!(accepted, Received::Message(JsonServerMessage::Accepted(_))),
+        "{accepted:?}"
+    );
+    drop(kept);
+    server.wait_metric("hmdposer_sessions_live", 0.0).await;
     server.stop().await;
 }

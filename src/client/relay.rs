@@ -18,7 +18,9 @@ use super::transport::{from_proto, to_proto, Connection, Received, TransportErro
 /// Most channel messages packed into one `RelayClientMessage`.
 const MAX_PACKED: usize = 1024;
 
-type Routes = Arc<Mutex<HashMap<u32, mpsc::Sender<Received>>>>;
+/// Each open channel's connection; None once the stream has ended, so a late `open` fails
+/// instead of waiting for an answer that cannot come.
+type Routes = Arc<Mutex<Option<HashMap<u32, mpsc::Sender<Received>>>>>;
 
 /// An open `TrackMany` stream.
 pub struct Relay {
@@ -58,7 +60,7 @@ pub async fn connect(url: &str) -> Result<Relay, TransportError> {
         .track_many(ReceiverStream::new(packed_rx))
         .await?
         .into_inner();
-    let routes = Routes::default();
+    let routes = Routes::new(Mutex::new(Some(HashMap::new())));
     tokio::spawn(route_incoming(incoming, Arc::clone(&routes)));
     Ok(Relay {
         outgoing,
@@ -69,11 +71,15 @@ pub async fn connect(url: &str) -> Result<Relay, TransportError> {
 
 impl Relay {
     /// Opens a session on a new channel with `start` as its first message; its acceptance (or
-    /// refusal) arrives on the connection like on a stream of its own.
+    /// refusal) arrives on the connection like on a stream of its own. Dropping the
+    /// connection's sender ends the session, like half-closing a `Track` stream.
     pub async fn open(&self, start: Inbound) -> Result<Connection, TransportError> {
         let channel = self.next_channel.fetch_add(1, Ordering::Relaxed);
         let (received_tx, receive) = mpsc::channel(CHANNEL);
-        lock(&self.routes).insert(channel, received_tx);
+        lock(&self.routes)
+            .as_mut()
+            .ok_or(TransportError::RelayClosed)?
+            .insert(channel, received_tx);
         let relay = self.outgoing.clone();
         relay
             .send((channel, start))
@@ -81,17 +87,24 @@ impl Relay {
             .map_err(|_| TransportError::RelayClosed)?;
         let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
         tokio::spawn(async move {
+            let mut ended = false;
             while let Some(message) = outgoing.recv().await {
+                ended = matches!(message, Inbound::End);
                 if relay.send((channel, message)).await.is_err() {
                     return;
                 }
+            }
+            if !ended {
+                let _ = relay.send((channel, Inbound::End)).await;
             }
         });
         Ok(Connection { send, receive })
     }
 }
 
-fn lock(routes: &Routes) -> std::sync::MutexGuard<'_, HashMap<u32, mpsc::Sender<Received>>> {
+type RouteMap = Option<HashMap<u32, mpsc::Sender<Received>>>;
+
+fn lock(routes: &Routes) -> std::sync::MutexGuard<'_, RouteMap> {
     routes.lock().expect("relay routes poisoned")
 }
 
@@ -114,25 +127,24 @@ async fn route_incoming(mut incoming: tonic::Streaming<pb::RelayServerMessage>, 
                 Some(Body::Closed(closed)) => (Received::Closed(closed_text(&closed)), true),
                 None => continue,
             };
-            let route = {
-                let mut routes = lock(&routes);
-                if last {
-                    routes.remove(&relayed.channel)
-                } else {
-                    routes.get(&relayed.channel).cloned()
-                }
+            let mut map = lock(&routes);
+            let Some(map) = map.as_mut() else { return };
+            let route = match last {
+                true => map.remove(&relayed.channel),
+                false => map.get(&relayed.channel).cloned(),
             };
-            // A connection whose receiver is gone no longer listens.
+            // A connection that is gone, or so far behind that its queue is full, stops
+            // hearing: waiting for it would hold up every other channel of the stream.
             if let Some(route) = route {
-                if route.send(received).await.is_err() {
-                    lock(&routes).remove(&relayed.channel);
+                if route.try_send(received).is_err() {
+                    map.remove(&relayed.channel);
                 }
             }
         }
     };
-    let open: Vec<_> = lock(&routes).drain().map(|(_, route)| route).collect();
-    for route in open {
-        let _ = route.send(Received::Closed(ended.clone())).await;
+    let open = lock(&routes).take().unwrap_or_default();
+    for route in open.into_values() {
+        let _ = route.try_send(Received::Closed(ended.clone()));
     }
 }
 

@@ -36,7 +36,7 @@ impl BatchPolicy {
     /// Most sessions for the next call when `queued` sessions wait and `idle_workers` workers
     /// are free: an even share per worker, in parts of at least `MIN_SHARED_BATCH`.
     pub fn share(&self, queued: usize, idle_workers: usize) -> usize {
-        let parts = idle_workers.min(queued.div_ceil(MIN_SHARED_BATCH)).max(1);
+        let parts = idle_workers.min(queued / MIN_SHARED_BATCH).max(1);
         queued.div_ceil(parts).clamp(1, self.max_batch)
     }
 
@@ -215,9 +215,12 @@ mod tests {
         // 24 sessions ready at once (a relay's tick) on two idle workers: 12 each.
         assert_eq!(p.share(24, 2), 12);
         assert_eq!(p.share(25, 2), 13);
-        // Too few to split: one call.
+        // Too few to split into parts of 8: one call, or fewer parts than idle workers.
         assert_eq!(p.share(6, 2), 6);
-        assert_eq!(p.share(12, 4), 6);
+        assert_eq!(p.share(9, 2), 9);
+        assert_eq!(p.share(12, 4), 12);
+        assert_eq!(p.share(16, 2), 8);
+        assert_eq!(p.share(24, 4), 8);
         // One idle worker takes up to max_batch; a share never exceeds it.
         assert_eq!(p.share(24, 1), 24);
         assert_eq!(p.share(200, 2), 64);

@@ -32,6 +32,10 @@ use crate::model::{Model, ModelError};
 pub use config::{Config, LogFormat, RuntimeArg, ServeArgs};
 use proto::pose_tracker_server::PoseTrackerServer;
 
+/// Largest client message the gRPC front end decodes. A relay tick for 256 users is ~64 KB;
+/// tonic's 4 MB default would let one message of tiny empty entries decode to ~1 GB.
+pub const MAX_CLIENT_MESSAGE_BYTES: usize = 256 * 1024;
+
 /// Whether the server should get traffic: a worker completed a real model step and the server
 /// is not draining. Feeds `/readyz` and the gRPC health service.
 #[derive(Debug)]
@@ -233,11 +237,14 @@ pub async fn run(
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
-        .add_service(PoseTrackerServer::new(grpc::TrackerService::new(
-            store.clone(),
-            Arc::clone(&model_info),
-            Arc::clone(&readiness),
-        )))
+        .add_service(
+            PoseTrackerServer::new(grpc::TrackerService::new(
+                store.clone(),
+                Arc::clone(&model_info),
+                Arc::clone(&readiness),
+            ))
+            .max_decoding_message_size(MAX_CLIENT_MESSAGE_BYTES),
+        )
         .serve_with_incoming_shutdown(
             TcpIncoming::from(grpc).with_nodelay(Some(true)),
             stop_signal(stopped.clone()),

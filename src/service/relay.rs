@@ -152,6 +152,12 @@ impl Reader {
     /// Err when an answer of the relay's own could not be queued (the stream is full or gone).
     async fn on_message(&self, relayed: pb::ChannelClientMessage) -> Result<(), Undeliverable> {
         let channel = relayed.channel;
+        let is_start = matches!(
+            &relayed.message,
+            Some(pb::ClientMessage {
+                message: Some(pb::client_message::Message::Start(_))
+            })
+        );
         let message = match relayed.message {
             Some(message) => wire::inbound_from_proto(message),
             None => Err(ServiceError::invalid_message(
@@ -171,6 +177,10 @@ impl Reader {
                 ));
                 self.queue.send(channel, Outbound::Error(error))
             }
+            // A refused `start` ends the channel's attempt, as it ends a `Track` call.
+            Err(error) if is_start => self
+                .queue
+                .send(channel, Outbound::Close(Closing::Error(error))),
             Err(error) => self.queue.send(channel, Outbound::Error(error)),
         }
     }

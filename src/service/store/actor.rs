@@ -368,12 +368,14 @@ impl Store {
     /// Sends the ready batches while a worker is idle.
     fn dispatch(&mut self) {
         let now = Instant::now();
-        // Draining sessions flush at once instead of waiting for batch partners.
-        let flush = self.draining.is_some();
+        // Draining sessions flush at once instead of waiting for batch partners. Whether a
+        // round is due is decided once: a burst shared across workers leaves the queue below
+        // `max_batch` after the first share, and the rest must not wait for the deadline.
+        let due = self.draining.is_some() || self.ready.is_due(now, &self.policy);
+        if !due {
+            return;
+        }
         while let Some(&worker) = self.idle_workers.last() {
-            if !flush && !self.ready.is_due(now, &self.policy) {
-                break;
-            }
             let sessions = &self.sessions;
             let Some(plan) = self
                 .ready

@@ -123,10 +123,12 @@ impl RelayOutlet {
         if self.queue.sender.is_closed() {
             return Err(Undeliverable::Gone);
         }
-        match last {
-            true => self.queue.push(self.channel, message),
-            false => self.queue.send(self.channel, message),
+        if last {
+            // Free before the client can hear `closed` and reuse the channel.
+            self.closed.store(true, Ordering::Release);
+            return self.queue.push(self.channel, message);
         }
+        self.queue.send(self.channel, message)
     }
 }
 
@@ -163,7 +165,10 @@ mod tests {
             outlet.send(notice()),
             Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY))
         );
+        assert!(!closed.load(Ordering::Acquire));
         outlet.close(Outbound::Close(Closing::Draining));
+        // Free as soon as the close is queued: a client that hears it may reuse the channel.
+        assert!(closed.load(Ordering::Acquire));
         let first = stream.try_recv().unwrap();
         assert_eq!(first.channel, 3);
         assert!(matches!(first.message, Outbound::Notice(..)));
@@ -180,10 +185,15 @@ mod tests {
             queue.send(9, notice()),
             Err(Undeliverable::Full(RELAY_OUTBOUND_CAPACITY))
         );
-        // The store freeing the session frees the channel.
-        assert!(!closed.load(Ordering::Acquire));
+        // A session freed without a close (its client gone) frees the channel on drop.
+        let gone = Arc::new(AtomicBool::new(false));
+        drop(RelayOutlet {
+            channel: 4,
+            queue: queue.clone(),
+            closed: Arc::clone(&gone),
+        });
+        assert!(gone.load(Ordering::Acquire));
         drop(outlet);
-        assert!(closed.load(Ordering::Acquire));
     }
 
     #[test]
