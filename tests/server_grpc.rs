@@ -33,12 +33,14 @@ async fn grpc_session_matches_replay() {
     assert_matches_replay(&poses, &replay(&frames, &params));
     server.wait_metric("hmdposer_sessions_live", 0.0).await;
     // The CPU the model calls took, against the whole process's: what the load test's
-    // inference share is computed from.
-    let metrics = server.metrics().await;
-    let model_cpu = metric_value(&metrics, "hmdposer_model_cpu_seconds_total").unwrap();
-    let process_cpu = metric_value(&metrics, "process_cpu_seconds_total").unwrap();
-    assert!(model_cpu > 0.0, "{model_cpu}");
-    assert!(model_cpu < process_cpu, "{model_cpu} of {process_cpu}");
+    // inference share is computed from (Linux clocks; other systems report neither).
+    if cfg!(target_os = "linux") {
+        let metrics = server.metrics().await;
+        let model_cpu = metric_value(&metrics, "hmdposer_model_cpu_seconds_total").unwrap();
+        let process_cpu = metric_value(&metrics, "process_cpu_seconds_total").unwrap();
+        assert!(model_cpu > 0.0, "{model_cpu}");
+        assert!(model_cpu < process_cpu, "{model_cpu} of {process_cpu}");
+    }
     server.stop().await;
 }
 

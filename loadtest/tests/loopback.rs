@@ -111,12 +111,15 @@ async fn sessions_keep_sixty_hertz_over_every_transport() {
     for report in [&grpc, &ws_json, &ws_binary, &relayed] {
         assert_real_time(report);
     }
-    // Read from the server's /metrics; the in-process server's CPU includes the load's.
-    let cpu = relayed.server_cpu.expect("a CPU split");
-    assert!(cpu.includes_load_generator);
-    assert!(cpu.cores > 0.0, "{cpu:?}");
-    assert!(cpu.model_share > 0.0 && cpu.model_share < 1.0, "{cpu:?}");
-    assert!(cpu.model_us_per_tick > 0.0 && cpu.outside_model_us_per_tick > 0.0);
+    // Read from the server's /metrics (Linux clocks); the in-process server's CPU includes
+    // the load's.
+    if cfg!(target_os = "linux") {
+        let cpu = relayed.server_cpu.expect("a CPU split");
+        assert!(cpu.includes_load_generator);
+        assert!(cpu.cores > 0.0, "{cpu:?}");
+        assert!(cpu.model_share > 0.0 && cpu.model_share < 1.0, "{cpu:?}");
+        assert!(cpu.model_us_per_tick > 0.0 && cpu.outside_model_us_per_tick > 0.0);
+    }
     assert!(grpc.server_cpu.is_none(), "no metrics address, no split");
     server.stop().await.expect("the server stops cleanly");
 }
