@@ -7,39 +7,13 @@ mod server_support;
 use std::time::Duration;
 
 use hmdposer::client::relay;
-use hmdposer::client::transport::{Connection, Received};
+use hmdposer::client::transport::Received;
 use hmdposer::service::proto as pb;
 use hmdposer::service::proto::pose_tracker_client::PoseTrackerClient;
 use hmdposer::service::wire::{self, Inbound, JsonServerMessage};
 use server_support::*;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
-
-/// Sends `frames` and `End` on `connection`, and collects what comes back until it closes.
-async fn run_channel(
-    connection: Connection,
-    frames: Vec<hmdposer::frame::Frame>,
-) -> (Vec<wire::JsonPose>, Vec<JsonServerMessage>, String) {
-    let Connection { send, mut receive } = connection;
-    tokio::spawn(async move {
-        for frame in frames {
-            send.send(Inbound::Frame(Box::new(frame))).await.unwrap();
-        }
-        send.send(Inbound::End).await.unwrap();
-    });
-    let (mut poses, mut others) = (Vec::new(), Vec::new());
-    loop {
-        let received = tokio::time::timeout(Duration::from_secs(30), receive.recv())
-            .await
-            .expect("server answers")
-            .expect("channel open");
-        match received {
-            Received::Message(JsonServerMessage::Pose(p)) => poses.push(p),
-            Received::Message(other) => others.push(other),
-            Received::Closed(how) => return (poses, others, how),
-        }
-    }
-}
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn relayed_sessions_each_match_replay_and_an_error_stays_on_its_channel() {
@@ -61,7 +35,7 @@ async fn relayed_sessions_each_match_replay_and_an_error_stays_on_its_channel() 
             .open(Inbound::Start(params.clone()))
             .await
             .expect("relay open");
-        running.push(tokio::spawn(run_channel(connection, frames)));
+        running.push(tokio::spawn(stream_frames(connection, frames)));
     }
     for (user, task) in running.into_iter().enumerate() {
         let (poses, others, closed) = task.await.unwrap();

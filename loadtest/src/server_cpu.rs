@@ -5,6 +5,7 @@
 use std::net::SocketAddr;
 
 use hmdposer::client::transport::http_get;
+use hmdposer::service::metrics::sample_value;
 use serde::Serialize;
 use tokio::time::Instant;
 
@@ -44,12 +45,7 @@ pub async fn read(http: SocketAddr) -> Option<CpuReading> {
 
 /// The three counters out of a Prometheus text exposition.
 pub fn parse(metrics: &str, at: Instant) -> Option<CpuReading> {
-    let sample = |name: &str| {
-        metrics.lines().find_map(|line| {
-            let value = line.strip_prefix(name)?.strip_prefix(' ')?;
-            value.trim().parse::<f64>().ok()
-        })
-    };
+    let sample = |name: &str| sample_value(metrics, name);
     Some(CpuReading {
         process_s: sample("process_cpu_seconds_total")?,
         model_s: sample("hmdposer_model_cpu_seconds_total")?,

@@ -30,6 +30,14 @@ pub(crate) fn all_finite(values: &[f32]) -> bool {
         .all(|block| !block.iter().fold(false, |bad, v| bad | !v.is_finite()))
 }
 
+/// Where the first non-finite value is, found by the vectorised scan first.
+pub(crate) fn first_non_finite(values: &[f32]) -> Option<usize> {
+    if all_finite(values) {
+        return None;
+    }
+    values.iter().position(|v| !v.is_finite())
+}
+
 /// Sizes a plan is optimised for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) struct PlanKey {
@@ -293,11 +301,13 @@ mod tests {
         values[5] = f32::MAX;
         assert!(all_finite(&values));
         assert!(all_finite(&[]));
+        assert_eq!(first_non_finite(&values), None);
         for at in [0, 255, 256, 999] {
             for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
                 let mut v = values.clone();
                 v[at] = bad;
                 assert!(!all_finite(&v), "{bad} at {at}");
+                assert_eq!(first_non_finite(&v), Some(at), "{bad} at {at}");
             }
         }
     }

@@ -9,7 +9,7 @@ use tract_onnx::prelude::tract_data::internal::{ensure, TractErrorContext};
 use tract_onnx::prelude::*;
 
 use super::native::NativeWorker;
-use super::runtime::{all_finite, batch_bucket, Backend, Model, PlanKey};
+use super::runtime::{all_finite, batch_bucket, first_non_finite, Backend, Model, PlanKey};
 use super::{
     ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
 };
@@ -255,17 +255,11 @@ fn validate(frames: usize, state_len: usize, batch: &[StepRequest<'_>]) -> Resul
                     values.len()
                 )));
             }
-            if !all_finite(values) {
-                let j = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            if let Some(j) = first_non_finite(values) {
                 return Err(problem(format!("{name}[{j}] is {}", values[j])));
             }
         }
-        if !all_finite(request.features) {
-            let j = request
-                .features
-                .iter()
-                .position(|v| !v.is_finite())
-                .unwrap_or(0);
+        if let Some(j) = first_non_finite(request.features) {
             return Err(problem(format!(
                 "features[{j}] (frame {}, index {}) is {}",
                 j / FEATURES_PER_FRAME,

@@ -74,6 +74,18 @@ impl Collector for ProcessCpu {
     }
 }
 
+/// The value of one sample line (`name{labels} value`, the name with its labels) of a
+/// Prometheus text exposition: what tests and the load test read back from `/metrics`.
+pub fn sample_value(exposition: &str, sample: &str) -> Option<f64> {
+    exposition.lines().find_map(|line| {
+        line.strip_prefix(sample)?
+            .strip_prefix(' ')?
+            .trim()
+            .parse()
+            .ok()
+    })
+}
+
 fn latency_buckets() -> impl Iterator<Item = f64> {
     // 50 us .. ~3.3 s: a tick budget is 16.7 ms, so the interesting range is well covered.
     exponential_buckets(50e-6, 2.0, 17)

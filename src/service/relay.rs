@@ -4,17 +4,17 @@
 
 use std::collections::HashMap;
 use std::pin::Pin;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use futures_util::Stream;
-use tokio::sync::mpsc;
 use tonic::{Status, Streaming};
 
 use crate::service::error::ServiceError;
 use crate::service::proto as pb;
 use crate::service::store::{
-    Outlet, RelayMessage, RelayOutlet, RelayQueue, SessionId, StoreHandle, Undeliverable,
+    Outlet, RelayMessage, RelayOutlet, RelayQueue, RelayReceiver, SessionId, StoreHandle,
+    Undeliverable,
 };
 use crate::service::wire::{self, Closing, Inbound, Outbound};
 use crate::service::Readiness;
@@ -62,6 +62,13 @@ impl Channels {
             .filter_map(Channel::open_session)
             .collect()
     }
+
+    /// Frees every open session at once (no flush): the client is gone or cut off.
+    fn disconnect_all(&self, store: &StoreHandle) {
+        for id in self.open_sessions() {
+            store.disconnected(id);
+        }
+    }
 }
 
 struct RelayGuard {
@@ -71,9 +78,7 @@ struct RelayGuard {
 
 impl Drop for RelayGuard {
     fn drop(&mut self) {
-        for id in self.channels.open_sessions() {
-            self.store.disconnected(id);
-        }
+        self.channels.disconnect_all(&self.store);
     }
 }
 
@@ -96,7 +101,7 @@ pub fn serve(
         channels,
     };
     tokio::spawn(reader.run(inbound, readiness));
-    Box::pin(relay_stream(outbound, Arc::clone(&queue.queued), guard))
+    Box::pin(relay_stream(outbound, guard))
 }
 
 struct Reader {
@@ -125,10 +130,7 @@ impl Reader {
                             // The client sends but does not read: its answers have filled
                             // the relay's bound. Free everything rather than queue more.
                             tracing::debug!("relay client does not read its answers");
-                            for id in self.channels.open_sessions() {
-                                self.store.disconnected(id);
-                            }
-                            return;
+                            return self.channels.disconnect_all(&self.store);
                         }
                     }
                 }
@@ -140,10 +142,7 @@ impl Reader {
                 }
                 Err(status) => {
                     tracing::debug!(%status, "relay stream broke");
-                    for id in self.channels.open_sessions() {
-                        self.store.disconnected(id);
-                    }
-                    return;
+                    return self.channels.disconnect_all(&self.store);
                 }
             }
         }
@@ -208,23 +207,18 @@ impl Reader {
 /// ends when every sender is gone: the reader (the client half-closed, or draining) and every
 /// session's outlet.
 fn relay_stream(
-    outbound: mpsc::UnboundedReceiver<RelayMessage>,
-    counter: Arc<AtomicUsize>,
+    outbound: RelayReceiver,
     guard: RelayGuard,
 ) -> impl Stream<Item = Result<pb::RelayServerMessage, Status>> + Send {
-    let state = (outbound, counter, guard, Vec::with_capacity(64));
-    futures_util::stream::unfold(
-        state,
-        |(mut outbound, counter, guard, mut taken)| async move {
-            if outbound.recv_many(&mut taken, MAX_PACKED).await == 0 {
-                return None;
-            }
-            counter.fetch_sub(taken.len(), Ordering::AcqRel);
-            let messages = taken.drain(..).map(channel_message).collect();
-            let packed = pb::RelayServerMessage { messages };
-            Some((Ok(packed), (outbound, counter, guard, taken)))
-        },
-    )
+    let state = (outbound, guard, Vec::with_capacity(64));
+    futures_util::stream::unfold(state, |(mut outbound, guard, mut taken)| async move {
+        if outbound.recv_many(&mut taken, MAX_PACKED).await == 0 {
+            return None;
+        }
+        let messages = taken.drain(..).map(channel_message).collect();
+        let packed = pb::RelayServerMessage { messages };
+        Some((Ok(packed), (outbound, guard, taken)))
+    })
 }
 
 fn channel_message(relayed: RelayMessage) -> pb::ChannelServerMessage {

@@ -152,16 +152,7 @@ impl TestServer {
     }
 }
 
-/// The value of one sample line of a Prometheus text exposition.
-pub fn metric_value(text: &str, sample: &str) -> Option<f64> {
-    text.lines().find_map(|line| {
-        line.strip_prefix(sample)?
-            .strip_prefix(' ')?
-            .trim()
-            .parse()
-            .ok()
-    })
-}
+pub use hmdposer::service::metrics::sample_value as metric_value;
 
 /// `count` frames of the demo motion at 90 Hz.
 pub fn frames_90hz(count: usize) -> Vec<Frame> {
@@ -229,11 +220,19 @@ pub async fn stream_session(
     params: StartParams,
     frames: &[Frame],
 ) -> (Vec<JsonPose>, Vec<JsonServerMessage>, String) {
-    let Connection { send, mut receive } =
-        transport::connect(url, encoding, Inbound::Start(params))
-            .await
-            .expect("connects");
-    let frames = frames.to_vec();
+    let connection = transport::connect(url, encoding, Inbound::Start(params))
+        .await
+        .expect("connects");
+    stream_frames(connection, frames.to_vec()).await
+}
+
+/// On an opened session (its own stream or a relay channel): sends every frame (unpaced) and
+/// `End`, and collects poses, the other messages and how it closed.
+pub async fn stream_frames(
+    connection: Connection,
+    frames: Vec<Frame>,
+) -> (Vec<JsonPose>, Vec<JsonServerMessage>, String) {
+    let Connection { send, mut receive } = connection;
     tokio::spawn(async move {
         for frame in frames {
             send.send(Inbound::Frame(Box::new(frame))).await.unwrap();

@@ -161,4 +161,4 @@ pub struct StoreParts {
 mod actor;
 mod outlet;
 pub use actor::spawn;
-pub use outlet::{Outlet, RelayMessage, RelayOutlet, RelayQueue, Undeliverable};
+pub use outlet::{Outlet, RelayMessage, RelayOutlet, RelayQueue, RelayReceiver, Undeliverable};

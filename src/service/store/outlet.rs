@@ -75,20 +75,35 @@ pub struct RelayMessage {
 /// stream has not yet taken, so the relay is bounded like a stream of its own.
 #[derive(Debug, Clone)]
 pub struct RelayQueue {
-    pub sender: mpsc::UnboundedSender<RelayMessage>,
-    pub queued: Arc<AtomicUsize>,
+    sender: mpsc::UnboundedSender<RelayMessage>,
+    queued: Arc<AtomicUsize>,
+}
+
+/// The stream's end of a `RelayQueue`: what it takes no longer counts against the bound.
+#[derive(Debug)]
+pub struct RelayReceiver {
+    receiver: mpsc::UnboundedReceiver<RelayMessage>,
+    queued: Arc<AtomicUsize>,
+}
+
+impl RelayReceiver {
+    /// Waits for at least one message and takes up to `limit`; 0 once every sender is gone.
+    pub async fn recv_many(&mut self, buffer: &mut Vec<RelayMessage>, limit: usize) -> usize {
+        let taken = self.receiver.recv_many(buffer, limit).await;
+        self.queued.fetch_sub(taken, Ordering::AcqRel);
+        taken
+    }
 }
 
 impl RelayQueue {
-    /// A queue and the receiving end its stream drains (subtracting from `queued` what it
-    /// took).
-    pub fn new() -> (RelayQueue, mpsc::UnboundedReceiver<RelayMessage>) {
+    pub fn new() -> (RelayQueue, RelayReceiver) {
         let (sender, receiver) = mpsc::unbounded_channel();
+        let queued = Arc::new(AtomicUsize::new(0));
         let queue = RelayQueue {
             sender,
-            queued: Arc::new(AtomicUsize::new(0)),
+            queued: Arc::clone(&queued),
         };
-        (queue, receiver)
+        (queue, RelayReceiver { receiver, queued })
     }
 
     /// Queues a message unless the relay's bound is reached: a session's message, or one
@@ -169,15 +184,15 @@ mod tests {
         outlet.close(Outbound::Close(Closing::Draining));
         // Free as soon as the close is queued: a client that hears it may reuse the channel.
         assert!(closed.load(Ordering::Acquire));
-        let first = stream.try_recv().unwrap();
+        let first = stream.receiver.try_recv().unwrap();
         assert_eq!(first.channel, 3);
         assert!(matches!(first.message, Outbound::Notice(..)));
         assert!(matches!(
-            stream.try_recv().unwrap().message,
+            stream.receiver.try_recv().unwrap().message,
             Outbound::Close(Closing::Draining)
         ));
         assert!(
-            stream.try_recv().is_err(),
+            stream.receiver.try_recv().is_err(),
             "the refused message was not queued"
         );
         // The relay's own answers (no session) respect the bound too.
@@ -194,6 +209,28 @@ mod tests {
         });
         assert!(gone.load(Ordering::Acquire));
         drop(outlet);
+    }
+
+    #[tokio::test]
+    async fn what_the_stream_takes_leaves_the_bound() {
+        let (queue, mut stream) = RelayQueue::new();
+        for channel in 0..3 {
+            queue.send(channel, notice()).unwrap();
+        }
+        assert_eq!(queue.queued.load(Ordering::Acquire), 3);
+        let mut taken = Vec::new();
+        assert_eq!(stream.recv_many(&mut taken, 2).await, 2);
+        assert_eq!(queue.queued.load(Ordering::Acquire), 1);
+        assert_eq!(taken[1].channel, 1);
+        drop(queue);
+        taken.clear();
+        assert_eq!(stream.recv_many(&mut taken, 8).await, 1);
+        assert_eq!(
+            stream.recv_many(&mut taken, 8).await,
+            0,
+            "every sender gone"
+        );
+        assert_eq!(stream.queued.load(Ordering::Acquire), 0);
     }
 
     #[test]
