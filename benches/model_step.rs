@@ -9,9 +9,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use hmdposer::model::native::Kernel;
-use hmdposer::model::{
-    LstmState, Model, ModelDir, Runtime, StepOutput, StepRequest, FEATURES_PER_FRAME,
-};
+use hmdposer::model::{LstmState, Model, ModelDir, Runtime, StepOutput, StepRequest, FEATURE_LEN};
 
 fn model_dir() -> PathBuf {
     std::env::var_os("HMDPOSER_BENCH_MODEL")
@@ -25,7 +23,7 @@ fn model_dir() -> PathBuf {
 fn features(sessions: usize, frames: usize) -> Vec<Vec<f32>> {
     (0..sessions)
         .map(|s| {
-            (0..frames * FEATURES_PER_FRAME)
+            (0..frames * FEATURE_LEN)
                 .map(|i| (((s * 7919 + i * 104_729) % 2000) as f32 / 1000.0 - 1.0) * 0.5)
                 .collect()
         })
@@ -43,7 +41,12 @@ fn bench_steps(c: &mut Criterion) {
         return;
     }
     let has_weights = ModelDir::open(&dir).expect("benchmark model").has_weights();
-    let mut runtimes = vec![Runtime::Tract];
+    let mut runtimes = Vec::new();
+    if cfg!(feature = "tract") {
+        runtimes.push(Runtime::Tract);
+    } else {
+        eprintln!("model_step: tract skipped: built without the `tract` feature");
+    }
     if has_weights {
         runtimes.insert(0, Runtime::Native);
         // bf16 needs AMX-BF16; elsewhere its load fails and the bench says why.

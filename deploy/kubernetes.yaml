@@ -27,7 +27,8 @@ spec:
           image: hmdposer:latest
           args: ["--drain-timeout-s", "5"]
           env:
-            - {name: HMDPOSER_MAX_SESSIONS, value: "32"}
+            # Below the default model's lowest measured knee on 2 cores (docs/performance.md).
+            - {name: HMDPOSER_MAX_SESSIONS, value: "192"}
             # One model worker per core the pod may use.
             - {name: HMDPOSER_WORKERS, value: "2"}
           ports:

@@ -92,7 +92,7 @@ pub fn explicit_offsets(
             let norm = q.length();
             if !norm.is_finite() || !(0.5..=2.0).contains(&norm) {
                 return Err(CalibrationError::BadOffset {
-                    field: device.field_name(),
+                    field: device.name(),
                     norm,
                 });
             }

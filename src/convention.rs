@@ -3,7 +3,6 @@
 //! See docs/conventions.md for the frames, the derivation and a worked example.
 
 use glam::{DQuat, DVec3};
-use serde::{Deserialize, Serialize};
 
 /// Standard gravity, m/s^2.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
@@ -11,33 +10,35 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Gravitational acceleration in the model world (z up).
 pub const GRAVITY: DVec3 = DVec3::new(0.0, 0.0, -STANDARD_GRAVITY);
 
-/// The world a client's poses are expressed in.
-///
-/// The model world is AMASS's: right-handed, z up, metres, and every rotation it holds is the
-/// global rotation of an SMPL joint frame (rest axes x = body left, y = up, z = forward).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Convention {
-    /// Right-handed, y up, the user initially looks along -z; device frames look along their
-    /// local -z with local y up (the OpenXR view/aim convention).
-    #[default]
-    OpenXr,
-    /// Left-handed, y up, the user looks along +z; device frames look along local +z.
-    Unity,
-    /// Already the model world, with rotations already SMPL joint frames: no conversion.
-    ZUp,
+crate::named_enum! {
+    /// The world a client's poses are expressed in.
+    ///
+    /// The model world is AMASS's: right-handed, z up, metres, and every rotation it holds is
+    /// the global rotation of an SMPL joint frame (rest axes x = body left, y = up, z = forward).
+    #[derive(Default)]
+    pub enum Convention: "convention" {
+        /// Right-handed, y up, the user initially looks along -z; device frames look along
+        /// their local -z with local y up (the OpenXR view/aim convention).
+        #[default]
+        OpenXr = "openxr",
+        /// Left-handed, y up, the user looks along +z; device frames look along local +z.
+        Unity = "unity",
+        /// Already the model world, with rotations already SMPL joint frames: no conversion.
+        ZUp = "zup",
+    }
 }
 
-/// What an IMU's `acceleration` field holds.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum AccelerationInput {
-    /// Raw accelerometer output: specific force in the sensor's own frame, gravity included
-    /// (reads about +9.81 m/s^2 along sensor up at rest), as raw IMU APIs report it.
-    #[default]
-    SpecificForce,
-    /// Free (gravity-removed) linear acceleration already in the session's world frame.
-    WorldLinear,
+crate::named_enum! {
+    /// What an IMU's `acceleration` field holds.
+    #[derive(Default)]
+    pub enum AccelerationInput: "acceleration input" {
+        /// Raw accelerometer output: specific force in the sensor's own frame, gravity included
+        /// (reads about +9.81 m/s^2 along sensor up at rest), as raw IMU APIs report it.
+        #[default]
+        SpecificForce = "specific-force",
+        /// Free (gravity-removed) linear acceleration already in the session's world frame.
+        WorldLinear = "world-linear",
+    }
 }
 
 /// OpenXR world -> model world: +90 degrees about x, (x, y, z) -> (x, -z, y). Maps XR up (+y)
@@ -146,8 +147,6 @@ mod tests {
     use super::*;
     use glam::DMat3;
 
-    const ALL: [Convention; 3] = [Convention::OpenXr, Convention::Unity, Convention::ZUp];
-
     fn close(a: DVec3, b: DVec3) -> bool {
         (a - b).length() < 1e-12
     }
@@ -213,7 +212,7 @@ mod tests {
 
     #[test]
     fn every_convention_round_trips_positions_and_rotations() {
-        for convention in ALL {
+        for &convention in Convention::ALL {
             let p = DVec3::new(0.3, -1.2, 2.5);
             assert!(
                 close(
@@ -266,7 +265,7 @@ mod tests {
 
     #[test]
     fn serde_names_are_stable() {
-        let names: Vec<String> = ALL
+        let names: Vec<String> = Convention::ALL
             .iter()
             .map(|c| serde_json::to_string(c).unwrap())
             .collect();

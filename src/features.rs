@@ -4,7 +4,6 @@
 use std::ops::Range;
 
 use glam::{DMat3, DVec3};
-use serde::{Deserialize, Serialize};
 
 use crate::frame::ValidFrame;
 use crate::resample::{DevicePoses, Tick};
@@ -32,34 +31,21 @@ pub const HANDS_IN_HEAD_POSITION_DELTAS: Range<usize> = 120..126;
 /// World free accelerations of left leg, right leg, pelvis.
 pub const ACCELERATIONS: Range<usize> = 126..135;
 
-/// Which devices feed the model; the features of absent IMUs are zeroed exactly as the official
-/// dataloader does when it trains the scenario.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Scenario {
-    #[default]
-    #[serde(rename = "hmd")]
-    Hmd,
-    /// Headset, controllers and the two lower-leg IMUs.
-    #[serde(rename = "hmd-2imu")]
-    Hmd2Imu,
-    /// Plus the pelvis IMU.
-    #[serde(rename = "hmd-3imu")]
-    Hmd3Imu,
+crate::named_enum! {
+    /// Which devices feed the model; the features of absent IMUs are zeroed exactly as the
+    /// official dataloader does when it trains the scenario.
+    #[derive(Default)]
+    pub enum Scenario: "scenario" {
+        #[default]
+        Hmd = "hmd",
+        /// Headset, controllers and the two lower-leg IMUs.
+        Hmd2Imu = "hmd-2imu",
+        /// Plus the pelvis IMU.
+        Hmd3Imu = "hmd-3imu",
+    }
 }
 
 impl Scenario {
-    /// Every scenario, fewest sensors first.
-    pub const ALL: [Scenario; 3] = [Scenario::Hmd, Scenario::Hmd2Imu, Scenario::Hmd3Imu];
-
-    /// The wire and manifest name (`hmd`, `hmd-2imu`, `hmd-3imu`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Scenario::Hmd => "hmd",
-            Scenario::Hmd2Imu => "hmd-2imu",
-            Scenario::Hmd3Imu => "hmd-3imu",
-        }
-    }
-
     /// The richest scenario a frame's IMUs support: both legs and pelvis, both legs, or none.
     pub fn from_devices(frame: &ValidFrame) -> Scenario {
         match (
@@ -193,11 +179,11 @@ impl FeatureBuilder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frame::{ImuReading, Pose};
+    use crate::frame::{ImuReading, WorldPose};
     use glam::DQuat;
 
     fn tick(reset: bool, turn: f64, x: f64) -> Tick {
-        let pose = |p: DVec3| Pose {
+        let pose = |p: DVec3| WorldPose {
             position: p,
             rotation: DQuat::from_rotation_z(turn),
         };

@@ -77,37 +77,16 @@ fn is_true(b: &bool) -> bool {
     *b
 }
 
-/// The six tracked body parts, in the official feature order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Device {
-    Head,
-    LeftHand,
-    RightHand,
-    LeftLegImu,
-    RightLegImu,
-    PelvisImu,
-}
-
-impl Device {
-    pub const ALL: [Device; 6] = [
-        Device::Head,
-        Device::LeftHand,
-        Device::RightHand,
-        Device::LeftLegImu,
-        Device::RightLegImu,
-        Device::PelvisImu,
-    ];
-
-    /// The `Frame` field name, used in error paths.
-    pub fn field_name(self) -> &'static str {
-        match self {
-            Device::Head => "head",
-            Device::LeftHand => "left_hand",
-            Device::RightHand => "right_hand",
-            Device::LeftLegImu => "left_leg_imu",
-            Device::RightLegImu => "right_leg_imu",
-            Device::PelvisImu => "pelvis_imu",
-        }
+crate::named_enum! {
+    /// The six tracked body parts, in the official feature order; the names are the `Frame`
+    /// field names, used in error paths.
+    pub enum Device: "device" {
+        Head = "head",
+        LeftHand = "left_hand",
+        RightHand = "right_hand",
+        LeftLegImu = "left_leg_imu",
+        RightLegImu = "right_leg_imu",
+        PelvisImu = "pelvis_imu",
     }
 }
 
@@ -144,7 +123,7 @@ pub struct InputSettings {
 /// A rigid pose in the model world: position in metres and the global rotation of the SMPL joint
 /// frame the device stands for (unit quaternion).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pose {
+pub struct WorldPose {
     pub position: DVec3,
     pub rotation: DQuat,
 }
@@ -163,9 +142,9 @@ pub struct ImuReading {
 pub struct ValidFrame {
     time_s: f64,
     seq: Option<u64>,
-    head: Pose,
-    left_hand: Option<Pose>,
-    right_hand: Option<Pose>,
+    head: WorldPose,
+    left_hand: Option<WorldPose>,
+    right_hand: Option<WorldPose>,
     left_leg: Option<ImuReading>,
     right_leg: Option<ImuReading>,
     pelvis: Option<ImuReading>,
@@ -178,14 +157,14 @@ impl ValidFrame {
     pub fn seq(&self) -> Option<u64> {
         self.seq
     }
-    pub fn head(&self) -> Pose {
+    pub fn head(&self) -> WorldPose {
         self.head
     }
     /// `None` when absent or reported untracked.
-    pub fn left_hand(&self) -> Option<Pose> {
+    pub fn left_hand(&self) -> Option<WorldPose> {
         self.left_hand
     }
-    pub fn right_hand(&self) -> Option<Pose> {
+    pub fn right_hand(&self) -> Option<WorldPose> {
         self.right_hand
     }
     pub fn left_leg(&self) -> Option<ImuReading> {
@@ -222,6 +201,21 @@ pub enum FrameError {
     PositionOutOfRange { field: String, metres: f64 },
     #[error("{field}: |acceleration| {magnitude} m/s^2 exceeds 16 g ({MAX_ACCELERATION} m/s^2)")]
     AccelerationOutOfRange { field: String, magnitude: f64 },
+}
+
+impl FrameError {
+    /// The path of the offending field inside [`Frame`].
+    pub fn field(&self) -> &str {
+        match self {
+            FrameError::InvalidTime { .. } | FrameError::NonIncreasingTime { .. } => "time_s",
+            FrameError::HeadNotTracked => "head",
+            FrameError::NotFinite { field, .. }
+            | FrameError::QuaternionTooSmall { field, .. }
+            | FrameError::QuaternionTooLarge { field, .. }
+            | FrameError::PositionOutOfRange { field, .. }
+            | FrameError::AccelerationOutOfRange { field, .. } => field,
+        }
+    }
 }
 
 /// Validates `frame` and converts it into the model world.
@@ -276,7 +270,7 @@ fn model_pose(
     p: &TrackedPose,
     device: Device,
     settings: &InputSettings,
-) -> Result<Pose, FrameError> {
+) -> Result<WorldPose, FrameError> {
     let position = finite_vector(&p.position, device, "position")?;
     let orientation = unit_quaternion(&p.orientation, device)?;
     if position.length() > MAX_POSITION_M {
@@ -286,7 +280,7 @@ fn model_pose(
         });
     }
     let c = settings.convention;
-    Ok(Pose {
+    Ok(WorldPose {
         position: c.vector_to_model(position),
         rotation: (c.joint_rotation_to_model(orientation) * settings.mounts.get(device))
             .normalize(),
@@ -315,7 +309,7 @@ fn model_imu(
 }
 
 fn path(device: Device, component: &str) -> String {
-    format!("{}.{component}", device.field_name())
+    format!("{}.{component}", device.name())
 }
 
 fn check_finite(values: &[f32], device: Device, component: &str) -> Result<(), FrameError> {

@@ -16,12 +16,24 @@
 //!   -> pose                      what a client receives
 //! ```
 //!
-//! `replay` drives that same path offline (recordings, feature matrices). Everything above is
-//! synchronous and knows nothing of threads, sockets or async runtimes; the front ends adapt
-//! it.
+//! `names` gives every core enum its one name per variant. `replay` drives that same path
+//! offline (recordings, feature matrices). Everything above is synchronous and knows nothing
+//! of threads, sockets or async runtimes. Above it:
+//!
+//! ```text
+//! protocol   the wire (protobuf + JSON mirror, error and close codes), for server and client
+//! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers
+//! client     the other end of the protocol: a command-line client and the relay client
+//! ```
+//!
+//! `unsafe` is denied crate-wide and allowed only where it is documented: the SIMD and AMX
+//! kernels (`model::native`) and the thread CPU clock (`service::cpu`).
+
+#![deny(unsafe_code)]
 
 pub mod body;
 pub mod calibration;
+pub mod cli;
 pub mod client;
 pub mod convention;
 pub mod eval;
@@ -29,8 +41,10 @@ pub mod features;
 pub mod frame;
 pub mod kinematics;
 pub mod model;
+pub mod names;
 pub mod npy;
 pub mod pose;
+pub mod protocol;
 pub mod replay;
 pub mod resample;
 pub mod rotation;

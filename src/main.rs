@@ -1,21 +1,21 @@
 //! The `hmdposer` command line: serve, client, replay, kinematics and eval, each a thin shell
 //! over the library.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 
 use hmdposer::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
+use hmdposer::cli::{named_or, ModelArgs, NamedOr};
 use hmdposer::convention::Convention;
 use hmdposer::eval;
 use hmdposer::features::{Scenario, FEATURE_LEN};
 use hmdposer::kinematics::POSE6D_LEN;
-use hmdposer::model::{self, Model};
+use hmdposer::model::ModelAndBody;
 use hmdposer::npy::{read_npy, write_npy, NdArray};
 use hmdposer::pose::Pose;
 use hmdposer::replay;
-use hmdposer::service::RuntimeArg;
 use hmdposer::session::{OutputSelection, ScenarioChoice, SessionConfig};
 
 #[derive(Parser)]
@@ -43,75 +43,11 @@ enum Command {
     Eval(EvalArgs),
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum ScenarioArg {
-    Hmd,
-    #[value(name = "hmd-2imu")]
-    Hmd2Imu,
-    #[value(name = "hmd-3imu")]
-    Hmd3Imu,
-}
-
-impl From<ScenarioArg> for Scenario {
-    fn from(s: ScenarioArg) -> Scenario {
-        match s {
-            ScenarioArg::Hmd => Scenario::Hmd,
-            ScenarioArg::Hmd2Imu => Scenario::Hmd2Imu,
-            ScenarioArg::Hmd3Imu => Scenario::Hmd3Imu,
-        }
-    }
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum EvalScenarioArg {
-    Hmd,
-    #[value(name = "hmd-2imu")]
-    Hmd2Imu,
-    #[value(name = "hmd-3imu")]
-    Hmd3Imu,
-    All,
-}
-
-impl EvalScenarioArg {
-    fn scenarios(self) -> Vec<Scenario> {
-        match self {
-            EvalScenarioArg::Hmd => vec![Scenario::Hmd],
-            EvalScenarioArg::Hmd2Imu => vec![Scenario::Hmd2Imu],
-            EvalScenarioArg::Hmd3Imu => vec![Scenario::Hmd3Imu],
-            EvalScenarioArg::All => Scenario::ALL.to_vec(),
-        }
-    }
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum ConventionArg {
-    Openxr,
-    Unity,
-    Zup,
-}
-
-impl From<ConventionArg> for Convention {
-    fn from(c: ConventionArg) -> Convention {
-        match c {
-            ConventionArg::Openxr => Convention::OpenXr,
-            ConventionArg::Unity => Convention::Unity,
-            ConventionArg::Zup => Convention::ZUp,
-        }
-    }
-}
-
 #[derive(clap::Args)]
 #[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames"]))]
 struct ReplayArgs {
-    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
-    #[arg(long)]
-    model: Option<PathBuf>,
-    /// Engine stepping the network; auto: native when the directory has weights.npz.
-    #[arg(long, value_enum, default_value_t = RuntimeArg::Auto)]
-    runtime: RuntimeArg,
-    /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
-    #[arg(long)]
-    body_model: Option<PathBuf>,
+    #[command(flatten)]
+    model: ModelArgs,
     /// Feature-level replay: a T x 135 .npy of model inputs.
     #[arg(long)]
     features: Option<PathBuf>,
@@ -120,10 +56,10 @@ struct ReplayArgs {
     frames: Option<PathBuf>,
     /// Scenario; features are masked to it. Frames infer it from their IMUs when omitted.
     #[arg(long, value_enum)]
-    scenario: Option<ScenarioArg>,
+    scenario: Option<Scenario>,
     /// Convention of the recorded frames.
-    #[arg(long, value_enum, default_value = "openxr")]
-    convention: ConventionArg,
+    #[arg(long, value_enum, default_value_t = Convention::OpenXr)]
+    convention: Convention,
     /// Output .npz (pose6d, betas, joints, local_quats, global_quats, root_position).
     #[arg(long)]
     out: PathBuf,
@@ -147,21 +83,14 @@ struct KinematicsArgs {
 
 #[derive(clap::Args)]
 struct EvalArgs {
-    /// Model directory (model.onnx + manifest.json); defaults to the embedded open model.
-    #[arg(long)]
-    model: Option<PathBuf>,
-    /// Engine stepping the network; auto: native when the directory has weights.npz.
-    #[arg(long, value_enum, default_value_t = RuntimeArg::Auto)]
-    runtime: RuntimeArg,
-    /// Body model: SMPL-H model.npz or an open body .npz; defaults to the model's body.npz.
-    #[arg(long)]
-    body_model: Option<PathBuf>,
+    #[command(flatten)]
+    model: ModelArgs,
     /// Held-out clips: hmdposer-dataset/1 .npz files (docs/datasets.md); all clips count.
     #[arg(long, required = true, num_args = 1..)]
     data: Vec<PathBuf>,
-    /// Which sensor set to feed the network.
-    #[arg(long, value_enum, default_value = "all")]
-    scenario: EvalScenarioArg,
+    /// Which sensor set to feed the network; all: each in turn.
+    #[arg(long, default_value = "all", value_parser = named_or::<Scenario>("all"))]
+    scenario: NamedOr<Scenario>,
     /// Also write the numbers as JSON (the layout of tests/fixtures/eval/golden.json).
     #[arg(long)]
     json: Option<PathBuf>,
@@ -180,14 +109,6 @@ fn main() -> Result<()> {
     }
 }
 
-/// The model directory given, or the embedded default model, on the runtime asked for.
-fn load_model(dir: Option<&Path>, runtime: RuntimeArg) -> Result<Model> {
-    let label = dir.map_or(model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
-        d.display().to_string()
-    });
-    model::open_model(dir, runtime.chosen()).with_context(|| format!("loading model {label}"))
-}
-
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
 fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
     tokio::runtime::Builder::new_multi_thread()
@@ -195,25 +116,10 @@ fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
         .build()
 }
 
-fn load_body(explicit: Option<&Path>, model: &Model) -> Result<BodyModel> {
-    if let Some(path) = explicit {
-        return BodyModel::load(path)
-            .with_context(|| format!("loading body model {}", path.display()));
-    }
-    model
-        .dir()
-        .shipped_body()
-        .with_context(|| format!("loading the body model of {}", model.dir().label()))?
-        .context(
-            "the model directory ships no body.npz: pass --body-model (e.g. your SMPL-H model.npz)",
-        )
-}
-
 fn run_replay(args: ReplayArgs) -> Result<()> {
-    let model = load_model(args.model.as_deref(), args.runtime)?;
-    let body = load_body(args.body_model.as_deref(), &model)?;
+    let ModelAndBody { model, body, .. } = args.model.open()?;
     let mut worker = model.worker();
-    let scenario = args.scenario.map(Scenario::from);
+    let scenario = args.scenario;
     if let Some(path) = &args.features {
         let features: NdArray<f32> = read_npy(path)?;
         if features.shape.len() != 2 || features.shape[1] != FEATURE_LEN {
@@ -237,7 +143,7 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
             output: OutputSelection::everything_in_model_world(),
             ..SessionConfig::default()
         };
-        config.input.convention = args.convention.into();
+        config.input.convention = args.convention;
         let result = replay::replay_frames(&mut worker, &body, config, &frames)?;
         for r in &result.rejected {
             eprintln!("frame {}: rejected: {}", r.frame_index, r.error);
@@ -286,15 +192,15 @@ fn run_kinematics(args: KinematicsArgs) -> Result<()> {
 }
 
 fn run_eval(args: EvalArgs) -> Result<()> {
-    let model = load_model(args.model.as_deref(), args.runtime)?;
-    let body = load_body(args.body_model.as_deref(), &model)?;
+    let ModelAndBody { model, body, .. } = args.model.open()?;
     let mut clips = Vec::new();
     for path in &args.data {
         clips.extend(eval::read_clips(path)?);
     }
     let mut worker = model.worker();
     let mut reports = Vec::new();
-    for scenario in args.scenario.scenarios() {
+    let scenarios = args.scenario.0.map_or(Scenario::ALL.to_vec(), |s| vec![s]);
+    for scenario in scenarios {
         reports.push(eval::evaluate(&mut worker, &body, &clips, scenario)?);
     }
     let frames: usize = clips.iter().map(|c| c.frames()).sum();

@@ -233,7 +233,19 @@ impl<T: Read + Seek + Send> ArchiveSource for T {}
 pub struct Npz<'a> {
     /// The file, or the label standing in for it in error messages.
     path: PathBuf,
-    archive: npyz::npz::NpzArchive<Box<dyn ArchiveSource + 'a>>,
+    archive: zip::ZipArchive<Box<dyn ArchiveSource + 'a>>,
+}
+
+/// An array's member name inside an `.npz` (numpy's convention).
+fn member(name: &str) -> String {
+    format!("{name}.npy")
+}
+
+fn zip_err(path: &Path) -> impl Fn(zip::result::ZipError) -> NpyError + '_ {
+    move |e| NpyError::Io {
+        path: path.to_path_buf(),
+        source: io::Error::other(e),
+    }
 }
 
 impl Npz<'static> {
@@ -251,7 +263,7 @@ impl<'a> Npz<'a> {
     }
 
     fn from_source(path: PathBuf, source: Box<dyn ArchiveSource + 'a>) -> Result<Self, NpyError> {
-        let archive = npyz::npz::NpzArchive::new(source).map_err(io_err(&path))?;
+        let archive = zip::ZipArchive::new(source).map_err(zip_err(&path))?;
         Ok(Self { path, archive })
     }
 
@@ -260,24 +272,33 @@ impl<'a> Npz<'a> {
         &self.path
     }
 
+    fn array_names(&self) -> impl Iterator<Item = &str> {
+        self.archive
+            .file_names()
+            .filter_map(|n| n.strip_suffix(".npy"))
+    }
+
     pub fn names(&self) -> Vec<String> {
-        self.archive.array_names().map(str::to_string).collect()
+        self.array_names().map(str::to_string).collect()
     }
 
     pub fn contains(&self, name: &str) -> bool {
-        self.archive.array_names().any(|n| n == name)
+        self.array_names().any(|n| n == name)
     }
 
     pub fn read<T: Element>(&mut self, name: &str) -> Result<NdArray<T>, NpyError> {
         let path = self.path.clone();
-        let npy = self
-            .archive
-            .by_name(name)
-            .map_err(io_err(&path))?
-            .ok_or_else(|| NpyError::Missing {
-                path: path.clone(),
-                name: name.to_string(),
-            })?;
+        let file = match self.archive.by_name(&member(name)) {
+            Ok(file) => file,
+            Err(zip::result::ZipError::FileNotFound) => {
+                return Err(NpyError::Missing {
+                    path,
+                    name: name.to_string(),
+                })
+            }
+            Err(e) => return Err(zip_err(&path)(e)),
+        };
+        let npy = NpyFile::new(file).map_err(io_err(&path))?;
         decode(npy).map_err(|dtype| NpyError::DType {
             path,
             name: name.to_string(),
@@ -308,13 +329,14 @@ pub fn write_npy<T: npyz::AutoSerialize + Copy>(
 /// Writes several named arrays into one uncompressed `.npz` (readable by `numpy.load`).
 pub struct NpzOut {
     path: PathBuf,
-    writer: npyz::npz::NpzWriter<io::BufWriter<File>>,
+    writer: zip::ZipWriter<io::BufWriter<File>>,
 }
 
 impl NpzOut {
     pub fn create(path: impl AsRef<Path>) -> Result<Self, NpyError> {
         let path = path.as_ref().to_path_buf();
-        let writer = npyz::npz::NpzWriter::create(&path).map_err(io_err(&path))?;
+        let file = io::BufWriter::new(File::create(&path).map_err(io_err(&path))?);
+        let writer = zip::ZipWriter::new(file);
         Ok(Self { path, writer })
     }
 
@@ -328,12 +350,13 @@ impl NpzOut {
         let path = self.path.clone();
         let opts =
             zip::write::FileOptions::default().compression_method(zip::CompressionMethod::Stored);
-        let mut w = self
-            .writer
-            .array::<T>(name, opts)
-            .map_err(io_err(&path))?
+        self.writer
+            .start_file(member(name), opts)
+            .map_err(zip_err(&path))?;
+        let mut w = npyz::WriteOptions::<T>::new()
             .default_dtype()
             .shape(&shape)
+            .writer(&mut self.writer)
             .begin_nd()
             .map_err(io_err(&path))?;
         w.extend(data.iter().copied()).map_err(io_err(&path))?;
@@ -342,14 +365,7 @@ impl NpzOut {
 
     pub fn finish(mut self) -> Result<(), NpyError> {
         let path = self.path.clone();
-        self.writer
-            .zip_writer()
-            .finish()
-            .map(|_| ())
-            .map_err(|e| NpyError::Io {
-                path,
-                source: io::Error::other(e),
-            })
+        self.writer.finish().map(|_| ()).map_err(zip_err(&path))
     }
 }
 

@@ -79,15 +79,6 @@ impl Pose {
         ))
     }
 
-    /// Packs an already posed skeleton, in the model's world.
-    pub fn from_skeleton(
-        skeleton: &Skeleton,
-        pose6d: Option<[f32; POSE6D_LEN]>,
-        betas: [f32; NUM_BETAS],
-    ) -> Pose {
-        Self::from_skeleton_in(skeleton, pose6d, betas, Convention::ZUp)
-    }
-
     /// Packs an already posed skeleton with its world-frame parts in `convention`, converting
     /// the f64 values before the single rounding to f32.
     pub fn from_skeleton_in(

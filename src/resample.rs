@@ -3,9 +3,10 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use crate::frame::{ImuReading, Pose, ValidFrame};
+use crate::frame::{ImuReading, ValidFrame, WorldPose};
 
-/// The model's frame rate.
+/// The model's frame rate: 60 Hz, the only rate the network was trained at
+/// (`model::FRAME_RATE_HZ` is this number).
 pub const TICK_RATE_HZ: f64 = 60.0;
 /// Default longest interval between two samples that is still interpolated across.
 pub const DEFAULT_MAX_GAP_S: f64 = 0.25;
@@ -22,9 +23,9 @@ const UNSEEN_HAND_OFFSET: DVec3 = DVec3::new(0.2, 0.0, -0.6);
 /// held at their last known pose (see [`Resampler`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DevicePoses {
-    pub head: Pose,
-    pub left_hand: Pose,
-    pub right_hand: Pose,
+    pub head: WorldPose,
+    pub left_hand: WorldPose,
+    pub right_hand: WorldPose,
     pub left_leg: ImuReading,
     pub right_leg: ImuReading,
     pub pelvis: ImuReading,
@@ -205,7 +206,7 @@ fn complete(frame: &ValidFrame, previous: Option<DevicePoses>) -> DevicePoses {
 
 /// A hanging hand beside the head, upright and facing the head's heading; `side` is +1 for
 /// left, -1 for right.
-fn unseen_hand(head: &Pose, side: f64) -> Pose {
+fn unseen_hand(head: &WorldPose, side: f64) -> WorldPose {
     let horizontal = |v: DVec3| DVec3::new(v.x, v.y, 0.0).try_normalize();
     // Looking straight up or down leaves no heading in the gaze; the crown then points forward.
     let forward = horizontal(head.rotation * DVec3::Z)
@@ -213,14 +214,14 @@ fn unseen_hand(head: &Pose, side: f64) -> Pose {
         .unwrap_or(DVec3::Y);
     let left = DVec3::Z.cross(forward);
     let offset = UNSEEN_HAND_OFFSET;
-    Pose {
+    WorldPose {
         position: head.position + side * offset.x * left + offset.y * forward + offset.z * DVec3::Z,
         rotation: DQuat::from_mat3(&DMat3::from_cols(left, DVec3::Z, forward)),
     }
 }
 
 fn interpolate(a: &DevicePoses, b: &DevicePoses, alpha: f64) -> DevicePoses {
-    let pose = |a: &Pose, b: &Pose| Pose {
+    let pose = |a: &WorldPose, b: &WorldPose| WorldPose {
         position: a.position.lerp(b.position, alpha),
         rotation: a.rotation.slerp(b.rotation, alpha).normalize(),
     };

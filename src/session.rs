@@ -27,41 +27,47 @@ pub enum ScenarioChoice {
     Fixed(Scenario),
 }
 
-/// Which parts of a pose a client wants, and in which convention.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which optional parts each pose carries, and in which convention (local quaternions and the
+/// root position always): the start message's selection, the one the encoders read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OutputSelection {
-    pub local_quats: bool,
-    pub pose6d: bool,
-    pub global_quats: bool,
-    pub joints: bool,
-    pub betas: bool,
     /// Convention of joints, root position and global rotations; `None` = the input's.
     pub convention: Option<Convention>,
+    pub pose6d: bool,
+    pub global_rotations: bool,
+    pub joint_positions: bool,
+    pub betas: bool,
 }
 
-impl Default for OutputSelection {
-    fn default() -> Self {
-        OutputSelection {
-            local_quats: true,
-            pose6d: false,
-            global_quats: false,
-            joints: true,
-            betas: true,
-            convention: None,
-        }
+crate::named_enum! {
+    /// One optional part of a pose, as a client asks for it (`hmdposer client --include`).
+    pub enum OutputPart: "pose part" {
+        Pose6d = "pose6d",
+        GlobalRotations = "global",
+        JointPositions = "joints",
+        Betas = "betas",
     }
 }
 
 impl OutputSelection {
+    /// Selects `part` too.
+    pub fn include(&mut self, part: OutputPart) {
+        match part {
+            OutputPart::Pose6d => self.pose6d = true,
+            OutputPart::GlobalRotations => self.global_rotations = true,
+            OutputPart::JointPositions => self.joint_positions = true,
+            OutputPart::Betas => self.betas = true,
+        }
+    }
+
     /// Everything, in the model's own z-up world: what replay writes.
     pub fn everything_in_model_world() -> Self {
         OutputSelection {
-            local_quats: true,
-            pose6d: true,
-            global_quats: true,
-            joints: true,
-            betas: true,
             convention: Some(Convention::ZUp),
+            pose6d: true,
+            global_rotations: true,
+            joint_positions: true,
+            betas: true,
         }
     }
 }
@@ -273,10 +279,6 @@ impl Session {
                 q.meta
             })
             .collect()
-    }
-
-    pub fn state(&self) -> &LstmState {
-        &self.state
     }
 
     pub fn state_mut(&mut self) -> &mut LstmState {

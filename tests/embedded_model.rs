@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use hmdposer::body::BodyModel;
 use hmdposer::model::{
     default_body, default_model, default_model_dir, LstmState, Model, ModelDir, ModelError,
-    ModelParts, Runtime, StepRequest, DEFAULT_MODEL_LABEL, FEATURES_PER_FRAME,
+    ModelParts, StepRequest, DEFAULT_MODEL_LABEL, FEATURE_LEN,
 };
 use hmdposer::npy::Npz;
 
@@ -20,7 +20,7 @@ fn default_dir() -> PathBuf {
 fn features() -> Vec<f32> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/features/features.npz");
     let rows = Npz::open(path).unwrap().read::<f32>("hmd_3imu").unwrap();
-    rows.data[..12 * FEATURES_PER_FRAME].to_vec()
+    rows.data[..12 * FEATURE_LEN].to_vec()
 }
 
 /// Steps `features` one frame at a time from zero state, as the server does.
@@ -28,7 +28,7 @@ fn stream(model: &Model, features: &[f32]) -> (Vec<f32>, Vec<f32>, LstmState) {
     let mut worker = model.worker();
     let mut state = LstmState::zeros(model.state_len());
     let (mut pose6d, mut betas) = (Vec::new(), Vec::new());
-    for frame in features.chunks_exact(FEATURES_PER_FRAME) {
+    for frame in features.chunks_exact(FEATURE_LEN) {
         let out = worker
             .step(
                 1,
@@ -104,6 +104,7 @@ fn a_flipped_onnx_byte_fails_the_checksum() {
     );
 }
 
+#[cfg(feature = "tract")]
 #[test]
 fn truncated_onnx_with_a_matching_checksum_fails_in_tract() {
     use sha2::{Digest, Sha256};
@@ -114,8 +115,11 @@ fn truncated_onnx_with_a_matching_checksum_fails_in_tract() {
     let new_sha = hex::encode(Sha256::digest(&onnx));
     parts.manifest_json = Cow::Owned(parts.manifest_json.replace(&old_sha, &new_sha));
     parts.onnx = Cow::Owned(onnx);
-    let err =
-        Model::from_dir_with(ModelDir::from_parts(parts).unwrap(), Runtime::Tract).unwrap_err();
+    let err = Model::from_dir_with(
+        ModelDir::from_parts(parts).unwrap(),
+        hmdposer::model::Runtime::Tract,
+    )
+    .unwrap_err();
     assert!(
         matches!(&err, ModelError::Onnx { path, .. } if path == Path::new("<corrupt test>/model.onnx")),
         "{err}"

@@ -9,8 +9,8 @@ use hmdposer::features::Scenario;
 use hmdposer::model::{default_body, default_model};
 use hmdposer::npy::NpzOut;
 
-/// evaluate.py streams with onnxruntime and poses in float32 torch; this side streams with tract
-/// and poses in f64. Allowed difference per metric, in the table's units (deg, cm, cm/s,
+/// evaluate.py streams with onnxruntime and poses in float32 torch; this side streams with the
+/// native runtime and poses in f64. Allowed difference per metric, in the table's units (deg, cm, cm/s,
 /// 10^2 m/s^3): far below the 0.01 the tables print.
 const TOLERANCE: f64 = 1e-3;
 
@@ -38,7 +38,7 @@ fn metrics_match_evaluate_py() {
         golden["frames"].as_u64().unwrap()
     );
     let mut worker = model.worker();
-    for scenario in Scenario::ALL {
+    for &scenario in Scenario::ALL {
         let report = eval::evaluate(&mut worker, &body, &clips, scenario).unwrap();
         let expected: Metrics =
             serde_json::from_value(golden["metrics"][scenario.name()].clone()).unwrap();

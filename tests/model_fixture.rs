@@ -2,15 +2,13 @@
 //! tools/model): chunked stepping with carried state, batch padding, manifest/graph checks and
 //! the rule that nothing non-finite reaches an LSTM state.
 
-mod model_support;
-
 use std::fs;
 
-use model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
+use crate::model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
 
 use hmdposer::model::{
-    LstmState, Model, ModelDir, ModelError, Runtime, StepRequest, BETAS_PER_FRAME,
-    FEATURES_PER_FRAME, POSE6D_PER_FRAME,
+    LstmState, Model, ModelDir, ModelError, Runtime, StepRequest, FEATURE_LEN, NUM_BETAS,
+    POSE6D_LEN,
 };
 use hmdposer::npy::Npz;
 
@@ -31,10 +29,16 @@ fn golden_tolerance(runtime: Runtime, golden: &[f32]) -> f32 {
     }
 }
 
-/// Every behaviour below holds on every runtime; each test runs on each. native-bf16 joins
-/// where the CPU has AMX-BF16.
+/// Every behaviour below holds on every runtime; each test runs on each. tract joins in builds
+/// with the `tract` feature (`cargo test --workspace` has it), native-bf16 where the CPU has
+/// AMX-BF16.
 fn runtimes() -> Vec<Runtime> {
-    let mut all = vec![Runtime::Native, Runtime::Tract];
+    let mut all = vec![Runtime::Native];
+    if cfg!(feature = "tract") {
+        all.push(Runtime::Tract);
+    } else {
+        println!("tract not tested: built without the `tract` feature");
+    }
     match Model::load_with(fixture_dir(), Runtime::NativeBf16) {
         Ok(_) => all.push(Runtime::NativeBf16),
         Err(e @ ModelError::Unsupported { .. }) => println!("native-bf16 not tested here: {e}"),
@@ -69,7 +73,7 @@ fn golden(model: &Model) -> Golden {
     let mut npz = Npz::open(fixture_dir().join("golden.npz")).expect("golden.npz");
     let features = npz.read::<f32>("features").unwrap();
     features
-        .expect_shape("features", &[None, None, Some(FEATURES_PER_FRAME)])
+        .expect_shape("features", &[None, None, Some(FEATURE_LEN)])
         .unwrap();
     let (sequences, frames) = (features.shape[0], features.shape[1]);
     let state_len = model.state_len();
@@ -82,14 +86,8 @@ fn golden(model: &Model) -> Golden {
     Golden {
         sequences,
         frames,
-        pose6d: read(
-            "pose6d",
-            &[Some(sequences), Some(frames), Some(POSE6D_PER_FRAME)],
-        ),
-        betas: read(
-            "betas",
-            &[Some(sequences), Some(frames), Some(BETAS_PER_FRAME)],
-        ),
+        pose6d: read("pose6d", &[Some(sequences), Some(frames), Some(POSE6D_LEN)]),
+        betas: read("betas", &[Some(sequences), Some(frames), Some(NUM_BETAS)]),
         hn: read("hn", &[Some(sequences), Some(16), h]),
         cn: read("cn", &[Some(sequences), Some(16), h]),
         features: per_sequence(features.data, sequences),
@@ -167,7 +165,7 @@ fn run_batch(
         .iter_mut()
         .zip(sequences)
         .map(|(state, &s)| StepRequest {
-            features: &golden.features[s][..frames * FEATURES_PER_FRAME],
+            features: &golden.features[s][..frames * FEATURE_LEN],
             state,
         })
         .collect();
@@ -228,12 +226,12 @@ fn repeated_multi_frame_runs_start_from_the_given_state_on(runtime: Runtime) {
     let model = load(runtime);
     let golden = golden(&model);
     let frames = 4;
-    let features = &golden.features[0][..frames * FEATURES_PER_FRAME];
+    let features = &golden.features[0][..frames * FEATURE_LEN];
     let mut worker = model.worker();
     let mut run = |frames: usize| {
         let mut state = LstmState::zeros(model.state_len());
         let (mut pose6d, mut betas) = (Vec::new(), Vec::new());
-        for chunk in features.chunks_exact(frames * FEATURES_PER_FRAME) {
+        for chunk in features.chunks_exact(frames * FEATURE_LEN) {
             let mut request = [StepRequest {
                 features: chunk,
                 state: &mut state,
@@ -280,7 +278,7 @@ fn non_finite_input_is_rejected_and_state_kept_on(runtime: Runtime) {
     let golden = golden(&model);
     let mut worker = model.worker();
     let mut good = LstmState::zeros(model.state_len());
-    let features = &golden.features[0][..FEATURES_PER_FRAME];
+    let features = &golden.features[0][..FEATURE_LEN];
     worker
         .step(
             1,
@@ -338,7 +336,7 @@ fn non_finite_input_is_rejected_and_state_kept_on(runtime: Runtime) {
 
     // Finite but extreme inputs: the LayerNorms may or may not tame them. Either the step is
     // refused as non-finite and the state is untouched, or everything it produced is finite.
-    let huge = vec![f32::MAX; FEATURES_PER_FRAME];
+    let huge = vec![f32::MAX; FEATURE_LEN];
     let mut probe = good.clone();
     match worker.step(
         1,
@@ -386,7 +384,7 @@ fn request_lengths_are_validated_on(runtime: Runtime) {
     let model = load(runtime);
     let mut worker = model.worker();
     let mut state = LstmState::zeros(model.state_len());
-    let features = vec![0.0; 2 * FEATURES_PER_FRAME];
+    let features = vec![0.0; 2 * FEATURE_LEN];
     let err = worker
         .step(
             1,
@@ -420,6 +418,7 @@ fn request_lengths_are_validated_on(runtime: Runtime) {
 
 impl Scratch {
     /// Rewrites the ONNX bytes and records their new checksum, as a careless exporter would.
+    #[cfg(feature = "tract")]
     fn edit_onnx(&self, edit: impl FnOnce(&mut Vec<u8>)) {
         let path = self.0.join("model.onnx");
         let mut bytes = fs::read(&path).unwrap();
@@ -457,6 +456,7 @@ fn wrong_checksum_is_rejected() {
     assert_field(&scratch.load_error(), "onnx_sha256", "hashes to");
 }
 
+#[cfg(feature = "tract")]
 #[test]
 fn output_renamed_in_graph_is_rejected() {
     let scratch = Scratch::new("name");
@@ -485,6 +485,7 @@ fn output_renamed_in_manifest_is_rejected() {
     );
 }
 
+#[cfg(feature = "tract")]
 #[test]
 fn wrong_hidden_size_is_rejected_against_the_graph() {
     let scratch = Scratch::new("hidden");

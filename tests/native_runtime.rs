@@ -2,22 +2,21 @@
 //! tests/model_fixture.rs, which runs every case on each), its kernels against each other,
 //! and what it says about a weights file that is missing, tampered with or malformed.
 
-mod model_support;
-
 use std::fs;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
+use crate::model_support::{fixture_dir, max_abs_diff, run_chunked, Scratch};
 
 use hmdposer::model::native::{Kernel, NativeNetwork, NativeWorker};
 use hmdposer::model::{
     default_model_dir, LstmState, Model, ModelDir, ModelError, Runtime, StepOutput, StepRequest,
-    FEATURES_PER_FRAME,
+    FEATURE_LEN,
 };
 use hmdposer::npy::{Npz, NpzOut};
 
 /// Max abs difference allowed between the runtimes (float32, different summation orders).
+#[cfg(feature = "tract")]
 const RUNTIME_TOLERANCE: f32 = 1e-4;
 /// Max abs difference allowed between native-bf16 and native fp32 on the default model's
 /// outputs (6D rotation entries and betas); measured 3.4e-2.
@@ -38,11 +37,11 @@ fn stream(
     state_len: usize,
 ) -> Vec<Vec<f32>> {
     let features = golden_features();
-    let frames = features[0].len() / FEATURES_PER_FRAME;
+    let frames = features[0].len() / FEATURE_LEN;
     let mut states = vec![LstmState::zeros(state_len); features.len()];
     let mut per_frame = Vec::new();
     for t in 0..frames {
-        let range = t * FEATURES_PER_FRAME..(t + 1) * FEATURES_PER_FRAME;
+        let range = t * FEATURE_LEN..(t + 1) * FEATURE_LEN;
         let mut batch: Vec<StepRequest> = states
             .iter_mut()
             .zip(&features)
@@ -83,6 +82,7 @@ fn stream_model(model: &Model) -> Vec<Vec<f32>> {
     )
 }
 
+#[cfg(feature = "tract")]
 #[test]
 fn native_equals_tract_on_the_embedded_default_model() {
     let native = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
@@ -198,6 +198,7 @@ impl Scratch {
     }
 }
 
+#[cfg(feature = "tract")]
 #[test]
 fn a_directory_without_weights_runs_on_tract_and_native_says_why_not() {
     let scratch = Scratch::new("no-weights");
@@ -212,6 +213,30 @@ fn a_directory_without_weights_runs_on_tract_and_native_says_why_not() {
     let err = scratch.native_error();
     assert_eq!(err.manifest_field(), Some("weights"), "{err}");
     assert!(err.to_string().contains("add_weights.py"), "{err}");
+}
+
+/// Without the feature the directory still opens, and the runtime it would need says how to
+/// get it.
+#[cfg(not(feature = "tract"))]
+#[test]
+fn a_directory_without_weights_names_the_missing_feature() {
+    let scratch = Scratch::new("no-weights-no-tract");
+    scratch.edit_manifest(|m| {
+        m.as_object_mut().unwrap().remove("weights");
+    });
+    fs::remove_file(scratch.weights()).unwrap();
+    let err = Model::load(&scratch.0).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            ModelError::NotBuilt {
+                runtime: Runtime::Tract,
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert!(err.to_string().contains("--features tract"), "{err}");
 }
 
 #[test]
@@ -318,7 +343,7 @@ fn native_bf16_chunks_equal_single_steps_bit_for_bit() {
 fn assert_chunks_equal_single_steps(runtime: Runtime) {
     let model = Model::load_with(fixture_dir(), runtime).unwrap();
     let features = golden_features();
-    let frames = features[0].len() / FEATURES_PER_FRAME;
+    let frames = features[0].len() / FEATURE_LEN;
     let run = |chunks: &[usize]| run_chunked(&model, &features, chunks);
     let single = run(&vec![1; frames]);
     for chunks in [vec![frames], vec![5, 8, 3, 8], vec![2; frames / 2]] {

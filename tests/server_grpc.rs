@@ -1,13 +1,11 @@
 //! Whole-server test over gRPC: a session's poses equal replay's, model info, health and
 //! reflection, and semantically malformed messages are rejected without ending the session.
 
-mod server_support;
-
-use hmdposer::client::transport::WsEncoding;
-use hmdposer::service::proto as pb;
-use hmdposer::service::proto::pose_tracker_client::PoseTrackerClient;
-use hmdposer::service::wire::{self, JsonServerMessage};
-use server_support::*;
+use crate::server_support::*;
+use hmdposer::protocol::proto as pb;
+use hmdposer::protocol::proto::pose_tracker_client::PoseTrackerClient;
+use hmdposer::protocol::Encoding;
+use hmdposer::protocol::{self, JsonServerMessage};
 use tokio_stream::StreamExt;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -15,13 +13,8 @@ async fn grpc_session_matches_replay() {
     let server = TestServer::start(limits()).await;
     let frames = frames_90hz(270);
     let params = start_params();
-    let (poses, others, closed) = stream_session(
-        &server.grpc_url(),
-        WsEncoding::Json,
-        params.clone(),
-        &frames,
-    )
-    .await;
+    let (poses, others, closed) =
+        stream_session(&server.grpc_url(), Encoding::Json, params.clone(), &frames).await;
     assert!(
         matches!(others[0], JsonServerMessage::Accepted(_)),
         "{others:?}"
@@ -145,15 +138,15 @@ async fn grpc_rejects_bad_messages_and_continues() {
     use pb::client_message::Message as M;
     let frames = frames_90hz(30);
     // Between frames 10 and 11, so only the missing head is wrong with it.
-    let mut headless = wire::frame_to_proto(&frames[10]);
+    let mut headless = protocol::frame_to_proto(&frames[10]);
     headless.time_s += 0.5 / 90.0;
     headless.head = None;
     let mut messages = vec![pb::ClientMessage {
-        message: Some(M::Start(wire::start_to_proto(&start_params()))),
+        message: Some(M::Start(protocol::start_to_proto(&start_params()))),
     }];
     for (i, frame) in frames.iter().enumerate() {
         messages.push(pb::ClientMessage {
-            message: Some(M::Frame(wire::frame_to_proto(frame))),
+            message: Some(M::Frame(protocol::frame_to_proto(frame))),
         });
         if i == 10 {
             messages.push(pb::ClientMessage { message: None });
@@ -197,9 +190,9 @@ async fn first_message_must_be_start() {
         .await
         .unwrap();
     let frame = pb::ClientMessage {
-        message: Some(pb::client_message::Message::Frame(wire::frame_to_proto(
-            &frames_90hz(1)[0],
-        ))),
+        message: Some(pb::client_message::Message::Frame(
+            protocol::frame_to_proto(&frames_90hz(1)[0]),
+        )),
     };
     let status = client
         .track(tokio_stream::iter(vec![frame]))
@@ -226,13 +219,8 @@ async fn the_embedded_default_model_serves_with_no_files() {
     assert_eq!(info.body.unwrap().file, "body.npz");
 
     let frames = frames_90hz(90);
-    let (poses, _, closed) = stream_session(
-        &server.grpc_url(),
-        WsEncoding::Json,
-        start_params(),
-        &frames,
-    )
-    .await;
+    let (poses, _, closed) =
+        stream_session(&server.grpc_url(), Encoding::Json, start_params(), &frames).await;
     assert!(closed.contains("OK"), "{closed}");
     assert!(poses.len() >= 59, "{} poses", poses.len());
     // A standing user: the head joint sits at the measured head, the pelvis below it.

@@ -1,23 +1,22 @@
 //! Whole-server tests of session life: idle reaping, refusal at the session limit and when the
 //! batcher is saturated, clients vanishing mid-stream, and draining on shutdown.
 
-mod server_support;
-
 use std::time::Duration;
 
+use crate::server_support::*;
 use futures_util::{SinkExt, StreamExt};
-use hmdposer::client::transport::{self, Received, WsEncoding};
-use hmdposer::service::proto as pb;
-use hmdposer::service::proto::pose_tracker_client::PoseTrackerClient;
-use hmdposer::service::wire::{self, Inbound, JsonClientMessage, JsonServerMessage, NoticeKind};
-use server_support::*;
+use hmdposer::client::transport::{self, Received};
+use hmdposer::protocol::proto as pb;
+use hmdposer::protocol::proto::pose_tracker_client::PoseTrackerClient;
+use hmdposer::protocol::Encoding;
+use hmdposer::protocol::{self, Inbound, JsonClientMessage, JsonServerMessage, NoticeKind};
 use tokio_tungstenite::tungstenite::Message;
 
 fn start_message() -> pb::ClientMessage {
     pb::ClientMessage {
-        message: Some(pb::client_message::Message::Start(wire::start_to_proto(
-            &start_params(),
-        ))),
+        message: Some(pb::client_message::Message::Start(
+            protocol::start_to_proto(&start_params()),
+        )),
     }
 }
 
@@ -47,7 +46,7 @@ async fn ws_close_code(server: &TestServer) -> Option<u16> {
     let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url())
         .await
         .unwrap();
-    let start = JsonClientMessage::Start(wire::start_to_json(&start_params()));
+    let start = JsonClientMessage::Start(protocol::start_to_json(&start_params()));
     let start = Message::Text(serde_json::to_string(&start).unwrap().into());
     socket.send(start).await.unwrap();
     while let Some(Ok(message)) = socket.next().await {
@@ -118,7 +117,7 @@ async fn a_saturated_batcher_refuses_new_sessions() {
     let server = TestServer::start(limits).await;
     let (send, _replies) = open_grpc(&server).await.unwrap();
     for frame in frames_90hz(30) {
-        let frame = pb::client_message::Message::Frame(wire::frame_to_proto(&frame));
+        let frame = pb::client_message::Message::Frame(protocol::frame_to_proto(&frame));
         send.send(pb::ClientMessage {
             message: Some(frame),
         })
@@ -146,7 +145,7 @@ async fn vanished_clients_leak_nothing() {
         };
         clients.push(tokio::spawn(async move {
             let connection =
-                transport::connect(&url, WsEncoding::Protobuf, Inbound::Start(start_params()))
+                transport::connect(&url, Encoding::Protobuf, Inbound::Start(start_params()))
                     .await
                     .unwrap();
             for frame in frames_90hz(300) {

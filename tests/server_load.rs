@@ -2,10 +2,8 @@
 //! (asserted through the batch-size histogram in /metrics), each receiving its own ticks in
 //! order.
 
-mod server_support;
-
-use hmdposer::client::transport::WsEncoding;
-use server_support::*;
+use crate::server_support::*;
+use hmdposer::protocol::Encoding;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn sixty_four_sessions_share_batches() {
@@ -21,7 +19,7 @@ async fn sixty_four_sessions_share_batches() {
         };
         let frames = frames.clone();
         sessions.push(tokio::spawn(async move {
-            stream_session(&url, WsEncoding::Protobuf, start_params(), &frames).await
+            stream_session(&url, Encoding::Protobuf, start_params(), &frames).await
         }));
     }
     let expected = replay(&frames, &start_params());

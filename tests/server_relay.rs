@@ -2,16 +2,14 @@
 //! each, an error stays on its channel, channels are refused, reused and freed as the proto
 //! says, draining ends the stream, and a client that never reads is cut off.
 
-mod server_support;
-
 use std::time::Duration;
 
+use crate::server_support::*;
 use hmdposer::client::relay;
 use hmdposer::client::transport::Received;
-use hmdposer::service::proto as pb;
-use hmdposer::service::proto::pose_tracker_client::PoseTrackerClient;
-use hmdposer::service::wire::{self, Inbound, JsonServerMessage};
-use server_support::*;
+use hmdposer::protocol::proto as pb;
+use hmdposer::protocol::proto::pose_tracker_client::PoseTrackerClient;
+use hmdposer::protocol::{self, Inbound, JsonServerMessage};
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
@@ -105,7 +103,7 @@ impl RawRelay {
     }
 
     async fn start(&self, channel: u32) {
-        let start = wire::start_to_proto(&start_params());
+        let start = protocol::start_to_proto(&start_params());
         self.send(channel, pb::client_message::Message::Start(start))
             .await;
     }
@@ -162,7 +160,7 @@ async fn channels_are_refused_reused_and_freed() {
     use pb::client_message::Message;
     let server = TestServer::start(limits()).await;
     let mut relay = RawRelay::open(&server).await;
-    let frame = wire::frame_to_proto(&frames_90hz(1)[0]);
+    let frame = protocol::frame_to_proto(&frames_90hz(1)[0]);
 
     // No session on the channel yet: an error, and no session appears.
     relay.send(7, Message::Frame(frame)).await;
@@ -177,7 +175,7 @@ async fn channels_are_refused_reused_and_freed() {
     }
 
     // A start that fails validation closes its channel's attempt, as it fails a `Track` call.
-    let mut bad_start = wire::start_to_proto(&start_params());
+    let mut bad_start = protocol::start_to_proto(&start_params());
     bad_start.fixed_betas = vec![0.0; 3];
     relay.send(7, Message::Start(bad_start)).await;
     let refused_start = relay.next().await.unwrap();
@@ -258,7 +256,7 @@ async fn a_client_that_sends_but_never_reads_is_cut_off() {
     server.wait_metric("hmdposer_sessions_live", 1.0).await;
     // Each message on a channel without a session earns an error the client never reads;
     // past the relay's bound (16 384 queued) the server frees everything instead of queueing.
-    let frame = wire::frame_to_proto(&frames_90hz(1)[0]);
+    let frame = protocol::frame_to_proto(&frames_90hz(1)[0]);
     let spam = pb::RelayClientMessage {
         messages: (0..1000)
             .map(|_| pb::ChannelClientMessage {

@@ -2,12 +2,10 @@
 //! messages and invalid frames are answered with an error naming the problem, and the session
 //! continues; close codes.
 
-mod server_support;
-
+use crate::server_support::*;
 use futures_util::{SinkExt, StreamExt};
-use hmdposer::client::transport::WsEncoding;
-use hmdposer::service::wire::{self, JsonClientMessage, JsonServerMessage};
-use server_support::*;
+use hmdposer::protocol::Encoding;
+use hmdposer::protocol::{self, JsonClientMessage, JsonServerMessage};
 use tokio_tungstenite::tungstenite::Message;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -17,7 +15,7 @@ async fn json_and_binary_sessions_match_replay() {
     let params = start_params();
     let expected = replay(&frames, &params);
     assert!(expected.len() >= 159, "{} ticks", expected.len());
-    for encoding in [WsEncoding::Json, WsEncoding::Protobuf] {
+    for encoding in [Encoding::Json, Encoding::Protobuf] {
         let (poses, others, closed) =
             stream_session(&server.ws_url(), encoding, params.clone(), &frames).await;
         assert!(
@@ -53,7 +51,7 @@ async fn malformed_messages_get_errors_and_the_session_continues() {
     let (mut socket, _) = tokio_tungstenite::connect_async(server.ws_url())
         .await
         .unwrap();
-    let start = JsonClientMessage::Start(wire::start_to_json(&start_params()));
+    let start = JsonClientMessage::Start(protocol::start_to_json(&start_params()));
     socket.send(text(&start)).await.unwrap();
     assert!(matches!(
         next_json(&mut socket).await,
@@ -139,7 +137,7 @@ async fn first_message_must_be_start_close_1008() {
 async fn calibration_is_answered_in_order_and_the_session_continues() {
     use hmdposer::calibration::Calibration;
     use hmdposer::client::transport::Received;
-    use hmdposer::service::wire::{Inbound, NoticeKind};
+    use hmdposer::protocol::{Inbound, NoticeKind};
 
     let server = TestServer::start(limits()).await;
     let mut connection = open_ws_json(&server).await;

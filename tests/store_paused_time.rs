@@ -3,20 +3,17 @@
 //! session limit refuses with the overload error. No sockets: the store's handle is the API
 //! both front ends use.
 
-mod server_support;
-
 use std::sync::Arc;
 use std::time::Duration;
 
+use crate::server_support::*;
 use hmdposer::body::BodyModel;
 use hmdposer::model::Model;
-use hmdposer::service::engine;
-use hmdposer::service::error::ServiceError;
+use hmdposer::protocol::error::ServiceError;
+use hmdposer::protocol::{Closing, Inbound, ModelInfo, NoticeKind, Outbound};
 use hmdposer::service::metrics::{Metrics, Reason};
 use hmdposer::service::store::{self, StoreHandle, StoreParts, OUTBOUND_CAPACITY};
-use hmdposer::service::wire::{Closing, Inbound, NoticeKind, Outbound};
 use hmdposer::service::Readiness;
-use server_support::*;
 use tokio::sync::mpsc;
 
 const IDLE: Duration = Duration::from_secs(30);
@@ -24,7 +21,7 @@ const IDLE: Duration = Duration::from_secs(30);
 fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
     let model = Model::load(model_dir()).expect("fixture model loads");
     let body = BodyModel::load(body_model()).expect("fixture body loads");
-    let model_info = Arc::new(engine::model_info(&model, &body, "smplh_model.npz"));
+    let model_info = Arc::new(ModelInfo::new(&model, &body, "smplh_model.npz"));
     let metrics = Arc::new(Metrics::new(&model_info));
     let mut limits = limits();
     limits.idle_timeout = IDLE;
@@ -35,7 +32,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
         model_info,
         body: Arc::new(body),
         metrics: Arc::clone(&metrics),
-        readiness: Arc::new(Readiness::new()),
+        readiness: Arc::new(Readiness::new(1)),
     })
     .expect("store starts");
     (handle, metrics)

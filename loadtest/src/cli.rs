@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;
 
-use hmdposer::client::transport::WsEncoding;
+use hmdposer::protocol::Encoding;
 
 use crate::error::{arg_error, LoadtestError};
 use crate::model_bench::ModelBenchSpec;
@@ -240,7 +240,7 @@ fn count(flag: &'static str, value: usize, max: usize) -> Result<usize, Loadtest
 /// The sessions' destination: a URL, and the in-process server behind it if one was started.
 pub struct Target {
     pub url: String,
-    pub encoding: WsEncoding,
+    pub encoding: Encoding,
     pub metrics: Option<MetricsSource>,
     pub server: Option<InProcessServer>,
 }
@@ -274,9 +274,9 @@ impl TargetArgs {
     /// Checks the URL (loopback unless allowed) or starts the in-process server.
     pub async fn open(&self) -> Result<Target, LoadtestError> {
         let encoding = if self.binary {
-            WsEncoding::Protobuf
+            Encoding::Protobuf
         } else {
-            WsEncoding::Json
+            Encoding::Json
         };
         match (&self.url, self.serving()) {
             (_, true) => {

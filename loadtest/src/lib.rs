@@ -1,5 +1,6 @@
 //! hmdposer-loadtest: real-time load on the streaming service (sessions paced at the device
-//! rate, measured send->pose) and a tract-versus-onnxruntime model benchmark.
+//! rate, measured send->pose) and a model benchmark of every runtime (native, native-bf16,
+//! tract) beside onnxruntime.
 
 pub mod cli;
 pub mod error;

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use hmdposer::model::{LstmState, Model, ModelDir, Runtime, StepRequest, FEATURES_PER_FRAME};
+use hmdposer::model::{LstmState, Model, ModelDir, Runtime, StepRequest, FEATURE_LEN};
 use serde::{Deserialize, Serialize};
 
 use crate::error::LoadtestError;
@@ -64,7 +64,7 @@ pub struct ModelBenchReport {
 fn features(batch: usize, frames: usize) -> Vec<Vec<f32>> {
     (0..batch)
         .map(|b| {
-            (0..frames * FEATURES_PER_FRAME)
+            (0..frames * FEATURE_LEN)
                 .map(|i| ((b * 7919 + i) as f32 * 0.013).sin() * 0.5)
                 .collect()
         })

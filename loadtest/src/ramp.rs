@@ -172,7 +172,7 @@ mod tests {
         let spec = RampSpec {
             load: crate::run::LoadSpec {
                 url: String::new(),
-                encoding: hmdposer::client::transport::WsEncoding::Json,
+                encoding: hmdposer::protocol::Encoding::Json,
                 sessions: 0,
                 duration: Duration::from_secs(1),
                 rate_hz: 90.0,

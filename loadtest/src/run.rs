@@ -7,8 +7,9 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use hmdposer::client::demo::demo_frames;
-use hmdposer::client::transport::{Connection, WsEncoding};
+use hmdposer::client::transport::Connection;
 use hmdposer::frame::Frame;
+use hmdposer::protocol::Encoding;
 use serde::Serialize;
 use tokio::time::Instant;
 
@@ -39,7 +40,7 @@ pub fn load_motion(recording: Option<&Path>, rate_hz: f64) -> Result<Vec<Frame>,
 #[derive(Debug, Clone)]
 pub struct LoadSpec {
     pub url: String,
-    pub encoding: WsEncoding,
+    pub encoding: Encoding,
     pub sessions: usize,
     pub duration: Duration,
     pub rate_hz: f64,
@@ -86,8 +87,8 @@ impl LoadSpec {
         match (self.url.starts_with("grpc://"), self.encoding) {
             (true, _) if self.per_stream > 1 => "grpc-relay",
             (true, _) => "grpc",
-            (false, WsEncoding::Json) => "ws-json",
-            (false, WsEncoding::Protobuf) => "ws-protobuf",
+            (false, Encoding::Json) => "ws-json",
+            (false, Encoding::Protobuf) => "ws-protobuf",
         }
     }
 }
@@ -395,7 +396,7 @@ mod tests {
     fn plans_spread_phase_and_motion() {
         let spec = LoadSpec {
             url: "grpc://127.0.0.1:1".into(),
-            encoding: WsEncoding::Json,
+            encoding: Encoding::Json,
             sessions: 4,
             duration: Duration::from_secs(2),
             rate_hz: 90.0,

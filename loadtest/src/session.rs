@@ -6,17 +6,19 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use hmdposer::client::relay::Relay;
-use hmdposer::client::transport::{self, Connection, Received, WsEncoding};
+use hmdposer::client::transport::{self, Connection, Received};
 use hmdposer::convention::Convention;
 use hmdposer::frame::Frame;
-use hmdposer::service::wire::{Inbound, JsonPose, JsonServerMessage, OutputSpec, StartParams};
+use hmdposer::protocol::Encoding;
+use hmdposer::protocol::{Inbound, JsonPose, JsonServerMessage, StartParams};
+use hmdposer::session::OutputSelection;
 use serde::Serialize;
 use tokio::time::Instant;
 
 use crate::stats::{achieved_rate_hz, expected_ticks, mean, LatencySummary};
 
 /// The model's tick rate: what every session should receive.
-pub const TICK_RATE_HZ: f64 = 60.0;
+pub use hmdposer::resample::TICK_RATE_HZ;
 /// Longest a connection and its acceptance may take.
 const CONNECT_TIMEOUT: Duration = Duration::from_secs(10);
 /// How long after its last frame a session may take to deliver the remaining poses and close.
@@ -31,7 +33,7 @@ const UNSENT: u64 = u64::MAX;
 pub struct SessionPlan {
     pub index: usize,
     pub url: String,
-    pub encoding: WsEncoding,
+    pub encoding: Encoding,
     pub rate_hz: f64,
     /// Frames to send, one per device period.
     pub frames: usize,
@@ -53,9 +55,9 @@ impl SessionPlan {
             expected_input_rate_hz: self.rate_hz,
             // Joint positions are what avatar clients consume; the optional 6D and global
             // rotations would only inflate the messages.
-            output: OutputSpec {
+            output: OutputSelection {
                 joint_positions: true,
-                ..OutputSpec::default()
+                ..OutputSelection::default()
             },
             fixed_betas: None,
             client_session_id: format!("loadtest-{}", self.index),

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
-use hmdposer::client::transport::WsEncoding;
+use hmdposer::protocol::Encoding;
 use hmdposer_loadtest::ramp::{run_ramp, RampSpec};
 use hmdposer_loadtest::run::{load_motion, run_load, LoadSpec, MetricsSource, RunReport};
 use hmdposer_loadtest::server::{Endpoint, InProcessServer, ServerKnobs};
@@ -27,7 +27,7 @@ async fn fixture_server() -> InProcessServer {
         .expect("the fixture server starts")
 }
 
-fn spec(url: String, encoding: WsEncoding, sessions: usize, seconds: f64) -> LoadSpec {
+fn spec(url: String, encoding: Encoding, sessions: usize, seconds: f64) -> LoadSpec {
     LoadSpec {
         url,
         encoding,
@@ -84,9 +84,9 @@ fn assert_real_time(report: &RunReport) {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn sessions_keep_sixty_hertz_over_every_transport() {
     let server = fixture_server().await;
-    let grpc = spec(server.url(Endpoint::Grpc), WsEncoding::Json, 3, 2.0);
-    let ws_json = spec(server.url(Endpoint::Ws), WsEncoding::Json, 2, 2.0);
-    let ws_binary = spec(server.url(Endpoint::Ws), WsEncoding::Protobuf, 2, 2.0);
+    let grpc = spec(server.url(Endpoint::Grpc), Encoding::Json, 3, 2.0);
+    let ws_json = spec(server.url(Endpoint::Ws), Encoding::Json, 2, 2.0);
+    let ws_binary = spec(server.url(Endpoint::Ws), Encoding::Protobuf, 2, 2.0);
     // Two TrackMany streams of two sessions each.
     let relayed = LoadSpec {
         per_stream: 2,
@@ -94,7 +94,7 @@ async fn sessions_keep_sixty_hertz_over_every_transport() {
             http: server.http,
             in_process: true,
         }),
-        ..spec(server.url(Endpoint::Grpc), WsEncoding::Json, 4, 2.0)
+        ..spec(server.url(Endpoint::Grpc), Encoding::Json, 4, 2.0)
     };
     // All four loads at once: eleven sessions on one server, four transports.
     let (grpc, ws_json, ws_binary, relayed) = tokio::join!(
@@ -135,7 +135,7 @@ async fn refused_sessions_are_counted_not_fatal() {
     let server = InProcessServer::start(Some(&fixtures().join("model-tiny")), &knobs)
         .await
         .unwrap();
-    let report = run_load(&spec(server.url(Endpoint::Grpc), WsEncoding::Json, 3, 1.0)).await;
+    let report = run_load(&spec(server.url(Endpoint::Grpc), Encoding::Json, 3, 1.0)).await;
     let a = &report.aggregate;
     assert_eq!(
         (a.sessions_streamed, a.sessions_refused),
@@ -152,7 +152,7 @@ async fn refused_sessions_are_counted_not_fatal() {
 async fn ramp_reports_each_step_and_plots_it() {
     let server = fixture_server().await;
     let ramp = RampSpec {
-        load: spec(server.url(Endpoint::Ws), WsEncoding::Protobuf, 1, 1.0),
+        load: spec(server.url(Endpoint::Ws), Encoding::Protobuf, 1, 1.0),
         start: 1,
         step: 1,
         max: 2,

@@ -165,12 +165,6 @@ impl BodyModel {
         smplh::read(&mut npz).map_err(|e| e.in_file(npz.path()))
     }
 
-    /// Loads the project's open body file (see docs/body-models.md).
-    pub fn from_open_body_npz(path: impl AsRef<Path>) -> Result<Self, BodyModelError> {
-        let mut npz = Npz::open(path)?;
-        open_body::read(&mut npz).map_err(|e| e.in_file(npz.path()))
-    }
-
     fn from_either(npz: &mut Npz) -> Result<Self, BodyModelError> {
         let read = if npz.contains("format") || npz.contains("joint_shapedirs") {
             open_body::read(npz)

@@ -11,12 +11,12 @@ use std::time::Duration;
 
 use tokio::time::Instant;
 
+use crate::convention::{AccelerationInput, Convention};
+use crate::features::Scenario;
 use crate::frame::Frame;
-use crate::service::wire::{
-    self, parse_acceleration, parse_convention, parse_scenario, Inbound, JsonServerMessage,
-    OutputSpec, StartParams,
-};
-use transport::{Received, WsEncoding};
+use crate::protocol::{self, Encoding, Inbound, JsonServerMessage, StartParams};
+use crate::session::{OutputPart, OutputSelection};
+use transport::Received;
 
 /// `hmdposer client`: stream frames to a server and receive poses.
 #[derive(Debug, Clone, clap::Args)]
@@ -54,26 +54,26 @@ pub struct ClientArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
 
-    /// Scenario: hmd, hmd-2imu or hmd-3imu. Default: inferred from the first frame.
-    #[arg(long)]
-    pub scenario: Option<String>,
+    /// Scenario. Default: inferred from the first frame.
+    #[arg(long, value_enum)]
+    pub scenario: Option<Scenario>,
 
-    /// Convention of the frames: openxr, unity or zup.
-    #[arg(long, default_value = "openxr")]
-    pub input_convention: String,
+    /// Convention of the frames.
+    #[arg(long, value_enum, default_value_t = Convention::OpenXr)]
+    pub input_convention: Convention,
 
     /// What the frames' IMU accelerations hold: specific-force (raw accelerometer output) or
     /// world-linear (gravity removed, world frame).
-    #[arg(long, default_value = "specific-force")]
-    pub acceleration_input: String,
+    #[arg(long, value_enum, default_value_t = AccelerationInput::SpecificForce)]
+    pub acceleration_input: AccelerationInput,
 
     /// Convention of the poses. Default: the input convention.
-    #[arg(long)]
-    pub output_convention: Option<String>,
+    #[arg(long, value_enum)]
+    pub output_convention: Option<Convention>,
 
-    /// Optional pose parts to request, comma-separated: pose6d, global, joints, betas.
-    #[arg(long, value_delimiter = ',', default_value = "joints")]
-    pub include: Vec<String>,
+    /// Optional pose parts to request, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "joints")]
+    pub include: Vec<OutputPart>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -102,51 +102,23 @@ fn arg_error(flag: &'static str, message: impl Into<String>) -> ClientError {
 }
 
 impl ClientArgs {
-    fn start_params(&self) -> Result<StartParams, ClientError> {
-        let scenario = match &self.scenario {
-            None => None,
-            Some(name) => Some(
-                parse_scenario(name)
-                    .ok_or_else(|| arg_error("scenario", format!("unknown scenario {name:?}")))?,
-            ),
+    fn start_params(&self) -> StartParams {
+        let mut output = OutputSelection {
+            convention: self.output_convention,
+            ..OutputSelection::default()
         };
-        let convention = |flag, name: &str| {
-            parse_convention(name)
-                .ok_or_else(|| arg_error(flag, format!("unknown convention {name:?}")))
-        };
-        let mut output = OutputSpec {
-            convention: self
-                .output_convention
-                .as_deref()
-                .map(|c| convention("output-convention", c))
-                .transpose()?,
-            ..OutputSpec::default()
-        };
-        for part in &self.include {
-            match part.as_str() {
-                "pose6d" => output.pose6d = true,
-                "global" => output.global_rotations = true,
-                "joints" => output.joint_positions = true,
-                "betas" => output.betas = true,
-                "" => {}
-                other => return Err(arg_error("include", format!("unknown part {other:?}"))),
-            }
+        for &part in &self.include {
+            output.include(part);
         }
-        let acceleration_input = parse_acceleration(&self.acceleration_input).ok_or_else(|| {
-            arg_error(
-                "acceleration-input",
-                format!("unknown value {:?}", self.acceleration_input),
-            )
-        })?;
-        Ok(StartParams {
-            scenario,
-            input_convention: convention("input-convention", &self.input_convention)?,
-            acceleration_input,
+        StartParams {
+            scenario: self.scenario,
+            input_convention: self.input_convention,
+            acceleration_input: self.acceleration_input,
             expected_input_rate_hz: self.rate_hz,
             output,
             fixed_betas: None,
             client_session_id: String::new(),
-        })
+        }
     }
 
     fn frames(&self) -> Result<Vec<Frame>, ClientError> {
@@ -178,12 +150,12 @@ pub struct Summary {
 
 /// Runs `hmdposer client`; poses go to `--out` or standard output, progress to standard error.
 pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
-    let start = args.start_params()?;
+    let start = args.start_params();
     let frames = args.frames()?;
     let encoding = if args.binary {
-        WsEncoding::Protobuf
+        Encoding::Protobuf
     } else {
-        WsEncoding::Json
+        Encoding::Json
     };
     let mut sink: Box<dyn Write + Send> = match &args.out {
         Some(path) => Box::new(std::io::BufWriter::new(
@@ -277,4 +249,4 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
 }
 
 /// The JSON mirror of a pose, as the client writes it (re-exported for tests and tools).
-pub use wire::JsonPose;
+pub use protocol::JsonPose;

@@ -9,11 +9,11 @@ use std::sync::{Arc, Mutex};
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
-use crate::service::proto as pb;
-use crate::service::proto::pose_tracker_client::PoseTrackerClient;
-use crate::service::wire::Inbound;
+use crate::protocol::proto as pb;
+use crate::protocol::proto::pose_tracker_client::PoseTrackerClient;
+use crate::protocol::{client_message_to_proto, error_code_name, server_message_to_json, Inbound};
 
-use super::transport::{from_proto, to_proto, Connection, Received, TransportError, CHANNEL};
+use super::transport::{Connection, Received, TransportError, CHANNEL};
 
 /// Most channel messages packed into one `RelayClientMessage`.
 const MAX_PACKED: usize = 1024;
@@ -44,7 +44,7 @@ pub async fn connect(url: &str) -> Result<Relay, TransportError> {
                 .drain(..)
                 .map(|(channel, message)| pb::ChannelClientMessage {
                     channel,
-                    message: Some(to_proto(message)),
+                    message: Some(client_message_to_proto(message)),
                 })
                 .collect();
             if packed_tx
@@ -120,7 +120,7 @@ async fn route_incoming(mut incoming: tonic::Streaming<pb::RelayServerMessage>, 
         };
         for relayed in packed.messages {
             let (received, last) = match relayed.body {
-                Some(Body::Message(message)) => match from_proto(message) {
+                Some(Body::Message(message)) => match server_message_to_json(message) {
                     Some(json) => (Received::Message(json), false),
                     None => continue,
                 },
@@ -152,11 +152,10 @@ async fn route_incoming(mut incoming: tonic::Streaming<pb::RelayServerMessage>, 
 fn closed_text(closed: &pb::ChannelClosed) -> String {
     match &closed.error {
         None => format!("channel closed (OK): {}", closed.reason),
-        Some(error) => {
-            let code = pb::ErrorCode::try_from(error.code)
-                .map(|c| c.as_str_name().to_owned())
-                .unwrap_or_else(|_| error.code.to_string());
-            format!("channel closed: {code}: {}", error.message)
-        }
+        Some(error) => format!(
+            "channel closed: {}: {}",
+            error_code_name(error.code),
+            error.message
+        ),
     }
 }

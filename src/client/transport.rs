@@ -2,15 +2,16 @@
 //! pair of channels (client messages out, decoded server messages in).
 
 use futures_util::{SinkExt, StreamExt};
-use prost::Message as _;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_tungstenite::tungstenite::Message;
 
-use crate::service::proto as pb;
-use crate::service::proto::pose_tracker_client::PoseTrackerClient;
-use crate::service::wire::{self, Inbound, JsonClientMessage, JsonError, JsonServerMessage};
+use crate::protocol::proto::pose_tracker_client::PoseTrackerClient;
+use crate::protocol::{
+    client_message_to_proto, server_message_to_json, Encoded, Encoding, Inbound, JsonServerMessage,
+    Payload,
+};
 
 /// What the client hears from the server, whatever the transport.
 // Each value is moved once through a channel; boxing would cost an allocation per pose.
@@ -42,72 +43,12 @@ pub enum TransportError {
     RelayClosed,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WsEncoding {
-    Json,
-    Protobuf,
-}
-
 pub(super) const CHANNEL: usize = 256;
-
-pub(super) fn to_proto(message: Inbound) -> pb::ClientMessage {
-    use pb::client_message::Message as M;
-    pb::ClientMessage {
-        message: Some(match message {
-            Inbound::Start(params) => M::Start(wire::start_to_proto(&params)),
-            Inbound::Frame(frame) => M::Frame(wire::frame_to_proto(&frame)),
-            Inbound::Calibrate(c) => M::Calibrate(wire::calibration_to_proto(&c)),
-            Inbound::End => M::End(pb::End {}),
-        }),
-    }
-}
-
-fn to_json(message: Inbound) -> JsonClientMessage {
-    match message {
-        Inbound::Start(params) => JsonClientMessage::Start(wire::start_to_json(&params)),
-        Inbound::Frame(frame) => JsonClientMessage::Frame(frame),
-        Inbound::Calibrate(c) => JsonClientMessage::Calibrate(wire::calibration_to_json(&c)),
-        Inbound::End => JsonClientMessage::End {},
-    }
-}
-
-/// Decodes a protobuf server message into the JSON mirror the client prints.
-pub(super) fn from_proto(message: pb::ServerMessage) -> Option<JsonServerMessage> {
-    use pb::server_message::Message as M;
-    Some(match message.message? {
-        M::Accepted(a) => JsonServerMessage::Accepted(wire::JsonAccepted {
-            session_id: a.session_id,
-            client_session_id: a.client_session_id,
-            scenario: wire::scenario_from_proto_name(a.scenario),
-            model: wire::model_info_from_proto(a.model.unwrap_or_default()),
-        }),
-        M::Pose(p) => JsonServerMessage::Pose(wire::pose_json_from_proto(p)),
-        M::Error(e) => JsonServerMessage::Error(JsonError {
-            code: pb::ErrorCode::try_from(e.code)
-                .map(|c| {
-                    c.as_str_name()
-                        .trim_start_matches("ERROR_CODE_")
-                        .to_lowercase()
-                })
-                .unwrap_or_else(|_| e.code.to_string()),
-            message: e.message,
-            field: (!e.field.is_empty()).then_some(e.field),
-        }),
-        M::Notice(n) => JsonServerMessage::Notice(wire::JsonNotice {
-            kind: match pb::NoticeKind::try_from(n.kind) {
-                Ok(pb::NoticeKind::IdleTimeout) => wire::NoticeKind::IdleTimeout,
-                Ok(pb::NoticeKind::Calibrated) => wire::NoticeKind::Calibrated,
-                _ => wire::NoticeKind::Draining,
-            },
-            message: n.message,
-        }),
-    })
-}
 
 /// Opens a session stream to `url` and sends `start` as its first message.
 pub async fn connect(
     url: &str,
-    encoding: WsEncoding,
+    encoding: Encoding,
     start: Inbound,
 ) -> Result<Connection, TransportError> {
     if let Some(rest) = url.strip_prefix("grpc://") {
@@ -124,12 +65,16 @@ async fn connect_grpc(endpoint: String, start: Inbound) -> Result<Connection, Tr
     let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
     let (proto_tx, proto_rx) = mpsc::channel(CHANNEL);
     proto_tx
-        .send(to_proto(start))
+        .send(client_message_to_proto(start))
         .await
         .expect("the receiver is alive");
     tokio::spawn(async move {
         while let Some(message) = outgoing.recv().await {
-            if proto_tx.send(to_proto(message)).await.is_err() {
+            if proto_tx
+                .send(client_message_to_proto(message))
+                .await
+                .is_err()
+            {
                 return;
             }
         }
@@ -148,7 +93,7 @@ async fn connect_grpc(endpoint: String, start: Inbound) -> Result<Connection, Tr
             };
             match next {
                 Ok(Some(message)) => {
-                    if let Some(json) = from_proto(message) {
+                    if let Some(json) = server_message_to_json(message) {
                         if received_tx.send(Received::Message(json)).await.is_err() {
                             return;
                         }
@@ -165,19 +110,15 @@ async fn connect_grpc(endpoint: String, start: Inbound) -> Result<Connection, Tr
 
 async fn connect_ws(
     url: &str,
-    encoding: WsEncoding,
+    encoding: Encoding,
     start: Inbound,
 ) -> Result<Connection, TransportError> {
     let (socket, _response) = tokio_tungstenite::connect_async(url).await?;
     let (mut sink, mut stream) = socket.split();
     let (send, mut outgoing) = mpsc::channel::<Inbound>(CHANNEL);
-    let encode = move |message: Inbound| match encoding {
-        WsEncoding::Json => Message::Text(
-            serde_json::to_string(&to_json(message))
-                .expect("client messages serialise")
-                .into(),
-        ),
-        WsEncoding::Protobuf => Message::Binary(to_proto(message).encode_to_vec().into()),
+    let encode = move |message: Inbound| match encoding.encode_client(message) {
+        Encoded::Text(text) => Message::Text(text.into()),
+        Encoded::Binary(bytes) => Message::Binary(bytes.into()),
     };
     sink.send(encode(start)).await?;
     tokio::spawn(async move {
@@ -203,12 +144,8 @@ async fn connect_ws(
                 Some(Ok(message)) => message,
             };
             let decoded = match message {
-                Message::Text(text) => {
-                    serde_json::from_str::<JsonServerMessage>(text.as_str()).ok()
-                }
-                Message::Binary(bytes) => pb::ServerMessage::decode(bytes.as_ref())
-                    .ok()
-                    .and_then(from_proto),
+                Message::Text(text) => Encoding::decode_server(Payload::Text(text.as_str())),
+                Message::Binary(bytes) => Encoding::decode_server(Payload::Binary(&bytes)),
                 Message::Close(frame) => {
                     break match frame {
                         Some(f) => format!("closed {} {}", u16::from(f.code), f.reason.as_str()),

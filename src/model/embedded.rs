@@ -8,7 +8,7 @@ use crate::body::{BodyModel, BodyModelError};
 
 use super::{Model, ModelDir, ModelError, ModelParts, Runtime};
 
-/// What errors and `/info` call the embedded model in place of a directory path.
+/// What errors and `/v1/model` call the embedded model in place of a directory path.
 pub const DEFAULT_MODEL_LABEL: &str = "<embedded default>";
 
 const MANIFEST: &str = include_str!(concat!(
@@ -55,6 +55,69 @@ pub fn open_model(dir: Option<&Path>, runtime: Option<Runtime>) -> Result<Model,
     };
     let runtime = runtime.unwrap_or_else(|| Runtime::preferred(&dir));
     Model::from_dir_with(dir, runtime)
+}
+
+/// A model with the body model its joints are computed on.
+#[derive(Debug)]
+pub struct ModelAndBody {
+    pub model: Model,
+    pub body: BodyModel,
+    /// The body file's path, or the embedded body's label.
+    pub body_label: String,
+}
+
+/// Why a model or its body could not be opened; each names what was being opened.
+#[derive(Debug, thiserror::Error)]
+pub enum OpenError {
+    #[error("loading the model {label}: {source}")]
+    Model { label: String, source: ModelError },
+    #[error("loading the body model {label}: {source}")]
+    Body {
+        label: String,
+        source: BodyModelError,
+    },
+    #[error(
+        "the model {0} ships no body model: pass --body-model (HMDPOSER_BODY_MODEL), an SMPL-H \
+         model.npz or an open body .npz"
+    )]
+    NoBodyModel(String),
+}
+
+/// `open_model`, then the body: the file given, or the one the model ships.
+pub fn open_model_and_body(
+    dir: Option<&Path>,
+    runtime: Option<Runtime>,
+    body: Option<&Path>,
+) -> Result<ModelAndBody, OpenError> {
+    let model = open_model(dir, runtime).map_err(|source| OpenError::Model {
+        label: dir.map_or(DEFAULT_MODEL_LABEL.to_owned(), |d| d.display().to_string()),
+        source,
+    })?;
+    let (body, body_label) = match body {
+        Some(path) => {
+            let label = path.display().to_string();
+            match BodyModel::load(path) {
+                Ok(body) => (body, label),
+                Err(source) => return Err(OpenError::Body { label, source }),
+            }
+        }
+        None => {
+            let label = model
+                .dir()
+                .body_model_path()
+                .map_or_else(|| model.dir().label(), |p| p.display().to_string());
+            match model.dir().shipped_body() {
+                Ok(Some(body)) => (body, label),
+                Ok(None) => return Err(OpenError::NoBodyModel(model.dir().label())),
+                Err(source) => return Err(OpenError::Body { label, source }),
+            }
+        }
+    };
+    Ok(ModelAndBody {
+        model,
+        body,
+        body_label,
+    })
 }
 
 /// The open body shipped with the embedded model (`models/default/body.npz`).

@@ -11,14 +11,13 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 use crate::body::{BodyModel, BodyModelError};
+use crate::features::Scenario;
+use crate::names::Named;
 
-use super::{
-    ModelError, BETAS_PER_FRAME, FEATURES_PER_FRAME, FRAME_RATE_HZ, NUM_LSTM, POSE6D_PER_FRAME,
-};
+use super::{ModelError, FEATURE_LEN, FRAME_RATE_HZ, NUM_BETAS, NUM_LSTM, POSE6D_LEN};
 
 pub const FORMAT: &str = "hmdposer-model/1";
 pub const FEATURE_LAYOUT: &str = "hmdposer-135/1";
-pub const KNOWN_SCENARIOS: [&str; 3] = ["hmd", "hmd-2imu", "hmd-3imu"];
 const MANIFEST_FILE: &str = "manifest.json";
 const ONNX_FILE: &str = "model.onnx";
 /// The only layout of `weights.npz` the native runtime reads (docs/model-contract.md).
@@ -100,14 +99,15 @@ pub struct BodyModelSpec {
     pub file: Option<String>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum BodyModelKind {
-    SmplhNeutral,
-    OpenBody,
+crate::named_enum! {
+    /// Which body model the network's betas are for.
+    pub enum BodyModelKind: "body model kind" {
+        SmplhNeutral = "smplh-neutral",
+        OpenBody = "open-body",
+    }
 }
 
-/// Where the weights came from; everything beyond `source` is kept verbatim for `/info`.
+/// Where the weights came from; everything beyond `source` is kept verbatim for `/v1/model`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
     pub source: ProvenanceSource,
@@ -115,12 +115,13 @@ pub struct Provenance {
     pub details: BTreeMap<String, serde_json::Value>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ProvenanceSource {
-    OfficialCheckpoint,
-    RandomInit,
-    TrainedByHmdposer,
+crate::named_enum! {
+    /// Who made the weights.
+    pub enum ProvenanceSource: "provenance source" {
+        OfficialCheckpoint = "official-checkpoint",
+        RandomInit = "random-init",
+        TrainedByHmdposer = "trained-by-hmdposer",
+    }
 }
 
 /// A model directory whose manifest has been checked against the contract and whose
@@ -332,11 +333,8 @@ impl ModelDir {
             return Err(self.invalid("scenarios", "is empty"));
         }
         for (i, s) in m.scenarios.iter().enumerate() {
-            if !KNOWN_SCENARIOS.contains(&s.as_str()) {
-                return Err(self.invalid(
-                    format!("scenarios[{i}]"),
-                    format!("is \"{s}\", known scenarios are {KNOWN_SCENARIOS:?}"),
-                ));
+            if let Err(unknown) = Scenario::parse_name(s) {
+                return Err(self.invalid(format!("scenarios[{i}]"), unknown.to_string()));
             }
         }
         let h = m.config.hidden_size;
@@ -513,7 +511,7 @@ pub(crate) fn expected_inputs(h: usize) -> [TensorSpec; 3] {
     [
         spec(
             "features",
-            [sym("batch"), sym("time"), Dim::Fixed(FEATURES_PER_FRAME)],
+            [sym("batch"), sym("time"), Dim::Fixed(FEATURE_LEN)],
         ),
         spec("h0", state.clone()),
         spec("c0", state),
@@ -526,12 +524,9 @@ pub(crate) fn expected_outputs(h: usize) -> [TensorSpec; 4] {
     [
         spec(
             "pose6d",
-            [sym("batch"), sym("time"), Dim::Fixed(POSE6D_PER_FRAME)],
+            [sym("batch"), sym("time"), Dim::Fixed(POSE6D_LEN)],
         ),
-        spec(
-            "betas",
-            [sym("batch"), sym("time"), Dim::Fixed(BETAS_PER_FRAME)],
-        ),
+        spec("betas", [sym("batch"), sym("time"), Dim::Fixed(NUM_BETAS)]),
         spec("hn", state.clone()),
         spec("cn", state),
     ]

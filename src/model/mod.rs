@@ -2,35 +2,37 @@
 //! once on the native engine or tract, stepped for a batch of sessions with their carried state.
 
 mod embedded;
-mod graph;
 mod manifest;
+// SIMD and AMX intrinsics; each unsafe block states the CPU feature or layout it relies on.
+#[allow(unsafe_code)]
 pub mod native;
 mod runtime;
+#[cfg(feature = "tract")]
+mod tract;
 mod worker;
 
 use std::path::PathBuf;
 
 pub use embedded::{
-    default_body, default_model, default_model_dir, open_model, DEFAULT_MODEL_LABEL,
+    default_body, default_model, default_model_dir, open_model, open_model_and_body, ModelAndBody,
+    OpenError, DEFAULT_MODEL_LABEL,
 };
 pub use manifest::{
     BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, ModelParts, NetworkConfig, Provenance,
-    ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, FEATURE_LAYOUT, FORMAT, KNOWN_SCENARIOS,
-    WEIGHTS_LAYOUT,
+    ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, FEATURE_LAYOUT, FORMAT, WEIGHTS_LAYOUT,
 };
 pub use runtime::{batch_bucket, Model, Runtime};
 pub use worker::ModelWorker;
 
-/// Values per frame of the network input (the official 135-vector).
-pub const FEATURES_PER_FRAME: usize = 135;
-/// Values per frame of `pose6d`: 22 joints x 6D local rotation, root first.
-pub const POSE6D_PER_FRAME: usize = 132;
-/// Values per frame of `betas`.
-pub const BETAS_PER_FRAME: usize = 16;
+// The network's frame sizes are the stages' own constants, named once there.
+pub use crate::body::NUM_BETAS;
+pub use crate::features::FEATURE_LEN;
+pub use crate::kinematics::POSE6D_LEN;
 /// LSTMs whose state a session carries: 2 blocks x 8 parts, index `block * 8 + part`.
 pub const NUM_LSTM: usize = 16;
-/// The only frame rate the network was trained at.
-pub const FRAME_RATE_HZ: u32 = 60;
+/// The only frame rate the network was trained at: the resampler's tick rate.
+pub const FRAME_RATE_HZ: u32 = crate::resample::TICK_RATE_HZ as u32;
+const _: () = assert!(FRAME_RATE_HZ as f64 == crate::resample::TICK_RATE_HZ);
 
 /// One session's recurrent state, batch-first: `h[k * H + j]` is unit `j` of LSTM `k`.
 #[derive(Debug, Clone, PartialEq)]
@@ -106,6 +108,15 @@ pub enum ModelError {
     Unsupported {
         runtime: &'static str,
         reason: String,
+    },
+    /// The runtime is behind a cargo feature this binary was built without.
+    #[error(
+        "the {runtime} runtime is not in this build: rebuild with `--features {feature}`, or give \
+         the model directory a weights.npz for the native runtime (tools/model/add_weights.py)"
+    )]
+    NotBuilt {
+        runtime: Runtime,
+        feature: &'static str,
     },
     #[error("a step must advance at least one frame")]
     NoFrames,

@@ -1,19 +1,16 @@
 //! The loaded network, shared by every worker thread, on one of its runtimes: the native engine
-//! over `weights.npz` (fp32, or bf16 on AMX), or tract over `model.onnx` (the symbolic graph plus
-//! a cache of plans optimised for concrete (batch bucket, frames) sizes, which tract runs
-//! markedly faster).
+//! over `weights.npz` (fp32, or bf16 on AMX), or tract over `model.onnx` (`model::tract`, in
+//! builds with the `tract` feature).
 
-use std::collections::HashMap;
 use std::path::Path;
-use std::sync::{Arc, Mutex, PoisonError};
+use std::sync::Arc;
 
-use tract_onnx::prelude::*;
-
-use super::graph::{self, SymbolicGraph};
 use super::manifest::{Manifest, ModelDir};
 use super::native::{Kernel, NativeNetwork};
+#[cfg(feature = "tract")]
+use super::tract::TractGraph;
 use super::worker::ModelWorker;
-use super::{LstmState, ModelError, StepRequest, FEATURES_PER_FRAME, NUM_LSTM};
+use super::{LstmState, ModelError, StepRequest, FEATURE_LEN, NUM_LSTM};
 
 /// The batch size a step of `sessions` requests runs at: the next power of two, so a handful of
 /// plans covers every load and the padding never more than doubles the work.
@@ -38,45 +35,26 @@ pub(crate) fn first_non_finite(values: &[f32]) -> Option<usize> {
     values.iter().position(|v| !v.is_finite())
 }
 
-/// Sizes a plan is optimised for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub(crate) struct PlanKey {
-    pub batch: usize,
-    pub frames: usize,
-}
-
-pub(crate) type Plan = Arc<TypedSimplePlan>;
-
-/// Built at most once; concurrent callers wanting the same sizes wait for the first one.
-type PlanSlot = Arc<Mutex<Option<Plan>>>;
-
-/// Which engine steps the network. Native and tract compute the same function of the same
-/// weights (tested to 1e-4 against each other and against the PyTorch golden outputs);
-/// native-bf16 rounds the factors of every product to bf16 and is tested to its own bound.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Runtime {
-    /// Hand-written step over `weights.npz` (`model::native`): no graph interpreter, no batch
-    /// padding, AVX-512 where the CPU has it.
-    Native,
-    /// The native step with the LSTM gate and transformer linear layers on Intel AMX tiles in bf16
-    /// (fp32 sums; embedding and heads stay fp32), opt-in: about twice the fp32 throughput at
-    /// a measured accuracy cost (docs/performance.md). Needs AMX-BF16 (Xeon 4th generation or
-    /// later) and Linux.
-    NativeBf16,
-    /// tract-onnx over `model.onnx`: the reference runtime, and the one for directories without
-    /// `weights.npz`.
-    Tract,
+crate::named_enum! {
+    /// Which engine steps the network. Native and tract compute the same function of the same
+    /// weights (tested to 1e-4 against each other and against the PyTorch golden outputs);
+    /// native-bf16 rounds the factors of every product to bf16 and is tested to its own bound.
+    pub enum Runtime: "runtime" {
+        /// Hand-written step over `weights.npz` (`model::native`): no graph interpreter, no
+        /// batch padding, AVX-512 where the CPU has it.
+        Native = "native",
+        /// The native step with the LSTM gate and transformer linear layers on Intel AMX tiles
+        /// in bf16 (fp32 sums; embedding and heads stay fp32), opt-in: about twice the fp32
+        /// throughput at a measured accuracy cost (docs/performance.md). Needs AMX-BF16 (Xeon
+        /// 4th generation or later) and Linux.
+        NativeBf16 = "native-bf16",
+        /// tract-onnx over `model.onnx`: the reference runtime, and the one for directories
+        /// without `weights.npz` (built with the `tract` cargo feature).
+        Tract = "tract",
+    }
 }
 
 impl Runtime {
-    pub fn name(self) -> &'static str {
-        match self {
-            Runtime::Native => "native",
-            Runtime::NativeBf16 => "native-bf16",
-            Runtime::Tract => "tract",
-        }
-    }
-
     /// Native (fp32) when the directory has its weights file, tract otherwise.
     pub fn preferred(dir: &ModelDir) -> Self {
         if dir.has_weights() {
@@ -84,12 +62,6 @@ impl Runtime {
         } else {
             Runtime::Tract
         }
-    }
-}
-
-impl std::fmt::Display for Runtime {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -106,12 +78,8 @@ struct Inner {
 
 pub(crate) enum Backend {
     Native(Arc<NativeNetwork>),
+    #[cfg(feature = "tract")]
     Tract(Box<TractGraph>),
-}
-
-pub(crate) struct TractGraph {
-    graph: SymbolicGraph,
-    plans: Mutex<HashMap<PlanKey, PlanSlot>>,
 }
 
 impl std::fmt::Debug for Model {
@@ -149,10 +117,15 @@ impl Model {
             Runtime::NativeBf16 => {
                 Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::AmxBf16)?))
             }
-            Runtime::Tract => Backend::Tract(Box::new(TractGraph {
-                graph: graph::load(&dir)?,
-                plans: Mutex::new(HashMap::new()),
-            })),
+            #[cfg(feature = "tract")]
+            Runtime::Tract => Backend::Tract(Box::new(TractGraph::load(&dir)?)),
+            #[cfg(not(feature = "tract"))]
+            Runtime::Tract => {
+                return Err(ModelError::NotBuilt {
+                    runtime: Runtime::Tract,
+                    feature: "tract",
+                })
+            }
         };
         Ok(Self {
             inner: Arc::new(Inner { dir, backend }),
@@ -163,12 +136,24 @@ impl Model {
         match &self.inner.backend {
             Backend::Native(net) if net.kernel() == Kernel::AmxBf16 => Runtime::NativeBf16,
             Backend::Native(_) => Runtime::Native,
+            #[cfg(feature = "tract")]
             Backend::Tract(_) => Runtime::Tract,
         }
     }
 
     pub(crate) fn backend(&self) -> &Backend {
         &self.inner.backend
+    }
+
+    #[cfg(feature = "tract")]
+    pub(crate) fn tract_graph(&self) -> Result<&TractGraph, ModelError> {
+        match &self.inner.backend {
+            Backend::Tract(tract) => Ok(tract),
+            Backend::Native(_) => Err(ModelError::NotBuilt {
+                runtime: Runtime::Tract,
+                feature: "tract",
+            }),
+        }
     }
 
     pub fn dir(&self) -> &ModelDir {
@@ -200,24 +185,23 @@ impl Model {
         if frames.contains(&0) {
             return Err(ModelError::NoFrames);
         }
-        if self.runtime() != Runtime::Tract {
-            return Ok(());
-        }
-        for &b in batch_sizes {
-            for &t in frames {
-                self.plan(PlanKey {
-                    batch: batch_bucket(b),
-                    frames: t,
-                })?;
+        #[cfg(feature = "tract")]
+        if let Backend::Tract(tract) = &self.inner.backend {
+            for &b in batch_sizes {
+                for &t in frames {
+                    tract.plan(batch_bucket(b), t)?;
+                }
             }
         }
+        #[cfg(not(feature = "tract"))]
+        let _ = batch_sizes;
         Ok(())
     }
 
     /// Runs one real single-frame step from the zero state and checks the outputs are finite:
     /// proof that the model can serve (for a readiness probe).
     pub fn readiness_check(&self) -> Result<(), ModelError> {
-        let features = vec![0.0; FEATURES_PER_FRAME];
+        let features = vec![0.0; FEATURE_LEN];
         let mut state = LstmState::zeros(self.state_len());
         let mut worker = self.worker();
         worker.step(
@@ -232,60 +216,11 @@ impl Model {
 
     /// The (batch, frames) sizes whose tract plans are optimised so far, sorted (none native).
     pub fn cached_plans(&self) -> Vec<(usize, usize)> {
-        let Backend::Tract(tract) = &self.inner.backend else {
-            return Vec::new();
-        };
-        let plans = tract.plans.lock().unwrap_or_else(PoisonError::into_inner);
-        let mut built: Vec<(usize, usize)> = plans
-            .iter()
-            // A plan still being optimised holds its slot and does not count yet.
-            .filter(|(_, slot)| slot.try_lock().is_ok_and(|plan| plan.is_some()))
-            .map(|(k, _)| (k.batch, k.frames))
-            .collect();
-        built.sort_unstable();
-        built
-    }
-
-    pub(crate) fn plan(&self, key: PlanKey) -> Result<Plan, ModelError> {
-        let Backend::Tract(tract) = &self.inner.backend else {
-            return Err(ModelError::Plan {
-                batch: key.batch,
-                frames: key.frames,
-                message: "the native runtime has no tract plans".into(),
-            });
-        };
-        let slot = {
-            let mut plans = tract.plans.lock().unwrap_or_else(PoisonError::into_inner);
-            plans.entry(key).or_default().clone()
-        };
-        // Only this key's slot stays locked while optimising, so other sizes proceed.
-        let mut built = slot.lock().unwrap_or_else(PoisonError::into_inner);
-        if let Some(plan) = built.as_ref() {
-            return Ok(plan.clone());
+        match &self.inner.backend {
+            #[cfg(feature = "tract")]
+            Backend::Tract(tract) => tract.cached_plans(),
+            Backend::Native(_) => Vec::new(),
         }
-        let plan = tract.optimise(key)?;
-        *built = Some(plan.clone());
-        Ok(plan)
-    }
-}
-
-impl TractGraph {
-    fn optimise(&self, key: PlanKey) -> Result<Plan, ModelError> {
-        let graph = &self.graph;
-        let sizes = HashMap::from([
-            (graph.batch.clone(), TDim::Val(key.batch as i64)),
-            (graph.time.clone(), TDim::Val(key.frames as i64)),
-        ]);
-        graph
-            .model
-            .set_symbols(&sizes)
-            .and_then(|m| m.into_optimized())
-            .and_then(TypedSimplePlan::new)
-            .map_err(|e| ModelError::Plan {
-                batch: key.batch,
-                frames: key.frames,
-                message: format!("{e:#}"),
-            })
     }
 }
 

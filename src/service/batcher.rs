@@ -10,7 +10,7 @@ use std::time::Duration;
 
 use tokio::time::Instant;
 
-use crate::service::store::SessionId;
+use crate::service::session_id::SessionId;
 
 /// Smallest batch worth splitting off for another idle worker. A model call streams every
 /// weight once whatever its rows, so below ~8 sessions halving a batch nearly doubles its cost

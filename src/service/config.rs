@@ -2,33 +2,9 @@
 //! variable, parsed once into a `Config` the rest of the service reads.
 
 use std::net::SocketAddr;
-use std::path::PathBuf;
 use std::time::Duration;
 
-use crate::model::Runtime;
-
-/// `--runtime` as typed; `Auto` defers to the model directory.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum RuntimeArg {
-    Auto,
-    Native,
-    /// The native step on AMX bf16 tiles (opt-in: faster, less exact).
-    #[value(name = "native-bf16")]
-    NativeBf16,
-    Tract,
-}
-
-impl RuntimeArg {
-    /// The runtime asked for; None for auto (`Runtime::preferred` of the directory).
-    pub fn chosen(self) -> Option<Runtime> {
-        match self {
-            RuntimeArg::Auto => None,
-            RuntimeArg::Native => Some(Runtime::Native),
-            RuntimeArg::NativeBf16 => Some(Runtime::NativeBf16),
-            RuntimeArg::Tract => Some(Runtime::Tract),
-        }
-    }
-}
+use crate::cli::ModelArgs;
 
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
 #[derive(Debug, Clone, clap::Args)]
@@ -41,23 +17,8 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_HTTP_ADDR", default_value = "0.0.0.0:8080")]
     pub http_addr: SocketAddr,
 
-    /// Model directory (model.onnx + manifest.json, optionally body.npz), for example one made
-    /// by tools/model/import_official.py. Default: the open model embedded in this binary
-    /// (models/default: open body + weights trained by the project).
-    #[arg(long = "model", visible_alias = "model-dir", env = "HMDPOSER_MODEL")]
-    pub model_dir: Option<PathBuf>,
-
-    /// Body model file for forward kinematics (SMPL-H model.npz or an open body .npz).
-    /// Default: the body model the model directory ships (the embedded model's open body).
-    #[arg(long, env = "HMDPOSER_BODY_MODEL")]
-    pub body_model: Option<PathBuf>,
-
-    /// Engine that steps the network: native (hand-written kernels over the directory's
-    /// weights.npz), native-bf16 (the same on Intel AMX tiles in bf16: faster, less exact;
-    /// needs AMX-BF16), tract (model.onnx through tract-onnx), or auto: native when the
-    /// directory has weights.npz, tract otherwise.
-    #[arg(long, env = "HMDPOSER_RUNTIME", value_enum, default_value_t = RuntimeArg::Auto)]
-    pub runtime: RuntimeArg,
+    #[command(flatten)]
+    pub model: ModelArgs,
 
     /// Most sessions served at once; further sessions are refused (RESOURCE_EXHAUSTED / 1013).
     #[arg(long, env = "HMDPOSER_MAX_SESSIONS", default_value_t = 256)]
@@ -71,7 +32,7 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_MAX_WAIT_MS", default_value_t = 2.0)]
     pub max_wait_ms: f64,
 
-    /// Model worker threads (each runs single-threaded tract). Default: number of CPU cores.
+    /// Model worker threads, each stepping the model on one core. Default: number of CPU cores.
     #[arg(long, env = "HMDPOSER_WORKERS")]
     pub workers: Option<usize>,
 
@@ -111,21 +72,23 @@ pub struct ServeArgs {
     pub log_format: LogFormat,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum LogFormat {
-    Text,
-    Json,
+crate::named_enum! {
+    /// How log lines are written.
+    pub enum LogFormat: "log format" {
+        /// For a person at a terminal.
+        Text = "text",
+        /// One JSON object per line, for log collectors.
+        Json = "json",
+    }
 }
+
+crate::value_enum_from_names!(LogFormat);
 
 /// The validated server configuration.
 #[derive(Debug, Clone)]
 pub struct Config {
-    /// None: the embedded default model.
-    pub model_dir: Option<PathBuf>,
-    /// None: the model directory's preferred runtime (`Runtime::preferred`).
-    pub runtime: Option<Runtime>,
-    /// None: the body model shipped with the model.
-    pub body_model: Option<PathBuf>,
+    /// Which model, runtime and body (each None: the default).
+    pub model: ModelArgs,
     pub limits: Limits,
     pub ws_ping: Duration,
     pub cors_origins: Vec<String>,
@@ -195,9 +158,7 @@ impl ServeArgs {
             idle_timeout: duration("idle-timeout-s", self.idle_timeout_s, 0.01)?,
         };
         Ok(Config {
-            model_dir: self.model_dir.clone(),
-            runtime: self.runtime.chosen(),
-            body_model: self.body_model.clone(),
+            model: self.model.clone(),
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),

@@ -1,7 +1,8 @@
 //! The HTTP front end (axum): WebSocket sessions at `/v1/track`, Prometheus `/metrics`,
-//! `/healthz` (the process serves), `/readyz` (a model step succeeded and the server is not
-//! draining) and `/v1/model`.
+//! `/healthz` (the process serves), `/readyz` (every model worker has stepped the model and the
+//! server is not draining) and `/v1/model`.
 
+use std::future::Future;
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -12,9 +13,11 @@ use axum::routing::get;
 use axum::{Json, Router};
 use tower_http::cors::{AllowOrigin, CorsLayer};
 
+use tokio::net::TcpListener;
+
+use crate::protocol::ModelInfo;
 use crate::service::metrics::Metrics;
 use crate::service::store::StoreHandle;
-use crate::service::wire::ModelInfo;
 use crate::service::{ws, Readiness};
 
 /// What the HTTP handlers share.
@@ -53,9 +56,30 @@ pub fn cors(origins: &[String]) -> Result<CorsLayer, BadOrigin> {
         .allow_methods([Method::GET]))
 }
 
+/// The HTTP server on `listener` until `shutdown` completes.
+pub fn server(
+    state: AppState,
+    cors: CorsLayer,
+    listener: TcpListener,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> impl Future<Output = std::io::Result<()>> + Send {
+    let app = app(state, cors);
+    async move {
+        axum::serve(listener, app)
+            .with_graceful_shutdown(shutdown)
+            .await
+    }
+}
+
 pub fn app(state: AppState, cors: CorsLayer) -> Router {
     Router::new()
-        .route("/v1/track", get(ws::track))
+        .route(
+            "/v1/track",
+            get(ws::track).with_state(ws::WsState {
+                store: state.store.clone(),
+                ping: state.ws_ping,
+            }),
+        )
         .route("/v1/model", get(model))
         .route("/metrics", get(metrics))
         .route("/healthz", get(|| async { "ok\n" }))

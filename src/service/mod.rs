@@ -5,16 +5,15 @@
 
 pub mod batcher;
 pub mod config;
+// The thread and process CPU clocks are libc calls.
+#[allow(unsafe_code)]
 pub mod cpu;
-pub mod engine;
-pub mod error;
 pub mod grpc;
 pub mod http;
 pub mod metrics;
-pub mod proto;
 pub mod relay;
+pub mod session_id;
 pub mod store;
-pub mod wire;
 pub mod worker;
 pub mod ws;
 
@@ -24,50 +23,50 @@ use std::sync::Arc;
 
 use tokio::net::TcpListener;
 use tokio::sync::watch;
-use tonic::transport::server::TcpIncoming;
 use tracing::{info, warn};
 
-use crate::body::{BodyModel, BodyModelError};
-use crate::model::{Model, ModelError};
-pub use config::{Config, LogFormat, RuntimeArg, ServeArgs};
-use proto::pose_tracker_server::PoseTrackerServer;
+use crate::model::{ModelAndBody, OpenError};
+use crate::protocol::ModelInfo;
+pub use config::{Config, LogFormat, ServeArgs};
 
-/// Largest client message the gRPC front end decodes. A relay tick for 256 users is ~64 KB;
-/// tonic's 4 MB default would let one message of tiny empty entries decode to ~1 GB.
-pub const MAX_CLIENT_MESSAGE_BYTES: usize = 256 * 1024;
-
-/// Whether the server should get traffic: a worker completed a real model step and the server
-/// is not draining. Feeds `/readyz` and the gRPC health service.
+/// Whether the server should get traffic: every model worker completed a real model step and
+/// the server is not draining. Feeds `/readyz` and the gRPC health service.
 #[derive(Debug)]
 pub struct Readiness {
+    workers: usize,
     workers_ready: AtomicUsize,
     draining: AtomicBool,
     changed: watch::Sender<bool>,
 }
 
-impl Default for Readiness {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl Readiness {
-    pub fn new() -> Self {
+    /// For a server of `workers` model workers.
+    pub fn new(workers: usize) -> Self {
         Readiness {
+            workers: workers.max(1),
             workers_ready: AtomicUsize::new(0),
             draining: AtomicBool::new(false),
             changed: watch::Sender::new(false),
         }
     }
 
-    pub fn not_ready_reason(&self) -> Option<&'static str> {
+    pub fn not_ready_reason(&self) -> Option<String> {
+        let ready = self.workers_ready.load(Ordering::Acquire);
         if self.draining.load(Ordering::Acquire) {
-            Some("draining")
-        } else if self.workers_ready.load(Ordering::Acquire) == 0 {
-            Some("no model worker has completed a step yet")
+            Some("draining".to_owned())
+        } else if ready < self.workers {
+            Some(format!(
+                "{ready} of {} model workers have completed a step",
+                self.workers
+            ))
         } else {
             None
         }
+    }
+
+    /// A watch of `is_ready`, for the health service.
+    pub fn subscribe(&self) -> watch::Receiver<bool> {
+        self.changed.subscribe()
     }
 
     pub fn is_ready(&self) -> bool {
@@ -105,18 +104,8 @@ pub enum ServeError {
     Config(#[from] config::ConfigError),
     #[error(transparent)]
     Cors(#[from] http::BadOrigin),
-    #[error("loading the model {label}: {source}")]
-    Model { label: String, source: ModelError },
-    #[error("loading the body model {label}: {source}")]
-    Body {
-        label: String,
-        source: BodyModelError,
-    },
-    #[error(
-        "the model {0} ships no body model: pass --body-model (HMDPOSER_BODY_MODEL), an SMPL-H \
-         model.npz or an open body .npz"
-    )]
-    NoBodyModel(String),
+    #[error(transparent)]
+    Open(#[from] OpenError),
     #[error("binding {addr}: {source}")]
     Bind {
         addr: std::net::SocketAddr,
@@ -179,8 +168,12 @@ pub async fn run(
     shutdown: impl Future<Output = ()> + Send,
 ) -> Result<(), ServeError> {
     let cors = http::cors(&config.cors_origins)?;
-    let (model, body, body_label) = load(&config).await?;
-    let model_info = Arc::new(engine::model_info(&model, &body, &body_label));
+    let ModelAndBody {
+        model,
+        body,
+        body_label,
+    } = load(&config).await?;
+    let model_info = Arc::new(ModelInfo::new(&model, &body, &body_label));
     info!(
         model = %model.dir().label(),
         hidden = model.hidden_size(),
@@ -190,7 +183,7 @@ pub async fn run(
         "model loaded"
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
-    let readiness = Arc::new(Readiness::new());
+    let readiness = Arc::new(Readiness::new(config.limits.workers));
     let (store, store_task) = store::spawn(store::StoreParts {
         limits: config.limits.clone(),
         model: Arc::new(model),
@@ -200,57 +193,22 @@ pub async fn run(
         readiness: Arc::clone(&readiness),
     })?;
 
-    let (health, health_service) = tonic_health::server::health_reporter();
-    let mut ready_changes = readiness.changed.subscribe();
-    tokio::spawn(async move {
-        loop {
-            let status = if *ready_changes.borrow_and_update() {
-                tonic_health::ServingStatus::Serving
-            } else {
-                tonic_health::ServingStatus::NotServing
-            };
-            health.set_service_status("", status).await;
-            health
-                .set_service_status("hmdposer.v1.PoseTracker", status)
-                .await;
-            if ready_changes.changed().await.is_err() {
-                return;
-            }
-        }
-    });
-    // Both reflection versions: grpcurl asks v1 first, ghz and older tools only v1alpha.
-    let reflection = || {
-        tonic_reflection::server::Builder::configure()
-            .register_encoded_file_descriptor_set(proto::FILE_DESCRIPTOR_SET)
-            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
-    };
-    let reflection_error = |e| std::io::Error::other(format!("reflection descriptors: {e}"));
-    let reflection_v1 = reflection().build_v1().map_err(reflection_error)?;
-    let reflection_v1alpha = reflection().build_v1alpha().map_err(reflection_error)?;
-
     let (stop, stopped) = watch::channel(false);
     let stop_signal = |mut stopped: watch::Receiver<bool>| async move {
         let _ = stopped.wait_for(|stop| *stop).await;
     };
     let grpc_addr = grpc.local_addr()?;
-    let grpc_server = tonic::transport::Server::builder()
-        .add_service(health_service)
-        .add_service(reflection_v1)
-        .add_service(reflection_v1alpha)
-        .add_service(
-            PoseTrackerServer::new(grpc::TrackerService::new(
-                store.clone(),
-                Arc::clone(&model_info),
-                Arc::clone(&readiness),
-            ))
-            .max_decoding_message_size(MAX_CLIENT_MESSAGE_BYTES),
-        )
-        .serve_with_incoming_shutdown(
-            TcpIncoming::from(grpc).with_nodelay(Some(true)),
-            stop_signal(stopped.clone()),
-        );
+    let grpc_server = grpc::server(
+        grpc::TrackerService::new(
+            store.clone(),
+            Arc::clone(&model_info),
+            Arc::clone(&readiness),
+        ),
+        grpc,
+        stop_signal(stopped.clone()),
+    )?;
     let http_addr = http.local_addr()?;
-    let app = http::app(
+    let http_server = http::server(
         http::AppState {
             store: store.clone(),
             metrics,
@@ -259,10 +217,11 @@ pub async fn run(
             ws_ping: config.ws_ping,
         },
         cors,
+        http,
+        stop_signal(stopped),
     );
-    let http_server = axum::serve(http, app).with_graceful_shutdown(stop_signal(stopped));
     let mut grpc_task = tokio::spawn(grpc_server);
-    let mut http_task = tokio::spawn(async move { http_server.await });
+    let mut http_task = tokio::spawn(http_server);
     info!(%grpc_addr, %http_addr, "serving");
 
     tokio::select! {
@@ -292,49 +251,11 @@ async fn finish<T>(mut task: tokio::task::JoinHandle<T>, patience: std::time::Du
     }
 }
 
-/// The model (a directory, or the embedded default) and its body model (the given file, or
-/// the one the model ships), off the async runtime: parsing and typing the graph takes a while.
-async fn load(config: &Config) -> Result<(Model, BodyModel, String), ServeError> {
-    let (dir, body_file) = (config.model_dir.clone(), config.body_model.clone());
-    let runtime = config.runtime;
-    tokio::task::spawn_blocking(move || {
-        let model = crate::model::open_model(dir.as_deref(), runtime).map_err(|source| {
-            ServeError::Model {
-                label: dir
-                    .as_ref()
-                    .map_or(crate::model::DEFAULT_MODEL_LABEL.to_owned(), |d| {
-                        d.display().to_string()
-                    }),
-                source,
-            }
-        })?;
-        let (body, label) = match &body_file {
-            Some(path) => {
-                let label = path.display().to_string();
-                let body = BodyModel::load(path).map_err(|source| ServeError::Body {
-                    label: label.clone(),
-                    source,
-                })?;
-                (body, label)
-            }
-            None => {
-                let label = model
-                    .dir()
-                    .body_model_path()
-                    .map_or_else(|| model.dir().label(), |p| p.display().to_string());
-                let body = model
-                    .dir()
-                    .shipped_body()
-                    .map_err(|source| ServeError::Body {
-                        label: label.clone(),
-                        source,
-                    })?
-                    .ok_or_else(|| ServeError::NoBodyModel(model.dir().label()))?;
-                (body, label)
-            }
-        };
-        Ok((model, body, label))
-    })
-    .await
-    .map_err(|e| std::io::Error::other(format!("model loading panicked: {e}")))?
+/// The model and its body, off the async runtime: parsing and packing take a while.
+async fn load(config: &Config) -> Result<ModelAndBody, ServeError> {
+    let args = config.model.clone();
+    let opened = tokio::task::spawn_blocking(move || args.open())
+        .await
+        .map_err(|e| std::io::Error::other(format!("model loading panicked: {e}")))?;
+    Ok(opened?)
 }

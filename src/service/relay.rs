@@ -10,13 +10,13 @@ use std::sync::{Arc, Mutex};
 use futures_util::Stream;
 use tonic::{Status, Streaming};
 
-use crate::service::error::ServiceError;
-use crate::service::proto as pb;
+use crate::protocol::error::ServiceError;
+use crate::protocol::proto as pb;
+use crate::protocol::{self, Closing, Inbound, Outbound};
 use crate::service::store::{
     Outlet, RelayMessage, RelayOutlet, RelayQueue, RelayReceiver, SessionId, StoreHandle,
     Undeliverable,
 };
-use crate::service::wire::{self, Closing, Inbound, Outbound};
 use crate::service::Readiness;
 
 /// Most channel messages packed into one `RelayServerMessage`.
@@ -158,7 +158,7 @@ impl Reader {
             })
         );
         let message = match relayed.message {
-            Some(message) => wire::inbound_from_proto(message),
+            Some(message) => protocol::inbound_from_proto(message),
             None => Err(ServiceError::invalid_message(
                 "a channel message without a message",
             )),
@@ -184,7 +184,7 @@ impl Reader {
         }
     }
 
-    async fn open(&self, channel: u32, params: wire::StartParams) -> Result<(), Undeliverable> {
+    async fn open(&self, channel: u32, params: protocol::StartParams) -> Result<(), Undeliverable> {
         let closed = Arc::new(AtomicBool::new(false));
         let outlet = Outlet::Relay(RelayOutlet {
             channel,
@@ -235,11 +235,11 @@ fn channel_message(relayed: RelayMessage) -> pb::ChannelServerMessage {
             },
             Closing::Error(error) => pb::ChannelClosed {
                 reason: error.to_string(),
-                error: Some(wire::error_to_proto(&error)),
+                error: Some(protocol::error_to_proto(&error)),
             },
         }),
         message => {
-            Body::Message(wire::outbound_to_proto(&message).expect("only Close has no message"))
+            Body::Message(protocol::outbound_to_proto(&message).expect("only Close has no message"))
         }
     };
     pb::ChannelServerMessage {

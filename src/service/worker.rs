@@ -1,5 +1,5 @@
-//! Model worker threads: plain OS threads, one `ModelWorker` each (tract is synchronous and
-//! CPU-bound, so it never runs on the async runtime). The store hands a batch to an idle worker
+//! Model worker threads: plain OS threads, one `ModelWorker` each (a model step is synchronous
+//! and CPU-bound, so it never runs on the async runtime). The store hands a batch to an idle worker
 //! and gets it back, states updated, on its event channel.
 
 use std::sync::mpsc as std_mpsc;
@@ -12,7 +12,7 @@ use tokio::time::Instant;
 
 use crate::model::{LstmState, Model, StepOutput, StepRequest};
 use crate::service::cpu;
-use crate::service::store::{Event, SessionId};
+use crate::service::session_id::SessionId;
 use crate::session::TickMeta;
 
 /// One session's part of a batch: its ticks' features and its LSTM state, moved out of the
@@ -44,6 +44,14 @@ pub struct JobDone {
     pub inference: Duration,
     /// CPU time the worker thread spent in the call (None where the OS cannot say).
     pub inference_cpu: Option<Duration>,
+}
+
+/// Reports from the model workers to the store.
+#[derive(Debug)]
+pub enum Event {
+    WorkerReady(usize),
+    WorkerFailed(usize, String),
+    JobDone(Box<JobDone>),
 }
 
 /// The running worker threads.

@@ -9,41 +9,31 @@ use axum::extract::State;
 use axum::response::Response;
 use futures_util::stream::{SplitSink, SplitStream};
 use futures_util::{SinkExt, StreamExt};
-use prost::Message as _;
 use tokio::sync::mpsc;
 
-use crate::service::error::{close_code, close_reason, ServiceError};
-use crate::service::http::AppState;
-use crate::service::proto as pb;
-use crate::service::store::{SessionGuard, OUTBOUND_CAPACITY};
-use crate::service::wire::{self, Closing, Inbound, Outbound};
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Encoding {
-    Json,
-    Protobuf,
-}
+use crate::protocol::{
+    close_code, close_reason, Closing, Encoded, Encoding, Inbound, Outbound, Payload, ServiceError,
+};
+use crate::service::store::{SessionGuard, StoreHandle, OUTBOUND_CAPACITY};
 
 type Sink = SplitSink<WebSocket, Message>;
 
-pub async fn track(upgrade: WebSocketUpgrade, State(app): State<AppState>) -> Response {
+/// What the WebSocket sessions need of the server.
+#[derive(Clone)]
+pub struct WsState {
+    pub store: StoreHandle,
+    /// Keepalive ping interval; a socket silent for three is dropped.
+    pub ping: Duration,
+}
+
+pub async fn track(upgrade: WebSocketUpgrade, State(app): State<WsState>) -> Response {
     upgrade.on_upgrade(move |socket| serve_socket(socket, app))
 }
 
-fn decode(encoding: Encoding, message: Message) -> Option<Result<Inbound, ServiceError>> {
-    match (encoding, message) {
-        (Encoding::Json, Message::Text(text)) => Some(wire::inbound_from_json(text.as_str())),
-        (Encoding::Protobuf, Message::Binary(bytes)) => Some(
-            pb::ClientMessage::decode(bytes.as_ref())
-                .map_err(|e| ServiceError::invalid_message(format!("bad protobuf message: {e}")))
-                .and_then(wire::inbound_from_proto),
-        ),
-        (Encoding::Json, Message::Binary(_)) => Some(Err(ServiceError::invalid_message(
-            "binary frame on a JSON session (the first message chose text)",
-        ))),
-        (Encoding::Protobuf, Message::Text(_)) => Some(Err(ServiceError::invalid_message(
-            "text frame on a protobuf session (the first message chose binary)",
-        ))),
+fn payload(message: &Message) -> Option<Payload<'_>> {
+    match message {
+        Message::Text(text) => Some(Payload::Text(text.as_str())),
+        Message::Binary(bytes) => Some(Payload::Binary(bytes)),
         // axum answers pings itself; pongs only prove the client is alive.
         _ => None,
     }
@@ -72,24 +62,23 @@ async fn close(mut sink: Sink, code: u16, reason: &str) {
     let _ = sink.send(Message::Close(Some(frame))).await;
 }
 
-async fn serve_socket(socket: WebSocket, app: AppState) {
+async fn serve_socket(socket: WebSocket, app: WsState) {
     let (sink, mut stream) = socket.split();
-    let silence = app.ws_ping * 3;
+    let silence = app.ping * 3;
     let Some(first) = next_data(&mut stream, silence).await else {
         return;
     };
-    let encoding = match first {
-        Message::Text(_) => Encoding::Json,
-        _ => Encoding::Protobuf,
+    let Some(first) = payload(&first) else {
+        return;
     };
-    let params = match decode(encoding, first) {
-        Some(Ok(Inbound::Start(params))) => params,
-        Some(Ok(_)) => {
+    let encoding = Encoding::of_first(first);
+    let params = match encoding.decode_client(first) {
+        Ok(Inbound::Start(params)) => params,
+        Ok(_) => {
             let error = ServiceError::invalid_message("the first message must be start");
             return refuse(sink, encoding, error).await;
         }
-        Some(Err(error)) => return refuse(sink, encoding, error).await,
-        None => return,
+        Err(error) => return refuse(sink, encoding, error).await,
     };
     let (out, outbound) = mpsc::channel(OUTBOUND_CAPACITY);
     let id = match app.store.open(params, out).await {
@@ -100,12 +89,12 @@ async fn serve_socket(socket: WebSocket, app: AppState) {
         sink,
         outbound,
         encoding,
-        app.ws_ping,
+        app.ping,
         app.store.guard(id),
     ));
     while let Some(message) = next_data(&mut stream, silence).await {
-        if let Some(decoded) = decode(encoding, message) {
-            app.store.forward(id, decoded).await;
+        if let Some(payload) = payload(&message) {
+            app.store.forward(id, encoding.decode_client(payload)).await;
         }
     }
     app.store.disconnected(id);
@@ -123,20 +112,10 @@ async fn refuse(mut sink: Sink, encoding: Encoding, error: ServiceError) {
 }
 
 async fn send(sink: &mut Sink, encoding: Encoding, message: &Outbound) -> Result<(), axum::Error> {
-    let frame = match encoding {
-        Encoding::Json => {
-            let Some(json) = wire::outbound_to_json(message) else {
-                return Ok(());
-            };
-            let text = serde_json::to_string(&json).expect("server messages serialise");
-            Message::Text(text.into())
-        }
-        Encoding::Protobuf => {
-            let Some(proto) = wire::outbound_to_proto(message) else {
-                return Ok(());
-            };
-            Message::Binary(proto.encode_to_vec().into())
-        }
+    let frame = match encoding.encode_server(message) {
+        None => return Ok(()),
+        Some(Encoded::Text(text)) => Message::Text(text.into()),
+        Some(Encoded::Binary(bytes)) => Message::Binary(bytes.into()),
     };
     sink.send(frame).await
 }

@@ -1,13 +1,10 @@
 //! Shared by the model tests: the tiny golden fixture directory, a throw-away copy of it to
 //! tamper with, and the max-abs-difference the tolerances are stated in.
-#![allow(dead_code)] // each test crate uses its own subset
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use hmdposer::model::{
-    LstmState, Model, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME, POSE6D_PER_FRAME,
-};
+use hmdposer::model::{LstmState, Model, StepRequest, FEATURE_LEN, NUM_BETAS, POSE6D_LEN};
 
 pub fn fixture_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/model-tiny")
@@ -30,7 +27,7 @@ pub fn run_chunked(
     chunks: &[usize],
 ) -> Vec<(Vec<f32>, Vec<f32>, LstmState)> {
     assert_eq!(
-        chunks.iter().sum::<usize>() * FEATURES_PER_FRAME,
+        chunks.iter().sum::<usize>() * FEATURE_LEN,
         features[0].len(),
         "chunks must cover every frame"
     );
@@ -40,7 +37,7 @@ pub fn run_chunked(
     let mut betas = vec![Vec::new(); features.len()];
     let mut start = 0;
     for &t in chunks {
-        let range = start * FEATURES_PER_FRAME..(start + t) * FEATURES_PER_FRAME;
+        let range = start * FEATURE_LEN..(start + t) * FEATURE_LEN;
         let mut batch: Vec<StepRequest> = states
             .iter_mut()
             .zip(features)
@@ -51,8 +48,8 @@ pub fn run_chunked(
             .collect();
         let outputs = worker.step(t, &mut batch).expect("step");
         for (s, out) in outputs.into_iter().enumerate() {
-            assert_eq!(out.pose6d.len(), t * POSE6D_PER_FRAME);
-            assert_eq!(out.betas.len(), t * BETAS_PER_FRAME);
+            assert_eq!(out.pose6d.len(), t * POSE6D_LEN);
+            assert_eq!(out.betas.len(), t * NUM_BETAS);
             pose[s].extend(out.pose6d);
             betas[s].extend(out.betas);
         }

@@ -1,21 +1,22 @@
 //! Shared by the whole-server tests: an in-process server on port 0 with the tiny fixture
 //! model, frame generation, the replay reference (Session + ModelWorker driven directly) and a
 //! minimal HTTP GET for /metrics.
-#![allow(dead_code)]
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::time::Duration;
 
 use hmdposer::body::BodyModel;
+use hmdposer::cli::ModelArgs;
 use hmdposer::client::demo::demo_frames;
 pub use hmdposer::client::transport::http_get;
-use hmdposer::client::transport::{self, Connection, Received, WsEncoding};
+use hmdposer::client::transport::{self, Connection, Received};
 use hmdposer::frame::Frame;
 use hmdposer::model::Model;
+use hmdposer::protocol::Encoding;
+use hmdposer::protocol::{Inbound, JsonPose, JsonServerMessage, StartParams};
 use hmdposer::service::config::{Config, Limits};
-use hmdposer::service::engine;
-use hmdposer::service::wire::{Inbound, JsonPose, JsonServerMessage, OutputSpec, StartParams};
+use hmdposer::session::OutputSelection;
 use hmdposer::session::PoseOut;
 use tokio::net::TcpListener;
 use tokio::sync::oneshot;
@@ -65,9 +66,11 @@ impl TestServer {
         limits: Limits,
     ) -> TestServer {
         let config = Config {
-            model_dir,
-            runtime: None,
-            body_model,
+            model: ModelArgs {
+                model_dir,
+                body_model,
+                ..ModelArgs::default()
+            },
             limits,
             ws_ping: Duration::from_secs(10),
             cors_origins: vec![],
@@ -167,11 +170,11 @@ pub fn start_params() -> StartParams {
         input_convention: hmdposer::convention::Convention::OpenXr,
         acceleration_input: Default::default(),
         expected_input_rate_hz: 90.0,
-        output: OutputSpec {
+        output: OutputSelection {
             joint_positions: true,
             global_rotations: true,
             betas: true,
-            ..OutputSpec::default()
+            ..OutputSelection::default()
         },
         fixed_betas: None,
         client_session_id: "test".into(),
@@ -184,7 +187,7 @@ pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
     let model = Model::load(model_dir()).expect("fixture model loads");
     let body = BodyModel::load(body_model()).expect("fixture body loads");
     let mut worker = model.worker();
-    let config = engine::session_config(params, usize::MAX);
+    let config = params.session_config(usize::MAX);
     let replayed =
         hmdposer::replay::replay_frames(&mut worker, &body, config, frames).expect("replay runs");
     assert!(replayed.rejected.is_empty(), "{:?}", replayed.rejected);
@@ -195,7 +198,7 @@ pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
 pub async fn open_ws_json(server: &TestServer) -> Connection {
     transport::connect(
         &server.ws_url(),
-        WsEncoding::Json,
+        Encoding::Json,
         Inbound::Start(start_params()),
     )
     .await
@@ -216,7 +219,7 @@ pub async fn send_frames(connection: &Connection, frames: Vec<Frame>) {
 /// Opens a session over `url`, sends every frame (unpaced) and `End`, collects the poses.
 pub async fn stream_session(
     url: &str,
-    encoding: WsEncoding,
+    encoding: Encoding,
     params: StartParams,
     frames: &[Frame],
 ) -> (Vec<JsonPose>, Vec<JsonServerMessage>, String) {

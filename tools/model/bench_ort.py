@@ -1,7 +1,7 @@
 """Time streaming steps (state fed back) of a model directory with onnxruntime.
 
 Example: python3 tools/model/bench_ort.py models/local/official-random --batch 1 32 --threads 1
-A comparison point for the tract figures; the server itself runs tract.
+A comparison point for the server's runtimes (native, native-bf16, tract).
 `hmdposer-loadtest model` runs it with --frames-per-call, --seconds and --json - to put both
 runtimes in one table.
 """

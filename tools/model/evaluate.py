@@ -1,4 +1,5 @@
-"""HMD-Poser's evaluation metrics for a model directory, run the way the server runs it (interim, Python).
+"""HMD-Poser's evaluation metrics for a model directory, run the way the server runs it, in
+Python: the reference `hmdposer eval` is tested against (tests/eval_golden.rs).
 
   python3 tools/model/evaluate.py models/default --data data/generated/v1/test.npz \
       [--mean-pose-from data/generated/v1/train.npz] [--parity-checkpoint RUN/last.pt] [--json out.json]

@@ -14,8 +14,8 @@ pub use linear::Kernel;
 use linear::PackedLinear;
 
 use super::runtime::all_finite;
-use super::{ModelDir, ModelError, StepOutput, StepRequest, BETAS_PER_FRAME, FEATURES_PER_FRAME};
-use super::{Runtime, NUM_LSTM, POSE6D_PER_FRAME};
+use super::{ModelDir, ModelError, StepOutput, StepRequest, FEATURE_LEN, NUM_BETAS};
+use super::{Runtime, NUM_LSTM, POSE6D_LEN};
 
 /// Part tokens per frame (head, hands, lower legs, pelvis, hands in the head frame).
 const PARTS: usize = 8;
@@ -117,30 +117,30 @@ impl NativeNetwork {
             }
         }
         for out in outputs.iter_mut() {
-            out.pose6d.resize(frames * POSE6D_PER_FRAME, 0.0);
-            out.betas.resize(frames * BETAS_PER_FRAME, 0.0);
+            out.pose6d.resize(frames * POSE6D_LEN, 0.0);
+            out.betas.resize(frames * NUM_BETAS, 0.0);
         }
         // Rows are frame-major: row `t * n + i` is frame t of session i.
         for t in 0..frames {
             for (i, request) in batch.iter().enumerate() {
-                let src = &request.features[t * FEATURES_PER_FRAME..(t + 1) * FEATURES_PER_FRAME];
+                let src = &request.features[t * FEATURE_LEN..(t + 1) * FEATURE_LEN];
                 let row = t * n + i;
-                s.x[row * FEATURES_PER_FRAME..(row + 1) * FEATURES_PER_FRAME].copy_from_slice(src);
+                s.x[row * FEATURE_LEN..(row + 1) * FEATURE_LEN].copy_from_slice(src);
             }
         }
         self.chunk(n, frames, s);
         for t in 0..frames {
             for (i, out) in outputs.iter_mut().enumerate() {
                 let row = t * n + i;
-                let pose = &s.pose[row * POSE6D_PER_FRAME..(row + 1) * POSE6D_PER_FRAME];
-                let betas = &s.betas[row * BETAS_PER_FRAME..(row + 1) * BETAS_PER_FRAME];
+                let pose = &s.pose[row * POSE6D_LEN..(row + 1) * POSE6D_LEN];
+                let betas = &s.betas[row * NUM_BETAS..(row + 1) * NUM_BETAS];
                 for (output, values) in [("pose6d", pose), ("betas", betas)] {
                     if !all_finite(values) {
                         return Err(ModelError::NonFiniteOutput { output, index: i });
                     }
                 }
-                out.pose6d[t * POSE6D_PER_FRAME..(t + 1) * POSE6D_PER_FRAME].copy_from_slice(pose);
-                out.betas[t * BETAS_PER_FRAME..(t + 1) * BETAS_PER_FRAME].copy_from_slice(betas);
+                out.pose6d[t * POSE6D_LEN..(t + 1) * POSE6D_LEN].copy_from_slice(pose);
+                out.betas[t * NUM_BETAS..(t + 1) * NUM_BETAS].copy_from_slice(betas);
             }
         }
         for i in 0..n {
@@ -193,7 +193,7 @@ impl NativeNetwork {
         let tokens = rows * PARTS;
         let pack = &mut s.pack;
         self.embed
-            .forward(&s.x, FEATURES_PER_FRAME, rows, &mut s.tokens, width, pack);
+            .forward(&s.x, FEATURE_LEN, rows, &mut s.tokens, width, pack);
         ops::leaky_relu(&mut s.tokens);
         ops::layer_norm(&mut s.tokens, h, &self.norm.0, &self.norm.1, BACKBONE_EPS);
         for (b, block) in self.blocks.iter().enumerate() {
@@ -237,8 +237,8 @@ impl NativeNetwork {
         }
         let hh = self.pose1.n;
         for (first, second, out, width_out) in [
-            (&self.pose1, &self.pose2, &mut s.pose, POSE6D_PER_FRAME),
-            (&self.shape1, &self.shape2, &mut s.betas, BETAS_PER_FRAME),
+            (&self.pose1, &self.pose2, &mut s.pose, POSE6D_LEN),
+            (&self.shape1, &self.shape2, &mut s.betas, NUM_BETAS),
         ] {
             first.forward(&s.tokens, width, rows, &mut s.head, hh, pack);
             ops::leaky_relu(&mut s.head);
@@ -308,7 +308,7 @@ impl Scratch {
         let rows = n * frames;
         let tokens = rows * PARTS;
         for (buffer, len) in [
-            (&mut self.x, rows * FEATURES_PER_FRAME),
+            (&mut self.x, rows * FEATURE_LEN),
             (&mut self.tokens, tokens * h),
             (&mut self.lstm_in, n * 2 * h),
             (&mut self.gates, n * 4 * h),
@@ -319,8 +319,8 @@ impl Scratch {
             (&mut self.proj, tokens * h),
             (&mut self.ff, tokens * f),
             (&mut self.head, rows * net.pose1.n),
-            (&mut self.pose, rows * POSE6D_PER_FRAME),
-            (&mut self.betas, rows * BETAS_PER_FRAME),
+            (&mut self.pose, rows * POSE6D_LEN),
+            (&mut self.betas, rows * NUM_BETAS),
         ] {
             buffer.set_len(len);
         }

@@ -6,8 +6,7 @@ use crate::npy::{NdArray, Npz};
 use super::linear::{Kernel, PackedLinear};
 use super::{Block, EncoderLayer, Lstm, NativeNetwork, PARTS};
 use crate::model::{
-    ModelDir, ModelError, NetworkConfig, BETAS_PER_FRAME, FEATURES_PER_FRAME, NUM_LSTM,
-    POSE6D_PER_FRAME,
+    ModelDir, ModelError, NetworkConfig, FEATURE_LEN, NUM_BETAS, NUM_LSTM, POSE6D_LEN,
 };
 
 /// Feature ranges each part token embeds, in the order of its embedding list (as the official
@@ -120,7 +119,7 @@ pub(super) fn load(
 
     // The per-part embeddings as one dense [8H, 135] layer: each output row reads only its
     // slice, the rest of the row is zero (the extra multiply-adds are < 0.5 % of a step).
-    let mut embed_w = vec![0.0f32; PARTS * h * FEATURES_PER_FRAME];
+    let mut embed_w = vec![0.0f32; PARTS * h * FEATURE_LEN];
     let mut embed_b = vec![0.0f32; PARTS * h];
     for (part, slices) in PART_SLICES.iter().enumerate() {
         let mut row = part * h;
@@ -133,7 +132,7 @@ pub(super) fn load(
             let w = r.array(&format!("{prefix}.weight"), &[width, end - start])?;
             let b = r.array(&format!("{prefix}.bias"), &[width])?;
             for o in 0..width {
-                let dst = (row + o) * FEATURES_PER_FRAME;
+                let dst = (row + o) * FEATURE_LEN;
                 embed_w[dst + start..dst + end]
                     .copy_from_slice(&w[o * (end - start)..(o + 1) * (end - start)]);
                 embed_b[row + o] = b[o];
@@ -145,7 +144,7 @@ pub(super) fn load(
     // rounding in the heads reached the output as frame-to-frame jitter (held-out MPJVE
     // 9.15 -> 11.05 cm/s with them in bf16, 9.23 without; docs/performance.md).
     let exact = kernel.fp32();
-    let embed = PackedLinear::new(&embed_w, &embed_b, PARTS * h, FEATURES_PER_FRAME, exact);
+    let embed = PackedLinear::new(&embed_w, &embed_b, PARTS * h, FEATURE_LEN, exact);
     let norm = (
         r.array("backbone.norm.weight", &[h])?,
         r.array("backbone.norm.bias", &[h])?,
@@ -203,9 +202,9 @@ pub(super) fn load(
         norm,
         blocks,
         pose1: r.linear("pose_est.0", hh, flat, exact)?,
-        pose2: r.linear("pose_est.2", POSE6D_PER_FRAME, hh, exact)?,
+        pose2: r.linear("pose_est.2", POSE6D_LEN, hh, exact)?,
         shape1: r.linear("shape_est.0", hh, flat, exact)?,
-        shape2: r.linear("shape_est.2", BETAS_PER_FRAME, hh, exact)?,
+        shape2: r.linear("shape_est.2", NUM_BETAS, hh, exact)?,
         kernel,
     })
 }

@@ -12,24 +12,21 @@ use crate::calibration::Calibration;
 use crate::features::FEATURE_LEN;
 use crate::frame::Frame;
 use crate::model::StepOutput;
-use crate::service::batcher::{BatchPolicy, ReadyQueue};
-use crate::service::engine;
-use crate::service::error::ServiceError;
-use crate::service::metrics::Reason;
-use crate::service::wire::{
+use crate::protocol::error::ServiceError;
+use crate::protocol::{
     describe_offsets, Accepted, Closing, NoticeKind, Outbound, PoseMessage, StartParams, Timings,
 };
-use crate::service::worker::{Job, JobDone, JobItem, WorkerPool};
+use crate::service::batcher::{BatchPolicy, ReadyQueue};
+use crate::service::metrics::Reason;
+use crate::service::worker::{Event, Job, JobDone, JobItem, WorkerPool};
 use crate::session::Session;
 
-use super::{
-    Command, Event, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY,
-};
+use super::{Command, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY};
 
 /// Starts the worker threads and the store task.
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
     let (events_tx, events) = mpsc::unbounded_channel();
-    let state_len = engine::state_len(&parts.model);
+    let state_len = parts.model.state_len();
     let policy = BatchPolicy {
         max_batch: parts.limits.max_batch,
         max_wait: parts.limits.max_wait,
@@ -232,10 +229,9 @@ impl Store {
         }
         let id = SessionId(self.next_id);
         self.next_id += 1;
-        let session = engine::new_session(
-            &params,
+        let session = Session::new(
+            params.session_config(self.parts.limits.max_session_backlog),
             self.state_len,
-            self.parts.limits.max_session_backlog,
         );
         let span = tracing::info_span!("session", id = %id, client = %params.client_session_id);
         let now = Instant::now();
@@ -291,7 +287,7 @@ impl Store {
                     self.ready.push(id, received);
                 }
             }
-            Err(e) => self.reject_frame(id, engine::session_error(e)),
+            Err(e) => self.reject_frame(id, e.into()),
         }
     }
 
@@ -306,7 +302,7 @@ impl Store {
                 let notice = Outbound::Notice(NoticeKind::Calibrated, describe_offsets(&offsets));
                 self.send_or_retire(id, notice);
             }
-            Err(e) => self.reject_frame(id, engine::session_error(e)),
+            Err(e) => self.reject_frame(id, e.into()),
         }
     }
 
@@ -515,7 +511,7 @@ impl Store {
             };
             let message = Outbound::Pose(Box::new(PoseMessage {
                 pose,
-                parts: live.params.output.clone(),
+                parts: live.params.output,
                 timings,
             }));
             if let Err(retire) = live.send(message) {

@@ -1,10 +1,9 @@
 //! The session store: one tokio task owns every live session, the ready queue and the idle
 //! workers. Front ends talk to it through a cloneable `StoreHandle` (commands with oneshot
-//! replies); model workers report back on an event channel. Owning everything in one task is
+//! replies); model workers report back on their event channel (`worker::Event`). Owning everything in one task is
 //! what makes the rules simple: a session is freed in exactly one place (`retire`), a session's
 //! messages leave in the order they are produced, and a session is never in two batches.
 
-use std::fmt;
 use std::sync::Arc;
 
 use tokio::sync::{mpsc, oneshot};
@@ -14,11 +13,10 @@ use crate::body::BodyModel;
 use crate::calibration::Calibration;
 use crate::frame::Frame;
 use crate::model::Model;
+use crate::protocol::error::ServiceError;
+use crate::protocol::{Inbound, ModelInfo, StartParams};
 use crate::service::config::Limits;
-use crate::service::error::ServiceError;
 use crate::service::metrics::Metrics;
-use crate::service::wire::{Inbound, ModelInfo, StartParams};
-use crate::service::worker::JobDone;
 use crate::service::Readiness;
 
 /// Messages a session may have queued for its client before it counts as a slow consumer.
@@ -26,14 +24,7 @@ pub const OUTBOUND_CAPACITY: usize = 512;
 /// Commands queued from front ends before they wait (backpressure onto the sockets).
 const COMMAND_CAPACITY: usize = 1024;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct SessionId(pub u64);
-
-impl fmt::Display for SessionId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "s{:06}", self.0)
-    }
-}
+pub use crate::service::session_id::SessionId;
 
 /// Requests from the front ends.
 #[derive(Debug)]
@@ -60,14 +51,6 @@ pub enum Command {
     Disconnected { id: SessionId },
     /// Shutting down: notify every session, flush, close; `done` fires when none is left.
     Drain { done: oneshot::Sender<()> },
-}
-
-/// Reports from the model workers.
-#[derive(Debug)]
-pub enum Event {
-    WorkerReady(usize),
-    WorkerFailed(usize, String),
-    JobDone(Box<JobDone>),
 }
 
 /// The front ends' way into the store.

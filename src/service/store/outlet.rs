@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use tokio::sync::mpsc;
 
-use crate::service::wire::Outbound;
+use crate::protocol::Outbound;
 
 use super::OUTBOUND_CAPACITY;
 
@@ -156,10 +156,10 @@ impl Drop for RelayOutlet {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::service::wire::Closing;
+    use crate::protocol::Closing;
 
     fn notice() -> Outbound {
-        Outbound::Notice(crate::service::wire::NoticeKind::Draining, "n".into())
+        Outbound::Notice(crate::protocol::NoticeKind::Draining, "n".into())
     }
 
     #[test]

@@ -1,10 +1,10 @@
 //! The JSON mirror of the protobuf messages (text WebSocket frames; docs/api.md and
-//! docs/ws-schema.json describe it) <-> the service's wire-neutral types.
+//! docs/ws-schema.json describe it) <-> the protocol's wire-neutral types.
 
 use glam::DQuat;
 
 use super::*;
-use crate::service::proto as pb;
+use crate::names::Named;
 
 /// A client text message: exactly one key, like the protobuf oneof.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -89,80 +89,53 @@ pub struct JsonOutput {
     pub betas: bool,
 }
 
-fn named<T>(
-    name: Option<&str>,
-    parse: fn(&str) -> Option<T>,
-    field: &str,
-    choices: &str,
-) -> Result<Option<T>, ServiceError> {
-    name.map(|n| {
-        parse(n).ok_or_else(|| {
-            ServiceError::invalid_start(field, format!("unknown value {n:?}; one of {choices}"))
-        })
-    })
-    .transpose()
+/// A named value of a start message, or `invalid_start` naming the field and the choices.
+fn named<T: Named>(name: Option<&str>, field: &str) -> Result<Option<T>, ServiceError> {
+    name.map(|n| T::parse_name(n).map_err(|e| ServiceError::invalid_start(field, e.to_string())))
+        .transpose()
 }
 
-const CONVENTIONS: &str = "\"openxr\", \"unity\", \"zup\"";
-
 pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
-    let scenario = named(
-        s.scenario.as_deref(),
-        parse_scenario,
-        "start.scenario",
-        "\"hmd\", \"hmd-2imu\", \"hmd-3imu\"",
-    )?;
-    let input_convention = named(
-        s.input_convention.as_deref(),
-        parse_convention,
-        "start.input_convention",
-        CONVENTIONS,
-    )?
-    .unwrap_or_default();
-    let acceleration_input = named(
-        s.acceleration_input.as_deref(),
-        parse_acceleration,
-        "start.acceleration_input",
-        "\"specific-force\", \"world-linear\"",
-    )?
-    .unwrap_or_default();
-    let output = OutputSpec {
-        convention: named(
-            s.output.convention.as_deref(),
-            parse_convention,
-            "start.output.convention",
-            CONVENTIONS,
-        )?,
+    let scenario = named(s.scenario.as_deref(), "start.scenario")?;
+    let input_convention =
+        named(s.input_convention.as_deref(), "start.input_convention")?.unwrap_or_default();
+    let acceleration_input =
+        named(s.acceleration_input.as_deref(), "start.acceleration_input")?.unwrap_or_default();
+    let output = OutputSelection {
+        convention: named(s.output.convention.as_deref(), "start.output.convention")?,
         pose6d: s.output.pose6d,
         global_rotations: s.output.global_rotations,
         joint_positions: s.output.joint_positions,
         betas: s.output.betas,
     };
-    validate_start(RawStart {
-        scenario,
-        input_convention,
-        acceleration_input,
-        expected_input_rate_hz: s.expected_input_rate_hz,
-        output,
-        fixed_betas: s.fixed_betas,
-        client_session_id: s.client_session_id,
-    })
+    validate_start(
+        StartParams {
+            scenario,
+            input_convention,
+            acceleration_input,
+            expected_input_rate_hz: s.expected_input_rate_hz,
+            output,
+            fixed_betas: None,
+            client_session_id: s.client_session_id,
+        },
+        s.fixed_betas,
+    )
 }
 
 pub fn start_to_json(p: &StartParams) -> JsonStart {
     JsonStart {
-        scenario: p.scenario.map(|s| scenario_name(s).to_owned()),
-        input_convention: Some(convention_name(p.input_convention).to_owned()),
-        acceleration_input: Some(acceleration_name(p.acceleration_input).to_owned()),
+        scenario: p.scenario.map(|s| s.name().to_owned()),
+        input_convention: Some(p.input_convention.name().to_owned()),
+        acceleration_input: Some(p.acceleration_input.name().to_owned()),
         expected_input_rate_hz: p.expected_input_rate_hz,
         output: JsonOutput {
-            convention: p.output.convention.map(|c| convention_name(c).to_owned()),
+            convention: p.output.convention.map(|c| c.name().to_owned()),
             pose6d: p.output.pose6d,
             global_rotations: p.output.global_rotations,
             joint_positions: p.output.joint_positions,
             betas: p.output.betas,
         },
-        fixed_betas: p.fixed_betas.clone().unwrap_or_default(),
+        fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
     }
 }
@@ -176,6 +149,16 @@ pub fn inbound_from_json(text: &str) -> Result<Inbound, ServiceError> {
         JsonClientMessage::Frame(f) => Ok(Inbound::Frame(f)),
         JsonClientMessage::Calibrate(c) => Ok(Inbound::Calibrate(calibration_from_json(c))),
         JsonClientMessage::End {} => Ok(Inbound::End),
+    }
+}
+
+/// Encodes a client message (the client side of the JSON transport).
+pub fn client_message_to_json(message: Inbound) -> JsonClientMessage {
+    match message {
+        Inbound::Start(params) => JsonClientMessage::Start(start_to_json(&params)),
+        Inbound::Frame(frame) => JsonClientMessage::Frame(frame),
+        Inbound::Calibrate(c) => JsonClientMessage::Calibrate(calibration_to_json(&c)),
+        Inbound::End => JsonClientMessage::End {},
     }
 }
 
@@ -194,7 +177,7 @@ pub struct JsonAccepted {
     pub session_id: String,
     pub client_session_id: String,
     /// Absent until inferred from the first frame.
-    pub scenario: Option<String>,
+    pub scenario: Option<Scenario>,
     pub model: ModelInfo,
 }
 
@@ -232,10 +215,6 @@ pub struct JsonNotice {
     pub message: String,
 }
 
-fn non_empty<T: Clone>(v: &[T]) -> Option<Vec<T>> {
-    (!v.is_empty()).then(|| v.to_vec())
-}
-
 pub fn pose_to_json(p: &PoseMessage) -> JsonPose {
     let pose = &p.pose.pose;
     let parts = &p.parts;
@@ -253,42 +232,9 @@ pub fn pose_to_json(p: &PoseMessage) -> JsonPose {
     }
 }
 
-/// Decodes a protobuf pose into the JSON mirror (the client prints every transport the same).
-pub fn pose_json_from_proto(p: pb::PoseUpdate) -> JsonPose {
-    fn rows<const N: usize>(v: &[f32]) -> Vec<[f32; N]> {
-        v.chunks_exact(N)
-            .map(|c| std::array::from_fn(|i| c[i]))
-            .collect()
-    }
-    let root = &p.root_position;
-    JsonPose {
-        tick_index: p.tick_index,
-        tick_time_s: p.tick_time_s,
-        input_seq: p.input_seq,
-        local_quats: rows(&p.local_quats),
-        root_position: std::array::from_fn(|i| root.get(i).copied().unwrap_or(0.0)),
-        pose6d: non_empty(&p.pose6d),
-        global_quats: non_empty(&rows(&p.global_quats)),
-        joints: non_empty(&rows(&p.joints)),
-        betas: non_empty(&p.betas),
-        timings: p
-            .timings
-            .map(|t| Timings {
-                queue_us: t.queue_us,
-                inference_us: t.inference_us,
-                total_us: t.total_us,
-            })
-            .unwrap_or_default(),
-    }
-}
-
 pub fn error_to_json(e: &ServiceError) -> JsonError {
-    let code = e.code().as_str_name();
     JsonError {
-        code: code
-            .strip_prefix("ERROR_CODE_")
-            .unwrap_or(code)
-            .to_ascii_lowercase(),
+        code: error_code_name(e.code() as i32),
         message: e.to_string(),
         field: e.field().map(str::to_owned),
     }
@@ -300,7 +246,7 @@ pub fn outbound_to_json(o: &Outbound) -> Option<JsonServerMessage> {
         Outbound::Accepted(a) => JsonServerMessage::Accepted(JsonAccepted {
             session_id: a.session_id.clone(),
             client_session_id: a.client_session_id.clone(),
-            scenario: a.scenario.map(|s| scenario_name(s).to_owned()),
+            scenario: a.scenario,
             model: (*a.model).clone(),
         }),
         Outbound::Pose(p) => JsonServerMessage::Pose(pose_to_json(p)),
@@ -316,6 +262,7 @@ pub fn outbound_to_json(o: &Outbound) -> Option<JsonServerMessage> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::protocol::proto as pb;
 
     fn field_of(text: &str) -> Option<String> {
         inbound_from_json(text)
@@ -388,12 +335,12 @@ mod tests {
             input_convention: Convention::Unity,
             acceleration_input: AccelerationInput::WorldLinear,
             expected_input_rate_hz: 72.0,
-            output: OutputSpec {
+            output: OutputSelection {
                 convention: Some(Convention::ZUp),
                 pose6d: true,
-                ..OutputSpec::default()
+                ..OutputSelection::default()
             },
-            fixed_betas: Some(vec![0.5; BETAS_LEN]),
+            fixed_betas: Some([0.5; NUM_BETAS]),
             client_session_id: "x".into(),
         };
         let text =

@@ -1,11 +1,12 @@
-//! Protobuf messages (gRPC, binary WebSocket frames) <-> the service's wire-neutral types.
+//! Protobuf messages (gRPC, binary WebSocket frames) <-> the protocol's wire-neutral types, in
+//! both directions: the server decodes client messages and encodes its own, the client the
+//! reverse.
 
 use super::*;
 use glam::DQuat;
 
-use crate::calibration::Calibration;
+use super::proto as pb;
 use crate::frame::{ImuSample, TrackedPose};
-use crate::service::proto as pb;
 
 fn scenario_from_proto(value: i32) -> Result<Option<Scenario>, ServiceError> {
     match pb::Scenario::try_from(value) {
@@ -79,26 +80,29 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
         )),
         Some(pb::client_message::Message::Start(start)) => {
             let output = start.output.unwrap_or_default();
-            let output = OutputSpec {
+            let output = OutputSelection {
                 convention: convention_from_proto(output.convention, "start.output.convention")?,
                 pose6d: output.pose6d,
                 global_rotations: output.global_rotations,
                 joint_positions: output.joint_positions,
                 betas: output.betas,
             };
-            validate_start(RawStart {
-                scenario: scenario_from_proto(start.scenario)?,
-                input_convention: convention_from_proto(
-                    start.input_convention,
-                    "start.input_convention",
-                )?
-                .unwrap_or_default(),
-                acceleration_input: acceleration_from_proto(start.acceleration_input)?,
-                expected_input_rate_hz: start.expected_input_rate_hz,
-                output,
-                fixed_betas: start.fixed_betas,
-                client_session_id: start.client_session_id,
-            })
+            validate_start(
+                StartParams {
+                    scenario: scenario_from_proto(start.scenario)?,
+                    input_convention: convention_from_proto(
+                        start.input_convention,
+                        "start.input_convention",
+                    )?
+                    .unwrap_or_default(),
+                    acceleration_input: acceleration_from_proto(start.acceleration_input)?,
+                    expected_input_rate_hz: start.expected_input_rate_hz,
+                    output,
+                    fixed_betas: None,
+                    client_session_id: start.client_session_id,
+                },
+                start.fixed_betas,
+            )
             .map(Inbound::Start)
         }
         Some(pb::client_message::Message::Frame(frame)) => {
@@ -259,7 +263,7 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
             joint_positions: p.output.joint_positions,
             betas: p.output.betas,
         }),
-        fixed_betas: p.fixed_betas.clone().unwrap_or_default(),
+        fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
         acceleration_input: acceleration_to_proto(p.acceleration_input) as i32,
     }
@@ -349,11 +353,7 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
         Outbound::Pose(p) => Message::Pose(pose_to_proto(p)),
         Outbound::Error(e) => Message::Error(error_to_proto(e)),
         Outbound::Notice(kind, message) => Message::Notice(pb::Notice {
-            kind: match kind {
-                NoticeKind::Draining => pb::NoticeKind::Draining,
-                NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
-                NoticeKind::Calibrated => pb::NoticeKind::Calibrated,
-            } as i32,
+            kind: pb::NoticeKind::from(*kind) as i32,
             message: message.clone(),
         }),
         Outbound::Close(_) => return None,
@@ -363,12 +363,101 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
     })
 }
 
-/// The JSON mirror's name of a protobuf scenario value (None: unspecified or unknown).
-pub fn scenario_from_proto_name(value: i32) -> Option<String> {
-    scenario_from_proto(value)
-        .ok()
-        .flatten()
-        .map(|s| scenario_name(s).to_owned())
+impl From<NoticeKind> for pb::NoticeKind {
+    fn from(kind: NoticeKind) -> Self {
+        match kind {
+            NoticeKind::Draining => pb::NoticeKind::Draining,
+            NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
+            NoticeKind::Calibrated => pb::NoticeKind::Calibrated,
+        }
+    }
+}
+
+impl TryFrom<pb::NoticeKind> for NoticeKind {
+    /// `Unspecified` is no notice.
+    type Error = ();
+    fn try_from(kind: pb::NoticeKind) -> Result<Self, ()> {
+        match kind {
+            pb::NoticeKind::Unspecified => Err(()),
+            pb::NoticeKind::Draining => Ok(NoticeKind::Draining),
+            pb::NoticeKind::IdleTimeout => Ok(NoticeKind::IdleTimeout),
+            pb::NoticeKind::Calibrated => Ok(NoticeKind::Calibrated),
+        }
+    }
+}
+
+/// Encodes a client message (the client side of the protobuf transports).
+pub fn client_message_to_proto(message: Inbound) -> pb::ClientMessage {
+    use pb::client_message::Message as M;
+    pb::ClientMessage {
+        message: Some(match message {
+            Inbound::Start(params) => M::Start(start_to_proto(&params)),
+            Inbound::Frame(frame) => M::Frame(frame_to_proto(&frame)),
+            Inbound::Calibrate(c) => M::Calibrate(calibration_to_proto(&c)),
+            Inbound::End => M::End(pb::End {}),
+        }),
+    }
+}
+
+/// Decodes a protobuf server message into the JSON mirror (the client prints every transport
+/// the same); None for a message without content.
+pub fn server_message_to_json(message: pb::ServerMessage) -> Option<JsonServerMessage> {
+    use pb::server_message::Message as M;
+    Some(match message.message? {
+        M::Accepted(a) => JsonServerMessage::Accepted(JsonAccepted {
+            session_id: a.session_id,
+            client_session_id: a.client_session_id,
+            scenario: scenario_from_proto(a.scenario).ok().flatten(),
+            model: model_info_from_proto(a.model.unwrap_or_default()),
+        }),
+        M::Pose(p) => JsonServerMessage::Pose(pose_json_from_proto(p)),
+        M::Error(e) => JsonServerMessage::Error(JsonError {
+            code: error_code_name(e.code),
+            message: e.message,
+            field: (!e.field.is_empty()).then_some(e.field),
+        }),
+        // A notice kind this build does not know reads as the one that matters most.
+        M::Notice(n) => JsonServerMessage::Notice(JsonNotice {
+            kind: pb::NoticeKind::try_from(n.kind)
+                .ok()
+                .and_then(|k| NoticeKind::try_from(k).ok())
+                .unwrap_or(NoticeKind::Draining),
+            message: n.message,
+        }),
+    })
+}
+
+/// Decodes a protobuf pose into the JSON mirror (the client prints every transport the same).
+pub fn pose_json_from_proto(p: pb::PoseUpdate) -> JsonPose {
+    fn rows<const N: usize>(v: &[f32]) -> Vec<[f32; N]> {
+        v.chunks_exact(N)
+            .map(|c| std::array::from_fn(|i| c[i]))
+            .collect()
+    }
+    let root = &p.root_position;
+    JsonPose {
+        tick_index: p.tick_index,
+        tick_time_s: p.tick_time_s,
+        input_seq: p.input_seq,
+        local_quats: rows(&p.local_quats),
+        root_position: std::array::from_fn(|i| root.get(i).copied().unwrap_or(0.0)),
+        pose6d: non_empty(&p.pose6d),
+        global_quats: non_empty(&rows(&p.global_quats)),
+        joints: non_empty(&rows(&p.joints)),
+        betas: non_empty(&p.betas),
+        timings: p
+            .timings
+            .map(|t| Timings {
+                queue_us: t.queue_us,
+                inference_us: t.inference_us,
+                total_us: t.total_us,
+            })
+            .unwrap_or_default(),
+    }
+}
+
+fn non_empty<T: Clone>(v: &[T]) -> Option<Vec<T>> {
+    (!v.is_empty()).then(|| v.to_vec())
 }
 
 pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {

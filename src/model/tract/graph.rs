@@ -3,8 +3,8 @@
 
 use tract_onnx::prelude::*;
 
-use super::manifest::{shape_text, Dim, ModelDir, TensorSpec};
-use super::ModelError;
+use crate::model::manifest::{shape_text, Dim, ModelDir, TensorSpec};
+use crate::model::ModelError;
 
 /// The typed, decluttered graph with its two symbolic axes still open.
 pub(crate) struct SymbolicGraph {

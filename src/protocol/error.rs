@@ -1,7 +1,8 @@
-//! The service layer's one error type, mapped once to gRPC statuses, WebSocket close codes and
-//! in-band `Error` messages so both front ends report a problem the same way.
+//! The one error type a client is told of, mapped once to gRPC statuses, WebSocket close codes
+//! and in-band `Error` messages so both front ends report a problem the same way.
 
-use crate::service::proto as pb;
+use super::proto as pb;
+use crate::session::SessionError;
 
 /// Why the service rejected a message, refused a session or closed one.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -64,16 +65,6 @@ impl ServiceError {
             message: message.into(),
             field: Some(field.to_owned()),
         }
-    }
-
-    /// Whether the session survives this error (it only rejected one message).
-    pub fn is_recoverable(&self) -> bool {
-        matches!(
-            self,
-            ServiceError::InvalidFrame { .. }
-                | ServiceError::InvalidMessage { .. }
-                | ServiceError::Backlogged(_)
-        )
     }
 
     pub fn field(&self) -> Option<&str> {
@@ -141,6 +132,47 @@ impl ServiceError {
             ServiceError::ShuttingDown => close_code::GOING_AWAY,
             ServiceError::Internal(_) => close_code::INTERNAL,
         }
+    }
+}
+
+/// A frame or calibration the session refused (it is left unchanged) as the error its client
+/// receives.
+impl From<SessionError> for ServiceError {
+    fn from(error: SessionError) -> Self {
+        let message = error.to_string();
+        match error {
+            SessionError::Frame(frame) => ServiceError::InvalidFrame {
+                field: Some(frame.field().to_owned()),
+                message: frame.to_string(),
+            },
+            SessionError::MissingImu { field, .. } => ServiceError::InvalidFrame {
+                field: Some(field.to_owned()),
+                message,
+            },
+            SessionError::Backlog { .. } => ServiceError::Backlogged(message),
+            SessionError::Calibration(_) => ServiceError::InvalidMessage {
+                field: Some("calibrate".to_owned()),
+                message,
+            },
+            SessionError::OutputShape { .. }
+            | SessionError::Pose(_)
+            | SessionError::StateShape { .. } => ServiceError::Internal(message),
+        }
+    }
+}
+
+/// The name of a protobuf `ErrorCode` value as the JSON mirror and the client print it: the
+/// lower-case variant without its `ERROR_CODE_` prefix ("invalid_frame"); the number for a code
+/// this build does not know.
+pub fn error_code_name(code: i32) -> String {
+    match pb::ErrorCode::try_from(code) {
+        Ok(code) => {
+            let name = code.as_str_name();
+            name.strip_prefix("ERROR_CODE_")
+                .unwrap_or(name)
+                .to_ascii_lowercase()
+        }
+        Err(_) => code.to_string(),
     }
 }
 

@@ -1,0 +1,241 @@
+//! The wire protocol, shared by the server and the client: the protobuf messages (gRPC and
+//! binary WebSocket frames) and their JSON mirror (text WebSocket frames), decoded into one
+//! `Inbound` and encoded from one `Outbound`, the error codes and close codes, and the model
+//! description clients see. Neither the session core nor the front ends see a wire format.
+
+mod encoding;
+pub mod error;
+mod json;
+pub mod proto;
+mod protobuf;
+
+pub use encoding::{Encoded, Encoding, Payload};
+pub use error::{close_code, close_reason, error_code_name, ServiceError};
+pub use json::*;
+pub use protobuf::*;
+
+use std::path::Path;
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use crate::body::{BodyModel, JOINT_NAMES, NUM_BETAS, NUM_JOINTS, SMPL_PARENTS};
+use crate::calibration::Calibration;
+use crate::convention::{AccelerationInput, Convention};
+use crate::features::Scenario;
+use crate::frame::{Frame, InputSettings};
+use crate::model::Model;
+use crate::session::{OutputSelection, PoseOut, ScenarioChoice, SessionConfig};
+
+/// Largest client message a server decodes, on either transport. A relay tick for 256 users is
+/// ~64 KB; tonic's 4 MB default would let one message of tiny empty entries decode to ~1 GB.
+pub const MAX_CLIENT_MESSAGE_BYTES: usize = 256 * 1024;
+
+/// Session parameters from `SessionStart`, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartParams {
+    /// None: inferred from the first frame.
+    pub scenario: Option<Scenario>,
+    pub input_convention: Convention,
+    pub acceleration_input: AccelerationInput,
+    pub expected_input_rate_hz: f64,
+    pub output: OutputSelection,
+    pub fixed_betas: Option<[f32; NUM_BETAS]>,
+    pub client_session_id: String,
+}
+
+impl StartParams {
+    /// The core session configuration; the scenario, when not named, is inferred by the
+    /// session from its first accepted frame.
+    pub fn session_config(&self, max_pending_ticks: usize) -> SessionConfig {
+        SessionConfig {
+            scenario: self
+                .scenario
+                .map_or(ScenarioChoice::Infer, ScenarioChoice::Fixed),
+            input: InputSettings {
+                convention: self.input_convention,
+                acceleration: self.acceleration_input,
+                ..InputSettings::default()
+            },
+            output: self.output,
+            fixed_betas: self.fixed_betas,
+            max_pending_ticks,
+            ..SessionConfig::default()
+        }
+    }
+}
+
+/// A decoded client message.
+#[derive(Debug, Clone)]
+pub enum Inbound {
+    Start(StartParams),
+    Frame(Box<Frame>),
+    Calibrate(Calibration),
+    End,
+}
+
+/// Everything the session layer sends a client, in order.
+#[derive(Debug, Clone)]
+pub enum Outbound {
+    Accepted(Accepted),
+    Pose(Box<PoseMessage>),
+    /// A rejected message; the session continues.
+    Error(ServiceError),
+    Notice(NoticeKind, String),
+    /// The last message: the session is over.
+    Close(Closing),
+}
+
+#[derive(Debug, Clone)]
+pub struct Accepted {
+    pub session_id: String,
+    pub client_session_id: String,
+    pub scenario: Option<Scenario>,
+    pub model: Arc<ModelInfo>,
+}
+
+#[derive(Debug, Clone)]
+pub struct PoseMessage {
+    pub pose: PoseOut,
+    /// The session's selection: which optional parts the encoders include.
+    pub parts: OutputSelection,
+    pub timings: Timings,
+}
+
+/// Server-side timings of one tick, in microseconds (see the proto for their meaning).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Timings {
+    pub queue_us: u64,
+    pub inference_us: u64,
+    pub total_us: u64,
+}
+
+crate::named_enum! {
+    /// What a `notice` tells the client (the session goes on, or is about to end).
+    pub enum NoticeKind: "notice kind" {
+        Draining = "draining",
+        IdleTimeout = "idle-timeout",
+        Calibrated = "calibrated",
+    }
+}
+
+/// How a session ends.
+#[derive(Debug, Clone)]
+pub enum Closing {
+    /// Finished normally (client `End`, idle time-out); the text says why.
+    Normal(String),
+    /// The server is shutting down.
+    Draining,
+    /// Closed by an error.
+    Error(ServiceError),
+}
+
+/// The loaded model as clients see it (`SessionAccepted.model`, `GetModelInfo`, `/v1/model`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelInfo {
+    pub architecture: String,
+    pub feature_layout: String,
+    pub frame_rate_hz: f64,
+    pub hidden_size: u32,
+    pub scenarios: Vec<Scenario>,
+    pub provenance: String,
+    pub onnx_sha256: String,
+    pub body: BodyInfo,
+    /// A `Runtime` name; a string, so that a client can read a newer server's.
+    pub runtime: String,
+}
+
+impl ModelInfo {
+    /// `body_label`: the body model's file path (or in-memory label); clients see its file
+    /// name.
+    pub fn new(model: &Model, body: &BodyModel, body_label: &str) -> ModelInfo {
+        let manifest = model.manifest();
+        ModelInfo {
+            architecture: manifest.architecture.clone(),
+            feature_layout: manifest.feature_layout.clone(),
+            frame_rate_hz: manifest.frame_rate_hz,
+            hidden_size: model.hidden_size() as u32,
+            scenarios: manifest
+                .scenarios
+                .iter()
+                .filter_map(|name| Scenario::from_name(name))
+                .collect(),
+            provenance: manifest.provenance.source.name().to_owned(),
+            onnx_sha256: manifest.onnx_sha256.clone(),
+            body: BodyInfo {
+                file: Path::new(body_label)
+                    .file_name()
+                    .map(|name| name.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+                provenance: body.provenance().unwrap_or_default().to_owned(),
+                joint_count: NUM_JOINTS as u32,
+                joint_names: JOINT_NAMES.iter().map(|n| n.to_string()).collect(),
+                parents: SMPL_PARENTS.iter().map(|&p| p as i32).collect(),
+            },
+            runtime: model.runtime().name().to_owned(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BodyInfo {
+    pub file: String,
+    pub provenance: String,
+    pub joint_count: u32,
+    pub joint_names: Vec<String>,
+    pub parents: Vec<i32>,
+}
+
+/// Completes a `SessionStart` decoded from either wire format (`params.fixed_betas` still
+/// unset; `fixed_betas` as sent): the checks both formats share.
+fn validate_start(
+    mut params: StartParams,
+    fixed_betas: Vec<f32>,
+) -> Result<StartParams, ServiceError> {
+    let rate = params.expected_input_rate_hz;
+    if !rate.is_finite() || rate < 0.0 {
+        return Err(ServiceError::invalid_start(
+            "start.expected_input_rate_hz",
+            format!("must be a finite rate >= 0 Hz, got {rate}"),
+        ));
+    }
+    params.fixed_betas = match <[f32; NUM_BETAS]>::try_from(fixed_betas.as_slice()) {
+        _ if fixed_betas.is_empty() => None,
+        Ok(betas) if betas.iter().all(|b| b.is_finite()) => Some(betas),
+        Ok(_) => {
+            return Err(ServiceError::invalid_start(
+                "start.fixed_betas",
+                "values must be finite",
+            ))
+        }
+        Err(_) => {
+            return Err(ServiceError::invalid_start(
+                "start.fixed_betas",
+                format!(
+                    "needs {NUM_BETAS} values or none, got {}",
+                    fixed_betas.len()
+                ),
+            ))
+        }
+    };
+    Ok(params)
+}
+
+/// The offsets a calibration set, as the `calibrated` notice states them.
+pub fn describe_offsets(offsets: &crate::frame::MountOffsets) -> String {
+    let parts: Vec<String> = crate::calibration::IMU_DEVICES
+        .iter()
+        .map(|&d| {
+            let q = offsets.get(d);
+            format!(
+                "{} [{:.4}, {:.4}, {:.4}, {:.4}]",
+                d.name(),
+                q.x,
+                q.y,
+                q.z,
+                q.w
+            )
+        })
+        .collect();
+    format!("mount offsets (x, y, z, w): {}", parts.join(", "))
+}

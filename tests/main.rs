@@ -1,0 +1,24 @@
+//! Every integration test, as modules of one test crate: one binary to link instead of one per
+//! file (each links the whole dependency tree). `cargo test --test integration NAME` runs a
+//! subset, e.g. `server_ws`.
+
+// Each test module uses its own subset of the shared helpers.
+#[allow(dead_code)]
+mod model_support;
+#[allow(dead_code)]
+mod server_support;
+
+mod embedded_model;
+mod eval_golden;
+mod features_golden;
+mod kinematics_golden;
+mod model_fixture;
+mod native_runtime;
+mod schema_names;
+mod server_grpc;
+mod server_lifecycle;
+mod server_load;
+mod server_relay;
+mod server_ws;
+mod session_replay;
+mod store_paused_time;
