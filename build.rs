@@ -1,9 +1,14 @@
-//! Generates the gRPC code and the reflection descriptor set from proto/ with protox, a
-//! pure-Rust protobuf compiler, so building never needs a system `protoc`.
+//! Generates the protobuf types, the gRPC client and the reflection descriptor set from proto/
+//! with protox, a pure-Rust protobuf compiler, so building never needs a system `protoc`; and
+//! the server stub of `PoseTracker` by hand (tonic-build's manual builder), so that `Track`
+//! can read a message it cannot decode as an in-band error instead of a broken stream.
 
 use std::path::PathBuf;
 
+use tonic_build::manual::{Builder, Method, Service};
+
 const PROTO: &str = "proto/hmdposer/v1/pose_tracker.proto";
+const PB: &str = "crate::protocol::proto";
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("cargo:rerun-if-changed={PROTO}");
@@ -18,7 +23,64 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     tonic_prost_build::configure()
         .build_client(true)
-        .build_server(true)
+        .build_server(false)
         .compile_fds(compiler.file_descriptor_set())?;
+
+    // The same service and routes as the proto's (clients and reflection cannot tell), with
+    // `Track`'s client messages decoded leniently (`protocol::lenient`).
+    let method = |name: &str, route: &str, input: &str, output: &str, codec: &str| {
+        Method::builder()
+            .name(name)
+            .route_name(route)
+            .input_type(input)
+            .output_type(output)
+            .codec_path(codec)
+    };
+    let prost = "tonic_prost::ProstCodec";
+    let service = Service::builder()
+        .name("PoseTracker")
+        .package("hmdposer.v1")
+        .method(
+            method(
+                "track",
+                "Track",
+                &format!("crate::protocol::lenient::Lenient<{PB}::ClientMessage>"),
+                &format!("{PB}::ServerMessage"),
+                "crate::protocol::lenient::LenientCodec",
+            )
+            .client_streaming()
+            .server_streaming()
+            .build(),
+        )
+        .method(
+            method(
+                "track_many",
+                "TrackMany",
+                &format!("{PB}::RelayClientMessage"),
+                &format!("{PB}::RelayServerMessage"),
+                prost,
+            )
+            .client_streaming()
+            .server_streaming()
+            .build(),
+        )
+        .method(
+            method(
+                "get_model_info",
+                "GetModelInfo",
+                &format!("{PB}::GetModelInfoRequest"),
+                &format!("{PB}::ModelInfo"),
+                prost,
+            )
+            .build(),
+        )
+        .build();
+    let stub_dir = out_dir.join("server_stub");
+    std::fs::create_dir_all(&stub_dir)?;
+    Builder::new()
+        .build_client(false)
+        .build_server(true)
+        .out_dir(&stub_dir)
+        .compile(&[service]);
     Ok(())
 }

@@ -8,13 +8,14 @@ mod model_support;
 #[allow(dead_code)]
 mod server_support;
 
+mod client_errors;
+mod docs_drift;
 mod embedded_model;
 mod eval_golden;
 mod features_golden;
 mod kinematics_golden;
 mod model_fixture;
 mod native_runtime;
-mod schema_names;
 mod server_grpc;
 mod server_lifecycle;
 mod server_load;

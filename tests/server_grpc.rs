@@ -5,7 +5,7 @@ use crate::server_support::*;
 use hmdposer::protocol::proto as pb;
 use hmdposer::protocol::proto::pose_tracker_client::PoseTrackerClient;
 use hmdposer::protocol::Encoding;
-use hmdposer::protocol::{self, JsonServerMessage};
+use hmdposer::protocol::{self, JsonServerMessage, NoticeKind};
 use tokio_stream::StreamExt;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -19,7 +19,12 @@ async fn grpc_session_matches_replay() {
         matches!(others[0], JsonServerMessage::Accepted(_)),
         "{others:?}"
     );
-    assert_eq!(others.len(), 1, "nothing but the acceptance: {others:?}");
+    // The start named no scenario: the first frame decides, and a notice says which.
+    assert!(
+        matches!(&others[1..], [JsonServerMessage::Notice(n)]
+            if n.kind == NoticeKind::Scenario && n.message == "hmd"),
+        "the acceptance and the inferred scenario only: {others:?}"
+    );
     assert!(closed.contains("OK"), "{closed}");
     // 270 frames at 90 Hz span 2.99 s: 180 ticks at 60 Hz.
     assert!(poses.len() >= 179, "{} poses", poses.len());

@@ -64,7 +64,7 @@ async fn idle_sessions_are_reaped_at_the_time_out_and_freed_once() {
             .await
             .expect("the store closes the session itself")
         {
-            Outbound::Pose(_) => continue,
+            Outbound::Pose(_) | Outbound::Notice(NoticeKind::Scenario, _) => continue,
             Outbound::Notice(kind, _) => break kind,
             other => panic!("unexpected {other:?}"),
         }
@@ -105,7 +105,13 @@ async fn a_session_with_frames_is_not_reaped() {
         store.forward(id, Ok(Inbound::Frame(Box::new(frame)))).await;
         tokio::time::sleep(IDLE / 3).await;
         while let Ok(message) = out.try_recv() {
-            assert!(matches!(message, Outbound::Pose(_)), "{message:?}");
+            assert!(
+                matches!(
+                    message,
+                    Outbound::Pose(_) | Outbound::Notice(NoticeKind::Scenario, _)
+                ),
+                "{message:?}"
+            );
         }
     }
 }

@@ -19,6 +19,9 @@ pub use open_body::OPEN_BODY_FORMAT;
 pub const NUM_JOINTS: usize = 22;
 /// Shape coefficients the network predicts.
 pub const NUM_BETAS: usize = 16;
+/// Largest |beta| a client may fix. Betas are in shape standard deviations, and bodies lie
+/// within a few; at 1e20 the joints land 1e18 m away.
+pub const MAX_ABS_BETA: f32 = 10.0;
 /// The joint the official evaluation anchors to the measured head position.
 pub const HEAD_JOINT: usize = 15;
 

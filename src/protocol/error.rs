@@ -35,6 +35,15 @@ pub enum ServiceError {
     /// The client does not read its poses fast enough; the session is closed.
     #[error("client does not keep up with its poses ({0} unsent)")]
     SlowConsumer(usize),
+    /// A client message is larger than the server reads (`MAX_CLIENT_MESSAGE_BYTES`); the
+    /// session is closed once the poses already owed are sent.
+    #[error("message too large: {0}")]
+    MessageTooLarge(String),
+    /// A message the transport cannot read (invalid UTF-8 in a text frame, a framing or
+    /// protocol violation): the rest of the stream cannot be trusted, so the session is closed
+    /// once the poses already owed are sent.
+    #[error("unreadable message: {0}")]
+    Unreadable(String),
     /// The server is shutting down and accepts no new sessions.
     #[error("server is shutting down")]
     ShuttingDown,
@@ -45,9 +54,13 @@ pub enum ServiceError {
 
 /// WebSocket close codes (RFC 6455 section 7.4.1).
 pub mod close_code {
+    /// A normal end only: the client's `end`, or the idle time-out.
     pub const NORMAL: u16 = 1000;
     pub const GOING_AWAY: u16 = 1001;
+    /// Data inconsistent with the frame type: invalid UTF-8 in a text frame.
+    pub const INVALID_PAYLOAD: u16 = 1007;
     pub const POLICY: u16 = 1008;
+    pub const MESSAGE_TOO_BIG: u16 = 1009;
     pub const INTERNAL: u16 = 1011;
     pub const TRY_AGAIN_LATER: u16 = 1013;
 }
@@ -83,7 +96,9 @@ impl ServiceError {
             ServiceError::InvalidStart { .. } => pb::ErrorCode::InvalidStart,
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)
+            | ServiceError::MessageTooLarge(_)
             | ServiceError::ShuttingDown => pb::ErrorCode::ResourceExhausted,
+            ServiceError::Unreadable(_) => pb::ErrorCode::InvalidMessage,
             ServiceError::SlowConsumer(_) => pb::ErrorCode::SlowConsumer,
             ServiceError::Internal(_) => pb::ErrorCode::Internal,
         }
@@ -98,6 +113,8 @@ impl ServiceError {
             ServiceError::Backlogged(_) => "backlog",
             ServiceError::Overloaded(_) => "overloaded",
             ServiceError::SlowConsumer(_) => "slow_consumer",
+            ServiceError::MessageTooLarge(_) => "message_too_large",
+            ServiceError::Unreadable(_) => "unreadable",
             ServiceError::ShuttingDown => "shutting_down",
             ServiceError::Internal(_) => "internal",
         }
@@ -109,10 +126,11 @@ impl ServiceError {
         match self {
             ServiceError::InvalidFrame { .. }
             | ServiceError::InvalidMessage { .. }
-            | ServiceError::InvalidStart { .. } => tonic::Status::invalid_argument(message),
-            ServiceError::Backlogged(_) | ServiceError::Overloaded(_) => {
-                tonic::Status::resource_exhausted(message)
-            }
+            | ServiceError::InvalidStart { .. }
+            | ServiceError::Unreadable(_) => tonic::Status::invalid_argument(message),
+            ServiceError::Backlogged(_)
+            | ServiceError::Overloaded(_)
+            | ServiceError::MessageTooLarge(_) => tonic::Status::resource_exhausted(message),
             ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
@@ -129,6 +147,8 @@ impl ServiceError {
             ServiceError::Backlogged(_) | ServiceError::Overloaded(_) => {
                 close_code::TRY_AGAIN_LATER
             }
+            ServiceError::MessageTooLarge(_) => close_code::MESSAGE_TOO_BIG,
+            ServiceError::Unreadable(_) => close_code::INVALID_PAYLOAD,
             ServiceError::ShuttingDown => close_code::GOING_AWAY,
             ServiceError::Internal(_) => close_code::INTERNAL,
         }

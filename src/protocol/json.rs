@@ -311,6 +311,16 @@ mod tests {
         );
         let betas = r#"{"start": {"fixed_betas": [1, 2, 3]}}"#;
         assert_eq!(field_of(betas).as_deref(), Some("start.fixed_betas"));
+        let huge = format!(
+            r#"{{"start": {{"fixed_betas": [{}1e20]}}}}"#,
+            "0.5, ".repeat(NUM_BETAS - 1)
+        );
+        assert_eq!(field_of(&huge).as_deref(), Some("start.fixed_betas"));
+        let error = inbound_from_json(&huge).unwrap_err().to_string();
+        assert!(
+            error.contains("value 15 is 100000000000000000000"),
+            "{error}"
+        );
     }
 
     #[test]
@@ -326,6 +336,24 @@ mod tests {
             inbound_from_json(r#"{"calibrate": {"standing": {}}}"#),
             Ok(Inbound::Calibrate(Calibration::Standing))
         ));
+    }
+
+    #[test]
+    fn json_numbers_parse_correctly_rounded() {
+        // serde_json's fast path rounds both of these to the same f64.
+        let time = |t: &str| {
+            let text = format!(
+                r#"{{"frame": {{"time_s": {t}, "head": {{"position": [0, 1.6, 0], "orientation": [0, 0, 0, 1]}}}}}}"#
+            );
+            match inbound_from_json(&text) {
+                Ok(Inbound::Frame(frame)) => frame.time_s,
+                other => panic!("{other:?}"),
+            }
+        };
+        for t in ["1000000000000000.1", "1000000000000000.2", "0.1", "12.011"] {
+            assert_eq!(time(t), t.parse::<f64>().unwrap(), "{t}");
+        }
+        assert_ne!(time("1000000000000000.1"), time("1000000000000000.2"));
     }
 
     #[test]

@@ -6,6 +6,7 @@
 mod encoding;
 pub mod error;
 mod json;
+pub mod lenient;
 pub mod proto;
 mod protobuf;
 
@@ -19,7 +20,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::body::{BodyModel, JOINT_NAMES, NUM_BETAS, NUM_JOINTS, SMPL_PARENTS};
+use crate::body::{BodyModel, JOINT_NAMES, MAX_ABS_BETA, NUM_BETAS, NUM_JOINTS, SMPL_PARENTS};
 use crate::calibration::Calibration;
 use crate::convention::{AccelerationInput, Convention};
 use crate::features::Scenario;
@@ -116,6 +117,8 @@ crate::named_enum! {
         Draining = "draining",
         IdleTimeout = "idle-timeout",
         Calibrated = "calibrated",
+        /// The scenario was inferred from the session's first frame; the message is its name.
+        Scenario = "scenario",
     }
 }
 
@@ -188,6 +191,11 @@ pub struct BodyInfo {
 
 /// Completes a `SessionStart` decoded from either wire format (`params.fixed_betas` still
 /// unset; `fixed_betas` as sent): the checks both formats share.
+/// Finite and within `MAX_ABS_BETA` (NaN is neither).
+fn beta_in_range(beta: f32) -> bool {
+    beta.is_finite() && beta.abs() <= MAX_ABS_BETA
+}
+
 fn validate_start(
     mut params: StartParams,
     fixed_betas: Vec<f32>,
@@ -201,12 +209,19 @@ fn validate_start(
     }
     params.fixed_betas = match <[f32; NUM_BETAS]>::try_from(fixed_betas.as_slice()) {
         _ if fixed_betas.is_empty() => None,
-        Ok(betas) if betas.iter().all(|b| b.is_finite()) => Some(betas),
-        Ok(_) => {
+        Ok(betas) if betas.iter().all(|&b| beta_in_range(b)) => Some(betas),
+        Ok(betas) => {
+            let (index, value) = betas
+                .iter()
+                .enumerate()
+                .find(|&(_, &b)| !beta_in_range(b))
+                .expect("one value is out of range");
             return Err(ServiceError::invalid_start(
                 "start.fixed_betas",
-                "values must be finite",
-            ))
+                format!(
+                    "value {index} is {value}; each must be finite and within +-{MAX_ABS_BETA}"
+                ),
+            ));
         }
         Err(_) => {
             return Err(ServiceError::invalid_start(

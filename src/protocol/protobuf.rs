@@ -369,6 +369,7 @@ impl From<NoticeKind> for pb::NoticeKind {
             NoticeKind::Draining => pb::NoticeKind::Draining,
             NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
             NoticeKind::Calibrated => pb::NoticeKind::Calibrated,
+            NoticeKind::Scenario => pb::NoticeKind::Scenario,
         }
     }
 }
@@ -382,6 +383,7 @@ impl TryFrom<pb::NoticeKind> for NoticeKind {
             pb::NoticeKind::Draining => Ok(NoticeKind::Draining),
             pb::NoticeKind::IdleTimeout => Ok(NoticeKind::IdleTimeout),
             pb::NoticeKind::Calibrated => Ok(NoticeKind::Calibrated),
+            pb::NoticeKind::Scenario => Ok(NoticeKind::Scenario),
         }
     }
 }

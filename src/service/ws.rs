@@ -13,6 +13,7 @@ use tokio::sync::mpsc;
 
 use crate::protocol::{
     close_code, close_reason, Closing, Encoded, Encoding, Inbound, Outbound, Payload, ServiceError,
+    MAX_CLIENT_MESSAGE_BYTES,
 };
 use crate::service::store::{SessionGuard, StoreHandle, OUTBOUND_CAPACITY};
 
@@ -27,7 +28,11 @@ pub struct WsState {
 }
 
 pub async fn track(upgrade: WebSocketUpgrade, State(app): State<WsState>) -> Response {
-    upgrade.on_upgrade(move |socket| serve_socket(socket, app))
+    // The socket buffers a message whole before handing it over: bound it as gRPC is.
+    upgrade
+        .max_message_size(MAX_CLIENT_MESSAGE_BYTES)
+        .max_frame_size(MAX_CLIENT_MESSAGE_BYTES)
+        .on_upgrade(move |socket| serve_socket(socket, app))
 }
 
 fn payload(message: &Message) -> Option<Payload<'_>> {
@@ -39,19 +44,61 @@ fn payload(message: &Message) -> Option<Payload<'_>> {
     }
 }
 
-/// The next data frame, skipping control frames; None when the client closed or vanished.
-async fn next_data(stream: &mut SplitStream<WebSocket>, silence: Duration) -> Option<Message> {
+/// Why a socket's reading stopped.
+enum ReadEnd {
+    /// The client closed, vanished or fell silent.
+    Gone,
+    /// The socket failed on a message that cannot be skipped.
+    Broken(ServiceError),
+}
+
+/// The next data frame, skipping control frames.
+async fn next_data(
+    stream: &mut SplitStream<WebSocket>,
+    silence: Duration,
+) -> Result<Message, ReadEnd> {
     loop {
-        let message = tokio::time::timeout(silence, stream.next())
-            .await
-            .ok()??
-            .ok()?;
+        let message = match tokio::time::timeout(silence, stream.next()).await {
+            Err(_) | Ok(None) => return Err(ReadEnd::Gone),
+            Ok(Some(Err(error))) => return Err(read_error(error)),
+            Ok(Some(Ok(message))) => message,
+        };
         match message {
-            Message::Text(_) | Message::Binary(_) => return Some(message),
-            Message::Close(_) => return None,
+            Message::Text(_) | Message::Binary(_) => return Ok(message),
+            Message::Close(_) => return Err(ReadEnd::Gone),
             Message::Ping(_) | Message::Pong(_) => {}
         }
     }
+}
+
+/// What a read failure means for the client: a message over the limit or not valid UTF-8 is
+/// its error (told, with the matching close code); a broken connection is just gone.
+fn read_error(error: axum::Error) -> ReadEnd {
+    use tokio_tungstenite::tungstenite::error::{CapacityError, Error as WsError};
+    let error = error.into_inner();
+    let Some(error) = error.downcast_ref::<WsError>() else {
+        return ReadEnd::Gone;
+    };
+    match error {
+        WsError::Capacity(CapacityError::MessageTooLong { size, max_size }) => ReadEnd::Broken(
+            ServiceError::MessageTooLarge(format!("{size} bytes, the limit is {max_size}")),
+        ),
+        WsError::Utf8(detail) => ReadEnd::Broken(ServiceError::Unreadable(format!(
+            "a text frame is not valid UTF-8 ({detail})"
+        ))),
+        // tungstenite has already answered a protocol violation with close 1002.
+        _ => ReadEnd::Gone,
+    }
+}
+
+/// How long a socket closed for a broken message stays open, unread, after its close frame.
+/// The client's unread input is still in the socket, and dropping a socket with unread input
+/// resets the connection, which can discard what the client has not read yet.
+const LINGER: Duration = Duration::from_secs(1);
+
+async fn linger(stream: SplitStream<WebSocket>) {
+    tokio::time::sleep(LINGER).await;
+    drop(stream);
 }
 
 async fn close(mut sink: Sink, code: u16, reason: &str) {
@@ -65,8 +112,14 @@ async fn close(mut sink: Sink, code: u16, reason: &str) {
 async fn serve_socket(socket: WebSocket, app: WsState) {
     let (sink, mut stream) = socket.split();
     let silence = app.ping * 3;
-    let Some(first) = next_data(&mut stream, silence).await else {
-        return;
+    let first = match next_data(&mut stream, silence).await {
+        Ok(first) => first,
+        // Nothing said which encoding the client reads: answer in JSON.
+        Err(ReadEnd::Broken(error)) => {
+            refuse(sink, Encoding::Json, error).await;
+            return linger(stream).await;
+        }
+        Err(ReadEnd::Gone) => return,
     };
     let Some(first) = payload(&first) else {
         return;
@@ -85,16 +138,30 @@ async fn serve_socket(socket: WebSocket, app: WsState) {
         Ok(id) => id,
         Err(error) => return refuse(sink, encoding, error).await,
     };
-    let writer = tokio::spawn(write_socket(
+    let mut writer = tokio::spawn(write_socket(
         sink,
         outbound,
         encoding,
         app.ping,
         app.store.guard(id),
     ));
-    while let Some(message) = next_data(&mut stream, silence).await {
-        if let Some(payload) = payload(&message) {
-            app.store.forward(id, encoding.decode_client(payload)).await;
+    let end = loop {
+        match next_data(&mut stream, silence).await {
+            Ok(message) => {
+                if let Some(payload) = payload(&message) {
+                    app.store.forward(id, encoding.decode_client(payload)).await;
+                }
+            }
+            Err(end) => break end,
+        }
+    };
+    if let ReadEnd::Broken(error) = end {
+        tracing::warn!(session = %id, %error, "closing a WebSocket session");
+        // The poses already owed go out, then the error and its close code; a writer that
+        // cannot finish in time (a client that stopped reading) is cut off.
+        app.store.end_with(id, error).await;
+        if tokio::time::timeout(silence, &mut writer).await.is_ok() {
+            return linger(stream).await;
         }
     }
     app.store.disconnected(id);

@@ -75,6 +75,8 @@ struct Live {
     in_flight: bool,
     queued: bool,
     ending: bool,
+    /// Why the client's stream broke, when it did on a message it could not skip.
+    end_error: Option<ServiceError>,
     opened: Instant,
     last_frame: Instant,
     ticks_sent: u64,
@@ -138,7 +140,10 @@ impl Store {
         mut control: mpsc::UnboundedReceiver<Command>,
         mut events: mpsc::UnboundedReceiver<Event>,
     ) {
-        let reap_every = (self.parts.limits.idle_timeout / 4).max(Duration::from_millis(10));
+        // An idle session closes at most a second after its time-out (one scan of the
+        // sessions a second is cheap next to the ticks they cost).
+        let reap_every = (self.parts.limits.idle_timeout / 4)
+            .clamp(Duration::from_millis(10), Duration::from_secs(1));
         let mut reaper = tokio::time::interval(reap_every);
         reaper.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
         let (mut commands_open, mut control_open) = (true, true);
@@ -180,9 +185,10 @@ impl Store {
             } => self.on_frame(id, &frame, received),
             Command::Calibrate { id, calibration } => self.on_calibrate(id, &calibration),
             Command::Reject { id, error } => self.reject_frame(id, error),
-            Command::End { id } => {
+            Command::End { id, error } => {
                 if let Some(live) = self.sessions.get_mut(&id) {
                     live.ending = true;
+                    live.end_error = live.end_error.take().or(error);
                     self.finish_if_done(id);
                 }
             }
@@ -250,6 +256,7 @@ impl Store {
             in_flight: false,
             queued: false,
             ending: false,
+            end_error: None,
             opened: now,
             last_frame: now,
             ticks_sent: 0,
@@ -276,9 +283,20 @@ impl Store {
             let error = ServiceError::invalid_message("frame after end");
             return self.reject_frame(id, error);
         }
+        let scenario_known = live.session.scenario().is_some();
         match live.session.push(frame) {
             Ok(ready) => {
                 metrics.frames_processed.inc();
+                if let (false, Some(scenario)) = (scenario_known, live.session.scenario()) {
+                    // Inferred from this first frame: the client learns which one it got.
+                    let notice = Outbound::Notice(NoticeKind::Scenario, scenario.name().to_owned());
+                    if let Err(why) = live.send(notice) {
+                        return self.retire(id, why);
+                    }
+                }
+                let Some(live) = self.sessions.get_mut(&id) else {
+                    return;
+                };
                 live.ready_at.extend(std::iter::repeat_n(received, ready));
                 self.queued_ticks += ready;
                 metrics.queued_ticks.set(self.queued_ticks as i64);
@@ -544,10 +562,10 @@ impl Store {
             return;
         };
         if live.ending && !live.in_flight && live.pending() == 0 {
-            let why = if self.draining.is_some() {
-                Retire::Draining
-            } else {
-                Retire::Finished
+            let why = match (&live.end_error, self.draining.is_some()) {
+                (Some(error), _) => Retire::Error(error.clone()),
+                (None, true) => Retire::Draining,
+                (None, false) => Retire::Finished,
             };
             self.retire(id, why);
         }

@@ -45,8 +45,12 @@ pub enum Command {
     },
     /// A client message the front end could not use; reported to the client in order.
     Reject { id: SessionId, error: ServiceError },
-    /// The client finished: flush complete ticks, then close.
-    End { id: SessionId },
+    /// The client finished: flush complete ticks, then close (with `error`, when the client's
+    /// stream broke on a message that cannot be skipped).
+    End {
+        id: SessionId,
+        error: Option<ServiceError>,
+    },
     /// The client is gone: free the session now.
     Disconnected { id: SessionId },
     /// Shutting down: notify every session, flush, close; `done` fires when none is left.
@@ -86,7 +90,7 @@ impl StoreHandle {
                 frame,
                 received: Instant::now(),
             },
-            Ok(Inbound::End) => Command::End { id },
+            Ok(Inbound::End) => Command::End { id, error: None },
             Ok(Inbound::Calibrate(calibration)) => Command::Calibrate { id, calibration },
             Ok(Inbound::Start(_)) => Command::Reject {
                 id,
@@ -96,6 +100,18 @@ impl StoreHandle {
         };
         // A closed store means shutdown; the session's output stream ends on its own.
         let _ = self.commands.send(command).await;
+    }
+
+    /// The client's stream broke on `error` (a message too large or unreadable): the poses
+    /// already owed are sent, then the session closes with the error.
+    pub async fn end_with(&self, id: SessionId, error: ServiceError) {
+        let _ = self
+            .commands
+            .send(Command::End {
+                id,
+                error: Some(error),
+            })
+            .await;
     }
 
     pub fn disconnected(&self, id: SessionId) {
