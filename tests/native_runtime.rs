@@ -196,16 +196,22 @@ impl Scratch {
     fn native_error(&self) -> ModelError {
         Model::load_with(&self.0, Runtime::Native).expect_err("tampered weights were accepted")
     }
+
+    /// A copy whose manifest lists no weights and whose weights file is gone.
+    fn without_weights(name: &str) -> Scratch {
+        let scratch = Scratch::new(name);
+        scratch.edit_manifest(|m| {
+            m.as_object_mut().unwrap().remove("weights");
+        });
+        fs::remove_file(scratch.weights()).unwrap();
+        scratch
+    }
 }
 
 #[cfg(feature = "tract")]
 #[test]
 fn a_directory_without_weights_runs_on_tract_and_native_says_why_not() {
-    let scratch = Scratch::new("no-weights");
-    scratch.edit_manifest(|m| {
-        m.as_object_mut().unwrap().remove("weights");
-    });
-    fs::remove_file(scratch.weights()).unwrap();
+    let scratch = Scratch::without_weights("no-weights");
     let dir = ModelDir::open(&scratch.0).unwrap();
     assert!(!dir.has_weights());
     assert_eq!(Runtime::preferred(&dir), Runtime::Tract);
@@ -220,11 +226,7 @@ fn a_directory_without_weights_runs_on_tract_and_native_says_why_not() {
 #[cfg(not(feature = "tract"))]
 #[test]
 fn a_directory_without_weights_names_the_missing_feature() {
-    let scratch = Scratch::new("no-weights-no-tract");
-    scratch.edit_manifest(|m| {
-        m.as_object_mut().unwrap().remove("weights");
-    });
-    fs::remove_file(scratch.weights()).unwrap();
+    let scratch = Scratch::without_weights("no-weights-no-tract");
     let err = Model::load(&scratch.0).unwrap_err();
     assert!(
         matches!(
