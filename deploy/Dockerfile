@@ -4,7 +4,8 @@
 FROM rust:1.91-bookworm AS build
 WORKDIR /src
 COPY . .
-# protox compiles the .proto in build.rs: no protoc needed in the image.
+# protox compiles the .proto in build.rs: no protoc needed in the image. The tract runtime
+# (model directories without weights.npz) is left out; build with --features tract to add it.
 RUN cargo build --release --locked --bin hmdposer \
     && strip target/release/hmdposer
 
