@@ -236,9 +236,11 @@ pub struct Npz<'a> {
     archive: zip::ZipArchive<Box<dyn ArchiveSource + 'a>>,
 }
 
-/// An array's member name inside an `.npz` (numpy's convention).
+/// How an array's member of an `.npz` is named (numpy's convention: `name.npy`).
+const MEMBER_SUFFIX: &str = ".npy";
+
 fn member(name: &str) -> String {
-    format!("{name}.npy")
+    format!("{name}{MEMBER_SUFFIX}")
 }
 
 fn zip_err(path: &Path) -> impl Fn(zip::result::ZipError) -> NpyError + '_ {
@@ -275,7 +277,7 @@ impl<'a> Npz<'a> {
     fn array_names(&self) -> impl Iterator<Item = &str> {
         self.archive
             .file_names()
-            .filter_map(|n| n.strip_suffix(".npy"))
+            .filter_map(|n| n.strip_suffix(MEMBER_SUFFIX))
     }
 
     pub fn names(&self) -> Vec<String> {

@@ -7,7 +7,9 @@
 use futures_util::{SinkExt, StreamExt};
 use hmdposer::frame::Frame;
 use hmdposer::protocol::proto as pb;
-use hmdposer::protocol::{self, JsonClientMessage, JsonServerMessage, MAX_CLIENT_MESSAGE_BYTES};
+use hmdposer::protocol::{
+    self, Inbound, JsonClientMessage, JsonServerMessage, MAX_CLIENT_MESSAGE_BYTES,
+};
 use prost::bytes::BufMut;
 use prost::Message as _;
 use tokio::sync::mpsc;
@@ -67,17 +69,8 @@ struct Heard {
     status: Option<Status>,
 }
 
-fn client_message(message: pb::client_message::Message) -> Vec<u8> {
-    pb::ClientMessage {
-        message: Some(message),
-    }
-    .encode_to_vec()
-}
-
 fn frame_bytes(frame: &Frame) -> Vec<u8> {
-    client_message(pb::client_message::Message::Frame(
-        protocol::frame_to_proto(frame),
-    ))
+    protocol::client_message_to_proto(Inbound::Frame(Box::new(frame.clone()))).encode_to_vec()
 }
 
 /// A `Track` stream of `messages` (then a half-close), read to its end.
@@ -118,9 +111,7 @@ async fn raw_track(server: &TestServer, messages: Vec<Vec<u8>>) -> Result<Heard,
 }
 
 fn start_bytes() -> Vec<u8> {
-    client_message(pb::client_message::Message::Start(
-        protocol::start_to_proto(&start_params()),
-    ))
+    protocol::client_message_to_proto(Inbound::Start(start_params())).encode_to_vec()
 }
 
 /// Field 1 (`start`) as a length-delimited value that runs past the message's end.
@@ -182,10 +173,6 @@ async fn grpc_an_undecodable_first_message_is_invalid_argument() {
     assert_eq!(status.code(), tonic::Code::InvalidArgument, "{status:?}");
     assert!(status.message().contains("bad protobuf"), "{status:?}");
     server.stop().await;
-}
-
-fn text(message: &JsonClientMessage) -> Message {
-    Message::Text(serde_json::to_string(message).unwrap().into())
 }
 
 /// A JSON WebSocket session of `frames`, then `bad`, read to its close frame.

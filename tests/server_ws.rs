@@ -29,10 +29,6 @@ async fn json_and_binary_sessions_match_replay() {
     server.stop().await;
 }
 
-fn text(message: &JsonClientMessage) -> Message {
-    Message::Text(serde_json::to_string(message).unwrap().into())
-}
-
 async fn next_json(
     socket: &mut (impl StreamExt<Item = Result<Message, tokio_tungstenite::tungstenite::Error>> + Unpin),
 ) -> Option<JsonServerMessage> {

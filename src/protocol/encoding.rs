@@ -3,11 +3,11 @@
 
 use prost::Message as _;
 
+use super::lenient::Lenient;
 use super::proto as pb;
 use super::{
-    client_message_to_json, client_message_to_proto, inbound_from_json, inbound_from_proto,
-    outbound_to_json, outbound_to_proto, server_message_to_json, Inbound, JsonServerMessage,
-    Outbound, ServiceError,
+    client_message_to_json, client_message_to_proto, inbound_from_json, outbound_to_json,
+    outbound_to_proto, server_message_to_json, Inbound, JsonServerMessage, Outbound, ServiceError,
 };
 
 crate::named_enum! {
@@ -56,9 +56,7 @@ impl Encoding {
     pub fn decode_client(self, payload: Payload<'_>) -> Result<Inbound, ServiceError> {
         match (self, payload) {
             (Encoding::Json, Payload::Text(text)) => inbound_from_json(text),
-            (Encoding::Protobuf, Payload::Binary(bytes)) => pb::ClientMessage::decode(bytes)
-                .map_err(|e| ServiceError::invalid_message(format!("bad protobuf message: {e}")))
-                .and_then(inbound_from_proto),
+            (Encoding::Protobuf, Payload::Binary(bytes)) => Lenient::decode(bytes).into_inbound(),
             (Encoding::Json, Payload::Binary(_)) => Err(ServiceError::invalid_message(
                 "binary frame on a JSON session (the first message chose text)",
             )),

@@ -130,8 +130,8 @@ impl ServiceError {
             | ServiceError::Unreadable(_) => tonic::Status::invalid_argument(message),
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)
-            | ServiceError::MessageTooLarge(_) => tonic::Status::resource_exhausted(message),
-            ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
+            | ServiceError::MessageTooLarge(_)
+            | ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
         }

@@ -10,7 +10,8 @@ use tonic::codec::{BufferSettings, Codec, DecodeBuf, Decoder};
 use tonic::Status;
 use tonic_prost::ProstEncoder;
 
-use super::ServiceError;
+use super::proto as pb;
+use super::{inbound_from_proto, Inbound, ServiceError};
 
 /// A client message as read off the stream: decoded, or why its bytes could not be.
 #[derive(Debug)]
@@ -21,6 +22,18 @@ impl<T> Lenient<T> {
     pub fn into_result(self) -> Result<T, ServiceError> {
         self.0
             .map_err(|e| ServiceError::invalid_message(format!("bad protobuf message: {e}")))
+    }
+}
+
+impl Lenient<pb::ClientMessage> {
+    /// Decodes `bytes` (a WebSocket binary frame; gRPC's codec decodes its own).
+    pub fn decode(bytes: &[u8]) -> Self {
+        Lenient(pb::ClientMessage::decode(bytes))
+    }
+
+    /// The client message the bytes held, or the error its client is told.
+    pub fn into_inbound(self) -> Result<Inbound, ServiceError> {
+        self.into_result().and_then(inbound_from_proto)
     }
 }
 
@@ -73,7 +86,6 @@ impl<D: Message + Default> Decoder for LenientDecoder<D> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::protocol::proto as pb;
 
     #[test]
     fn a_bad_message_is_an_invalid_message_error() {

@@ -191,11 +191,6 @@ pub struct BodyInfo {
 
 /// Completes a `SessionStart` decoded from either wire format (`params.fixed_betas` still
 /// unset; `fixed_betas` as sent): the checks both formats share.
-/// Finite and within `MAX_ABS_BETA` (NaN is neither).
-fn beta_in_range(beta: f32) -> bool {
-    beta.is_finite() && beta.abs() <= MAX_ABS_BETA
-}
-
 fn validate_start(
     mut params: StartParams,
     fixed_betas: Vec<f32>,
@@ -209,20 +204,21 @@ fn validate_start(
     }
     params.fixed_betas = match <[f32; NUM_BETAS]>::try_from(fixed_betas.as_slice()) {
         _ if fixed_betas.is_empty() => None,
-        Ok(betas) if betas.iter().all(|&b| beta_in_range(b)) => Some(betas),
-        Ok(betas) => {
-            let (index, value) = betas
-                .iter()
-                .enumerate()
-                .find(|&(_, &b)| !beta_in_range(b))
-                .expect("one value is out of range");
-            return Err(ServiceError::invalid_start(
-                "start.fixed_betas",
-                format!(
-                    "value {index} is {value}; each must be finite and within +-{MAX_ABS_BETA}"
-                ),
-            ));
-        }
+        Ok(betas) => match betas
+            .iter()
+            .position(|b| !(b.is_finite() && b.abs() <= MAX_ABS_BETA))
+        {
+            None => Some(betas),
+            Some(index) => {
+                return Err(ServiceError::invalid_start(
+                    "start.fixed_betas",
+                    format!(
+                        "value {index} is {}; each must be finite and within +-{MAX_ABS_BETA}",
+                        betas[index]
+                    ),
+                ))
+            }
+        },
         Err(_) => {
             return Err(ServiceError::invalid_start(
                 "start.fixed_betas",

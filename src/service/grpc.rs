@@ -114,7 +114,7 @@ impl PoseTracker for TrackerService {
             Ok(None) => return Err(Status::invalid_argument("the stream ended before start")),
             Err(status) => return Err(stream_error(status).map_or_else(|s| s, |e| e.to_status())),
         };
-        let params = match first.into_result().and_then(protocol::inbound_from_proto) {
+        let params = match first.into_inbound() {
             Ok(Inbound::Start(params)) => params,
             Ok(_) => {
                 let error = ServiceError::invalid_message("the first message must be start");
@@ -162,7 +162,7 @@ async fn read_client(store: StoreHandle, id: SessionId, mut inbound: TrackInboun
     loop {
         match inbound.message().await {
             Ok(Some(message)) => {
-                let message = message.into_result().and_then(protocol::inbound_from_proto);
+                let message = message.into_inbound();
                 let ended = matches!(message, Ok(Inbound::End));
                 store.forward(id, message).await;
                 if ended {

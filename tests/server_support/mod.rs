@@ -194,6 +194,13 @@ pub fn replay(frames: &[Frame], params: &StartParams) -> Vec<PoseOut> {
     replayed.poses
 }
 
+/// A JSON client message as a WebSocket text frame, for tests on a raw socket.
+pub fn text(
+    message: &hmdposer::protocol::JsonClientMessage,
+) -> tokio_tungstenite::tungstenite::Message {
+    tokio_tungstenite::tungstenite::Message::Text(serde_json::to_string(message).unwrap().into())
+}
+
 /// A JSON WebSocket session with the default test parameters, accepted or not yet.
 pub async fn open_ws_json(server: &TestServer) -> Connection {
     transport::connect(

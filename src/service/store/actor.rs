@@ -290,9 +290,7 @@ impl Store {
                 if let (false, Some(scenario)) = (scenario_known, live.session.scenario()) {
                     // Inferred from this first frame: the client learns which one it got.
                     let notice = Outbound::Notice(NoticeKind::Scenario, scenario.name().to_owned());
-                    if let Err(why) = live.send(notice) {
-                        return self.retire(id, why);
-                    }
+                    self.send_or_retire(id, notice);
                 }
                 let Some(live) = self.sessions.get_mut(&id) else {
                     return;

@@ -1,8 +1,9 @@
 //! The session store: one tokio task owns every live session, the ready queue and the idle
 //! workers. Front ends talk to it through a cloneable `StoreHandle` (commands with oneshot
-//! replies); model workers report back on their event channel (`worker::Event`). Owning everything in one task is
-//! what makes the rules simple: a session is freed in exactly one place (`retire`), a session's
-//! messages leave in the order they are produced, and a session is never in two batches.
+//! replies); model workers report back on their event channel (`worker::Event`). Owning
+//! everything in one task is what makes the rules simple: a session is freed in exactly one
+//! place (`retire`), a session's messages leave in the order they are produced, and a session
+//! is never in two batches.
 
 use std::sync::Arc;
 
