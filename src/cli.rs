@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 
 use crate::convention::{AccelerationInput, Convention};
+use crate::device_profile::{ControllerPose, DeviceProfile};
 use crate::features::Scenario;
 use crate::model::{open_model_and_body, ModelAndBody, OpenError, Runtime};
 use crate::names::Named;
@@ -19,7 +20,9 @@ crate::value_enum_from_names!(
     AccelerationInput,
     Runtime,
     Encoding,
-    OutputPart
+    OutputPart,
+    DeviceProfile,
+    ControllerPose
 );
 
 /// A flag value: one of `T`'s names, or a word standing for the default ("auto", "all"),

@@ -4,6 +4,8 @@
 
 use glam::{DQuat, DVec3};
 
+use crate::frame::RigidOffset;
+
 /// Standard gravity, m/s^2.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
@@ -130,6 +132,23 @@ impl Convention {
                 };
                 self.device_rotation_to_model(orientation) * local + GRAVITY
             }
+        }
+    }
+
+    /// A joint's pose in a device's own frame, as a client of this convention states it
+    /// (translation in device axes, the joint frame relative to the device frame), as the
+    /// offset `frame::validate` applies in the device's joint-axed frame.
+    pub fn device_offset_to_joint_axes(self, translation: DVec3, rotation: DQuat) -> RigidOffset {
+        let (t, q) = match self {
+            // A z-up device is already joint-axed.
+            Convention::ZUp => (translation, rotation),
+            Convention::OpenXr => (translation, rotation),
+            Convention::Unity => (mirror_z(translation), mirror_z_rotation(rotation)),
+        };
+        let to_joint_axes = self.joint_in_device().inverse();
+        RigidOffset {
+            translation: to_joint_axes * t,
+            rotation: (to_joint_axes * q).normalize(),
         }
     }
 
@@ -261,6 +280,27 @@ mod tests {
             a,
         );
         assert!(close(out, DVec3::new(1.0, -3.0, 2.0)));
+    }
+
+    #[test]
+    fn a_device_pose_offset_by_its_joint_axes_is_the_joint_in_every_convention() {
+        // The identity offset "the joint is the device" reads as the convention's own axes.
+        for &convention in Convention::ALL {
+            let own = convention.joint_in_device();
+            let offset = convention.device_offset_to_joint_axes(DVec3::ZERO, own);
+            assert!(
+                same_rotation(offset.rotation, DQuat::IDENTITY),
+                "{convention:?}"
+            );
+        }
+        // 10 cm along the device's forward is joint-axes +z in OpenXR (device -z) and Unity
+        // (device +z).
+        let xr = Convention::OpenXr
+            .device_offset_to_joint_axes(DVec3::new(0.0, 0.0, -0.1), DQuat::IDENTITY);
+        let unity = Convention::Unity
+            .device_offset_to_joint_axes(DVec3::new(0.0, 0.0, 0.1), DQuat::IDENTITY);
+        assert!(close(xr.translation, DVec3::new(0.0, 0.0, 0.1)));
+        assert!(close(unity.translation, xr.translation));
     }
 
     #[test]

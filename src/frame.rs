@@ -90,25 +90,131 @@ crate::named_enum! {
     }
 }
 
-/// Fixed rotation of each body joint frame relative to the frame its device's convention gives
-/// (`R_joint = R_converted * offset`); identity unless a calibration sets it.
+/// Where a joint sits relative to the pose its tracked device reports: a translation and a
+/// rotation, both in the device's joint-axed frame (the device frame as its convention maps it
+/// onto an SMPL joint frame: x left, y up, z forward; see docs/conventions.md). The identity
+/// takes the device pose as the joint pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MountOffsets([DQuat; 6]);
+pub struct RigidOffset {
+    /// Metres, from the device origin to the joint.
+    pub translation: DVec3,
+    /// The joint frame relative to the device's joint-axed frame.
+    pub rotation: DQuat,
+}
+
+impl RigidOffset {
+    pub const IDENTITY: RigidOffset = RigidOffset {
+        translation: DVec3::ZERO,
+        rotation: DQuat::IDENTITY,
+    };
+
+    /// The joint pose of a device pose (`rotation` its joint-axed frame in the model world).
+    pub fn apply(&self, position: DVec3, rotation: DQuat) -> WorldPose {
+        WorldPose {
+            position: position + rotation * self.translation,
+            rotation: (rotation * self.rotation).normalize(),
+        }
+    }
+
+    /// The device pose whose joint pose is `joint` (the inverse of [`RigidOffset::apply`]).
+    pub fn device_pose(&self, joint: WorldPose) -> WorldPose {
+        let rotation = (joint.rotation * self.rotation.inverse()).normalize();
+        WorldPose {
+            position: joint.position - rotation * self.translation,
+            rotation,
+        }
+    }
+
+    /// The same offset with its translation scaled (a bigger or smaller user).
+    pub fn scaled(&self, factor: f64) -> RigidOffset {
+        RigidOffset {
+            translation: self.translation * factor,
+            rotation: self.rotation,
+        }
+    }
+}
+
+impl Default for RigidOffset {
+    fn default() -> Self {
+        RigidOffset::IDENTITY
+    }
+}
+
+/// How each device relates to the SMPL joint it stands for. Tracked devices (head, hands) get a
+/// rigid offset from the session's device profile. IMUs get a mounting rotation on the body
+/// side (`R_joint = H R_sensor O`) and a heading `H`, a rotation about world up from the IMU's
+/// own world to the XR world, applied to its accelerations too. All are identity by default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MountOffsets {
+    tracked: [RigidOffset; 3],
+    imu: [DQuat; 3],
+    heading: [DQuat; 3],
+}
 
 impl Default for MountOffsets {
     fn default() -> Self {
-        MountOffsets([DQuat::IDENTITY; 6])
+        MountOffsets {
+            tracked: [RigidOffset::IDENTITY; 3],
+            imu: [DQuat::IDENTITY; 3],
+            heading: [DQuat::IDENTITY; 3],
+        }
+    }
+}
+
+/// Index of an IMU among the three; tracked devices are not IMUs (a programming error).
+fn imu_slot(device: Device) -> usize {
+    match device {
+        Device::LeftLegImu => 0,
+        Device::RightLegImu => 1,
+        Device::PelvisImu => 2,
+        Device::Head | Device::LeftHand | Device::RightHand => {
+            panic!("{} is not an IMU", device.name())
+        }
+    }
+}
+
+/// Index of a tracked device among the three.
+fn tracked_slot(device: Device) -> usize {
+    match device {
+        Device::Head => 0,
+        Device::LeftHand => 1,
+        Device::RightHand => 2,
+        Device::LeftLegImu | Device::RightLegImu | Device::PelvisImu => {
+            panic!("{} is not a tracked pose", device.name())
+        }
     }
 }
 
 impl MountOffsets {
-    pub fn get(&self, device: Device) -> DQuat {
-        self.0[device as usize]
+    /// An IMU's mounting rotation (segment frame relative to the sensor frame).
+    pub fn get(&self, imu: Device) -> DQuat {
+        self.imu[imu_slot(imu)]
     }
 
-    /// Sets one device's offset (normalised).
-    pub fn set(&mut self, device: Device, offset: DQuat) {
-        self.0[device as usize] = offset.normalize();
+    /// Sets an IMU's mounting rotation (normalised).
+    pub fn set(&mut self, imu: Device, offset: DQuat) {
+        self.imu[imu_slot(imu)] = offset.normalize();
+    }
+
+    /// The rotation about world up from an IMU's own world into the session's.
+    pub fn heading(&self, imu: Device) -> DQuat {
+        self.heading[imu_slot(imu)]
+    }
+
+    pub fn set_heading(&mut self, imu: Device, heading: DQuat) {
+        self.heading[imu_slot(imu)] = heading.normalize();
+    }
+
+    /// A tracked device's offset to its joint (head, left hand, right hand).
+    pub fn tracked(&self, device: Device) -> RigidOffset {
+        self.tracked[tracked_slot(device)]
+    }
+
+    pub fn set_tracked(&mut self, device: Device, offset: RigidOffset) {
+        self.tracked[tracked_slot(device)] = RigidOffset {
+            translation: offset.translation,
+            rotation: offset.rotation.normalize(),
+        };
     }
 }
 
@@ -280,11 +386,10 @@ fn model_pose(
         });
     }
     let c = settings.convention;
-    Ok(WorldPose {
-        position: c.vector_to_model(position),
-        rotation: (c.joint_rotation_to_model(orientation) * settings.mounts.get(device))
-            .normalize(),
-    })
+    Ok(settings.mounts.tracked(device).apply(
+        c.vector_to_model(position),
+        c.joint_rotation_to_model(orientation),
+    ))
 }
 
 fn model_imu(
@@ -301,10 +406,13 @@ fn model_imu(
         });
     }
     let c = settings.convention;
+    // The heading turns about world up, so it leaves gravity (removed here) where it is.
+    let heading = settings.mounts.heading(device);
     Ok(ImuReading {
-        rotation: (c.joint_rotation_to_model(orientation) * settings.mounts.get(device))
+        rotation: (heading * c.joint_rotation_to_model(orientation) * settings.mounts.get(device))
             .normalize(),
-        acceleration: c.acceleration_to_model(settings.acceleration, orientation, acceleration),
+        acceleration: heading
+            * c.acceleration_to_model(settings.acceleration, orientation, acceleration),
     })
 }
 
@@ -505,8 +613,64 @@ mod tests {
             ..Default::default()
         };
         let offset = DQuat::from_rotation_z(0.3);
-        settings.mounts.set(Device::Head, offset);
+        settings.mounts.set(Device::PelvisImu, offset);
         let v = validate(&full_frame(1.0), &settings, None).unwrap();
-        assert!(v.head().rotation.dot(offset).abs() > 1.0 - 1e-12);
+        assert!(v.pelvis().unwrap().rotation.dot(offset).abs() > 1.0 - 1e-12);
+    }
+
+    #[test]
+    fn a_tracked_offset_moves_the_joint_in_the_device_frame_and_inverts() {
+        let mut settings = InputSettings {
+            convention: Convention::ZUp,
+            ..Default::default()
+        };
+        let offset = RigidOffset {
+            translation: DVec3::new(0.0, -0.06, -0.09),
+            rotation: DQuat::from_rotation_x(0.2),
+        };
+        settings.mounts.set_tracked(Device::Head, offset);
+        let mut frame = full_frame(1.0);
+        let turned = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
+        frame.head.as_mut().unwrap().orientation = [
+            turned.x as f32,
+            turned.y as f32,
+            turned.z as f32,
+            turned.w as f32,
+        ];
+        let head = validate(&frame, &settings, None).unwrap().head();
+        // Turned 90 degrees about z, the device's -z (back) offset points along world x... its
+        // z axis maps to z, its y axis to -x: y -0.06 lands at +0.06 in x.
+        let p = frame.head.unwrap().position;
+        let expected = DVec3::new(p[0] as f64 + 0.06, p[1] as f64, p[2] as f64 - 0.09);
+        assert!(
+            (head.position - expected).length() < 1e-6,
+            "{}",
+            head.position
+        );
+        let device = offset.device_pose(head);
+        assert!(
+            (device.position - DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64)).length() < 1e-6
+        );
+        assert!(device.rotation.dot(turned).abs() > 1.0 - 1e-9);
+    }
+
+    #[test]
+    fn an_imu_heading_turns_its_rotation_and_acceleration_about_world_up() {
+        let mut settings = InputSettings {
+            convention: Convention::ZUp,
+            acceleration: AccelerationInput::WorldLinear,
+            ..Default::default()
+        };
+        let heading = DQuat::from_rotation_z(0.5);
+        settings.mounts.set_heading(Device::LeftLegImu, heading);
+        let mut frame = full_frame(1.0);
+        frame.left_leg_imu.as_mut().unwrap().acceleration = [1.0, 0.0, 2.0];
+        let leg = validate(&frame, &settings, None)
+            .unwrap()
+            .left_leg()
+            .unwrap();
+        assert!(leg.rotation.dot(heading).abs() > 1.0 - 1e-12);
+        let expected = heading * DVec3::new(1.0, 0.0, 2.0);
+        assert!((leg.acceleration - expected).length() < 1e-6);
     }
 }

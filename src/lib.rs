@@ -4,8 +4,9 @@
 //!
 //! ```text
 //! frame (raw device sample)
-//!   -> frame::ValidFrame         validated at the edge, in the session's convention
-//!                                (IMU mount offsets from `calibration`)
+//!   -> frame::ValidFrame         validated at the edge, in the session's convention; head and
+//!                                hands moved to their joints (`device_profile`), IMUs mounted
+//!                                and turned into the XR world (`calibration`)
 //!   -> convention                converted into the model's z-up world
 //!   -> resample                  device timeline -> exact 60 Hz model ticks
 //!   -> features                  the 135-value HMD-Poser input vector
@@ -36,6 +37,7 @@ pub mod calibration;
 pub mod cli;
 pub mod client;
 pub mod convention;
+pub mod device_profile;
 pub mod eval;
 pub mod features;
 pub mod frame;

@@ -41,6 +41,8 @@ enum Command {
     Kinematics(KinematicsArgs),
     /// The paper's accuracy metrics on held-out clips, streamed as the server runs them.
     Eval(EvalArgs),
+    /// Print the built-in device profiles' offsets as JSON (tools/motion/device_profiles.json).
+    Devices,
 }
 
 #[derive(clap::Args)]
@@ -94,6 +96,10 @@ struct EvalArgs {
     /// Also write the numbers as JSON (the layout of tests/fixtures/eval/golden.json).
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Also stream the clips as a headset's and controllers' poses (device profiles), read
+    /// with and without their profile (docs/models.md, device-level table).
+    #[arg(long)]
+    devices: bool,
 }
 
 fn main() -> Result<()> {
@@ -106,6 +112,11 @@ fn main() -> Result<()> {
         Command::Replay(args) => run_replay(args),
         Command::Kinematics(args) => run_kinematics(args),
         Command::Eval(args) => run_eval(args),
+        Command::Devices => {
+            let table = hmdposer::device_profile::table_json();
+            println!("{}", serde_json::to_string_pretty(&table)?);
+            Ok(())
+        }
     }
 }
 
@@ -210,6 +221,22 @@ fn run_eval(args: EvalArgs) -> Result<()> {
         clips.len()
     );
     print!("{}", eval::table(&reports));
+    if args.devices {
+        let mut device_reports = Vec::new();
+        for case in eval::DeviceCase::standard() {
+            for report in &reports {
+                device_reports.push(eval::evaluate_devices(
+                    &mut worker,
+                    &body,
+                    &clips,
+                    &case,
+                    report.scenario,
+                )?);
+            }
+        }
+        println!("\ndevice level (PE cm; world: without head alignment; head-rot deg)");
+        print!("{}", eval::device_table(&device_reports));
+    }
     if let Some(path) = &args.json {
         let metrics: serde_json::Map<String, serde_json::Value> = reports
             .iter()

@@ -7,10 +7,11 @@ use std::collections::VecDeque;
 use glam::DVec3;
 
 use crate::body::BodyModel;
-use crate::calibration::{self, Calibration, CalibrationError};
+use crate::calibration::{self, BodySize, Calibration, CalibrationError};
 use crate::convention::Convention;
+use crate::device_profile::{DeviceProfile, DeviceSetup, HEAD_JOINT_IN_VIEW, REFERENCE_STATURE_M};
 use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
-use crate::frame::{self, Frame, FrameError, InputSettings, ValidFrame};
+use crate::frame::{self, Device, Frame, FrameError, InputSettings, MountOffsets, ValidFrame};
 use crate::model::{LstmState, StepOutput};
 use crate::pose::{Pose, PoseError};
 use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
@@ -75,7 +76,11 @@ impl OutputSelection {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SessionConfig {
     pub scenario: ScenarioChoice,
+    /// How frames are read; the tracked devices' offsets come from `devices`.
     pub input: InputSettings,
+    /// What the head and hand poses are (the device profile), applied at the reference stature
+    /// until a calibration measures the user.
+    pub devices: DeviceSetup,
     /// Longest interval between samples that is interpolated across (see `resample`).
     pub max_gap_s: f64,
     pub output: OutputSelection,
@@ -90,6 +95,7 @@ impl Default for SessionConfig {
         SessionConfig {
             scenario: ScenarioChoice::Infer,
             input: InputSettings::default(),
+            devices: DeviceSetup::default(),
             max_gap_s: DEFAULT_MAX_GAP_S,
             output: OutputSelection::default(),
             fixed_betas: None,
@@ -121,6 +127,16 @@ pub enum SessionError {
     Calibration(#[from] CalibrationError),
     #[error("LSTM state has {actual} values per tensor, the model needs {expected}")]
     StateShape { expected: usize, actual: usize },
+}
+
+/// What a calibration set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Calibrated {
+    pub mounts: MountOffsets,
+    /// The user's size, for the calibrations that measure it.
+    pub size: Option<BodySize>,
+    /// The shape coefficients fitted to that size, used from now on as `fixed_betas`.
+    pub betas: Option<[f32; BETAS_LEN]>,
 }
 
 /// What the caller needs to know about a tick while it is in flight.
@@ -166,11 +182,18 @@ pub struct Session {
     accepted_frames: u64,
     /// The newest accepted frame, as validated: what a standing calibration measures.
     last_frame: Option<ValidFrame>,
+    /// IMUs whose mounting the client gave: a standing calibration then measures only their
+    /// heading.
+    explicit_mounts: [bool; 3],
 }
 
 impl Session {
     /// A fresh session for a model whose LSTM state tensors hold `state_len` values each.
-    pub fn new(config: SessionConfig, state_len: usize) -> Session {
+    pub fn new(mut config: SessionConfig, state_len: usize) -> Session {
+        config.input.mounts =
+            config
+                .devices
+                .apply(&config.input.mounts, config.input.convention, 1.0);
         let scenario = match config.scenario {
             ScenarioChoice::Fixed(s) => Some(s),
             ScenarioChoice::Infer => None,
@@ -184,6 +207,7 @@ impl Session {
             betas: config.fixed_betas.unwrap_or([0.0; BETAS_LEN]),
             accepted_frames: 0,
             last_frame: None,
+            explicit_mounts: [false; 3],
             scenario,
             config,
         }
@@ -246,25 +270,97 @@ impl Session {
         Ok(ticks.len())
     }
 
-    /// Sets the IMU mount offsets from the next frame on and returns them. Queued ticks keep
+    /// Applies a calibration from the next frame on and returns what it set. Queued ticks keep
     /// the old reading; the feature history restarts at the next frame (its tick has zero
     /// deltas, as after a gap) so no delta mixes the two; the LSTM state is kept. A refused
-    /// calibration leaves the session unchanged.
+    /// calibration leaves the session unchanged. `body` is the body model the betas are fitted
+    /// on.
     pub fn calibrate(
         &mut self,
         calibration: &Calibration,
-    ) -> Result<crate::frame::MountOffsets, SessionError> {
-        let current = &self.config.input.mounts;
-        let offsets = match calibration {
-            Calibration::Standing => {
-                let frame = self.last_frame.as_ref().ok_or(CalibrationError::NoFrame)?;
-                calibration::standing_offsets(frame, current)?
+        body: &BodyModel,
+    ) -> Result<Calibrated, SessionError> {
+        let current = self.config.input.mounts;
+        let mut explicit = self.explicit_mounts;
+        let calibrated = match calibration {
+            Calibration::Offsets(given) => {
+                for (flag, offset) in explicit.iter_mut().zip(given) {
+                    *flag |= offset.is_some();
+                }
+                Calibrated {
+                    mounts: calibration::explicit_offsets(given, &current)?,
+                    size: None,
+                    betas: None,
+                }
             }
-            Calibration::Offsets(given) => calibration::explicit_offsets(given, current)?,
+            Calibration::Standing | Calibration::TPose => {
+                let frame = self.last_frame.as_ref().ok_or(CalibrationError::NoFrame)?;
+                let imus = calibration::standing_offsets(frame, &current, explicit)?;
+                self.measure(frame, &imus, *calibration == Calibration::TPose, body)?
+            }
         };
-        self.config.input.mounts = offsets;
+        // Nothing above mutated the session; from here on the calibration is applied.
+        self.explicit_mounts = explicit;
+        self.config.input.mounts = calibrated.mounts;
+        if let Some(betas) = calibrated.betas {
+            self.config.fixed_betas = Some(betas);
+            self.betas = betas;
+        }
         self.resampler.restart_history();
-        Ok(offsets)
+        Ok(calibrated)
+    }
+
+    /// The user's size from a standing (or T-pose) frame, the device offsets scaled to it and
+    /// the betas fitted to it; `mounts` holds the IMU offsets already measured.
+    fn measure(
+        &self,
+        frame: &ValidFrame,
+        mounts: &MountOffsets,
+        t_pose: bool,
+        body: &BodyModel,
+    ) -> Result<Calibrated, SessionError> {
+        let current = &self.config.input.mounts;
+        // Back to the poses the devices reported, then forward with the offsets re-scaled.
+        let device = |d: Device, joint: frame::WorldPose| current.tracked(d).device_pose(joint);
+        let view = device(Device::Head, frame.head());
+        let eye_height_m = match self.config.devices.profile {
+            // Joints sent: the eyes are above the head joint by the reference offset.
+            DeviceProfile::Joints => view.position.z - HEAD_JOINT_IN_VIEW.y,
+            _ => view.position.z,
+        };
+        let stature_m = calibration::stature(eye_height_m)?;
+        let mounts = self.config.devices.apply(
+            mounts,
+            self.config.input.convention,
+            stature_m / REFERENCE_STATURE_M,
+        );
+        let joint = |d: Device, pose: frame::WorldPose| {
+            let reported = device(d, pose);
+            mounts
+                .tracked(d)
+                .apply(reported.position, reported.rotation)
+        };
+        let wrist_span_m = if t_pose {
+            let left = frame
+                .left_hand()
+                .map(|p| joint(Device::LeftHand, p).position);
+            let right = frame
+                .right_hand()
+                .map(|p| joint(Device::RightHand, p).position);
+            Some(calibration::t_pose_span(left, right, stature_m)?)
+        } else {
+            None
+        };
+        let size = BodySize {
+            stature_m,
+            head_joint_height_m: joint(Device::Head, frame.head()).position.z,
+            wrist_span_m,
+        };
+        Ok(Calibrated {
+            mounts,
+            size: Some(size),
+            betas: Some(calibration::fit_betas(body, &size)),
+        })
     }
 
     /// Moves up to `max` of the oldest queued ticks out: their features (`T * 135`, in order)

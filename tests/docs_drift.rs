@@ -9,12 +9,14 @@ use std::collections::BTreeSet;
 
 use hmdposer::body::JOINT_NAMES;
 use hmdposer::convention::{AccelerationInput, Convention};
+use hmdposer::device_profile::{ControllerPose, DeviceProfile};
 use hmdposer::features::Scenario;
 use hmdposer::model::Runtime;
 use hmdposer::names::Named;
 use hmdposer::protocol::proto as pb;
 use hmdposer::protocol::{
-    close_code, error_code_name, JsonOutput, JsonPose, JsonStart, NoticeKind, Timings,
+    close_code, error_code_name, JsonDeviceOffset, JsonDeviceOffsets, JsonOutput, JsonPose,
+    JsonStart, NoticeKind, Timings,
 };
 use serde_json::Value;
 
@@ -41,7 +43,19 @@ fn names<T: Named>() -> Vec<String> {
 #[test]
 fn schema_enums_are_the_code_names() {
     let schema = schema();
-    let cases: [(&str, Vec<String>); 8] = [
+    let cases: [(&str, Vec<String>); 11] = [
+        (
+            "/$defs/SessionStart/properties/device_profile/enum",
+            names::<DeviceProfile>(),
+        ),
+        (
+            "/$defs/SessionStart/properties/controller_pose/enum",
+            names::<ControllerPose>(),
+        ),
+        (
+            "/$defs/ModelInfo/properties/device_profiles/items/enum",
+            names::<DeviceProfile>(),
+        ),
         (
             "/$defs/SessionStart/properties/scenario/enum",
             names::<Scenario>(),
@@ -112,6 +126,10 @@ fn schema_fields(schema: &Value, name: &str) -> BTreeSet<String> {
 #[test]
 fn schema_objects_have_the_fields_the_server_writes() {
     let schema = schema();
+    let offset = JsonDeviceOffset {
+        position: [0.0; 3],
+        orientation: [0.0, 0.0, 0.0, 1.0],
+    };
     let start = JsonStart {
         scenario: Some("hmd".into()),
         input_convention: Some("openxr".into()),
@@ -122,10 +140,25 @@ fn schema_objects_have_the_fields_the_server_writes() {
         },
         fixed_betas: vec![0.0; 16],
         client_session_id: "x".into(),
+        device_profile: Some("custom".into()),
+        controller_pose: Some("grip".into()),
+        device_offsets: Some(JsonDeviceOffsets {
+            head: Some(offset),
+            left_hand: Some(offset),
+            right_hand: Some(offset),
+        }),
         ..JsonStart::default()
     };
     let start = serde_json::to_value(&start).unwrap();
     assert_eq!(keys(&start), schema_fields(&schema, "SessionStart"));
+    assert_eq!(
+        keys(&start["device_offsets"]),
+        schema_fields(&schema, "DeviceOffsets")
+    );
+    assert_eq!(
+        keys(&start["device_offsets"]["head"]),
+        schema_fields(&schema, "DeviceOffset")
+    );
     assert_eq!(
         keys(&start["output"]),
         schema_fields(&schema, "OutputSelection")
@@ -185,6 +218,8 @@ fn api_md_names_what_the_server_uses() {
         names::<Scenario>(),
         names::<Convention>(),
         names::<AccelerationInput>(),
+        names::<DeviceProfile>(),
+        names::<ControllerPose>(),
     ] {
         for name in names {
             assert!(api.contains(&quoted(&name)), "api.md never names {name}");
@@ -209,4 +244,18 @@ fn api_md_joint_names_are_the_servers() {
         .collect();
     assert!(!listed.is_empty());
     assert_eq!(listed, JOINT_NAMES[..listed.len()].to_vec());
+}
+
+/// The data generator renders devices from tools/motion/device_profiles.json; it must hold the
+/// server's offsets (regenerate: `hmdposer devices > tools/motion/device_profiles.json`).
+#[test]
+fn the_generators_device_table_is_the_servers() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tools/motion/device_profiles.json");
+    let committed: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    assert_eq!(
+        committed,
+        hmdposer::device_profile::table_json(),
+        "tools/motion/device_profiles.json is stale: run `hmdposer devices > \
+         tools/motion/device_profiles.json`"
+    );
 }

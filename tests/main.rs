@@ -9,6 +9,7 @@ mod model_support;
 mod server_support;
 
 mod client_errors;
+mod device_profiles;
 mod docs_drift;
 mod embedded_model;
 mod eval_golden;

@@ -146,9 +146,9 @@ async fn calibration_is_answered_in_order_and_the_session_continues() {
             .await
             .unwrap();
         if i == 20 {
-            // The demo frames carry no IMU: nothing to measure a standing pose from.
-            let standing = Inbound::Calibrate(Calibration::Standing);
-            connection.send.send(standing).await.unwrap();
+            // The demo user walks with the arms down: not a T-pose to measure the span from.
+            let t_pose = Inbound::Calibrate(Calibration::TPose);
+            connection.send.send(t_pose).await.unwrap();
             let offsets = Calibration::Offsets([None, None, Some(quarter_turn)]);
             connection
                 .send
@@ -168,10 +168,14 @@ async fn calibration_is_answered_in_order_and_the_session_continues() {
             Received::Closed(_) => break,
         }
     }
-    let (error, error_at) = error.expect("the standing calibration is refused");
+    let (error, error_at) = error.expect("the T-pose calibration is refused");
     assert_eq!(error.code, "invalid_message");
     assert_eq!(error.field.as_deref(), Some("calibrate"));
-    assert!(error.message.contains("no IMU"), "{}", error.message);
+    assert!(
+        error.message.contains("hold both arms out"),
+        "{}",
+        error.message
+    );
     let (notice, notice_at) = notice.expect("the explicit offsets are confirmed");
     assert_eq!(notice.kind, NoticeKind::Calibrated);
     assert!(

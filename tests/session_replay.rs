@@ -343,10 +343,11 @@ fn calibration_takes_effect_at_the_next_frame_and_refusals_change_nothing() {
         scenario: ScenarioChoice::Fixed(Scenario::Hmd3Imu),
         ..SessionConfig::default()
     };
+    let body = BodyModel::load(fixture("kinematics/smplh_model.npz")).unwrap();
     let mut fresh = Session::new(config.clone(), 8);
     let before = format!("{fresh:?}");
     assert_eq!(
-        fresh.calibrate(&Calibration::Standing),
+        fresh.calibrate(&Calibration::Standing, &body),
         Err(SessionError::Calibration(CalibrationError::NoFrame))
     );
     assert_eq!(
@@ -362,9 +363,16 @@ fn calibration_takes_effect_at_the_next_frame_and_refusals_change_nothing() {
     let mut features = Vec::new();
     plain.take_ticks(usize::MAX, &mut features);
     let mut calibrated = plain.clone();
-    let offsets = calibrated.calibrate(&Calibration::Standing).unwrap();
-    assert_ne!(offsets, plain.config().input.mounts);
-    assert_eq!(calibrated.config().input.mounts, offsets);
+    let result = calibrated.calibrate(&Calibration::Standing, &body).unwrap();
+    assert_ne!(result.mounts, plain.config().input.mounts);
+    assert_eq!(calibrated.config().input.mounts, result.mounts);
+    // The user was measured and the shape fitted to them is used from now on.
+    let size = result
+        .size
+        .expect("a standing calibration measures the user");
+    assert!((1.0..2.3).contains(&size.stature_m), "{size:?}");
+    assert_eq!(calibrated.config().fixed_betas, result.betas);
+    assert!(result.betas.is_some());
 
     let next_tick = |session: &mut Session| {
         for frame in &frames[30..34] {

@@ -61,6 +61,8 @@ impl SessionPlan {
             },
             fixed_betas: None,
             client_session_id: format!("loadtest-{}", self.index),
+            // The demo motion is rendered at the joints.
+            devices: Default::default(),
         }
     }
 

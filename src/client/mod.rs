@@ -12,6 +12,7 @@ use std::time::Duration;
 use tokio::time::Instant;
 
 use crate::convention::{AccelerationInput, Convention};
+use crate::device_profile::{ControllerPose, DeviceProfile, DeviceSetup};
 use crate::features::Scenario;
 use crate::frame::Frame;
 use crate::protocol::{self, Encoding, Inbound, JsonServerMessage, StartParams};
@@ -74,6 +75,15 @@ pub struct ClientArgs {
     /// Optional pose parts to request, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "joints")]
     pub include: Vec<OutputPart>,
+
+    /// What the head and hand poses are (docs/devices.md): the SMPL joints, or a headset's view
+    /// and controller poses.
+    #[arg(long, value_enum, default_value_t = DeviceProfile::Joints)]
+    pub device_profile: DeviceProfile,
+
+    /// Which controller pose the hands are.
+    #[arg(long, value_enum, default_value_t = ControllerPose::Grip)]
+    pub controller_pose: ControllerPose,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -102,7 +112,7 @@ fn arg_error(flag: &'static str, message: impl Into<String>) -> ClientError {
 }
 
 impl ClientArgs {
-    fn start_params(&self) -> StartParams {
+    fn start_params(&self) -> Result<StartParams, ClientError> {
         let mut output = OutputSelection {
             convention: self.output_convention,
             ..OutputSelection::default()
@@ -110,7 +120,7 @@ impl ClientArgs {
         for &part in &self.include {
             output.include(part);
         }
-        StartParams {
+        Ok(StartParams {
             scenario: self.scenario,
             input_convention: self.input_convention,
             acceleration_input: self.acceleration_input,
@@ -118,7 +128,9 @@ impl ClientArgs {
             output,
             fixed_betas: None,
             client_session_id: String::new(),
-        }
+            devices: DeviceSetup::new(self.device_profile, self.controller_pose, None)
+                .map_err(|e| arg_error("device-profile", e.to_string()))?,
+        })
     }
 
     fn frames(&self) -> Result<Vec<Frame>, ClientError> {
@@ -150,7 +162,7 @@ pub struct Summary {
 
 /// Runs `hmdposer client`; poses go to `--out` or standard output, progress to standard error.
 pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
-    let start = args.start_params();
+    let start = args.start_params()?;
     let frames = args.frames()?;
     let encoding = if args.binary {
         Encoding::Protobuf

@@ -2,6 +2,7 @@
 //! split (docs/datasets.md) are streamed one 60 Hz frame per step with carried LSTM state, as
 //! the server runs them, and scored with the paper's metrics (`metrics`).
 
+mod devices;
 mod metrics;
 
 use std::path::{Path, PathBuf};
@@ -16,6 +17,7 @@ use crate::model::ModelWorker;
 use crate::npy::{NdArray, NpyError, Npz};
 use crate::replay::{self, ReplayError};
 
+pub use devices::{device_frames, device_table, evaluate_devices, DeviceCase, DeviceReport};
 pub use metrics::{
     average, axis_angle, clip_metrics, Metrics, Motion, HAND_JOINTS, LOWER_JOINTS, MIN_FRAMES,
     UPPER_JOINTS,
@@ -47,6 +49,12 @@ pub enum EvalError {
     },
     #[error("{clip}: {frames} frame(s); the metrics need at least {MIN_FRAMES}")]
     ClipTooShort { clip: String, frames: usize },
+    #[error("{clip}: {frames} frames streamed at 60 Hz gave {ticks} ticks")]
+    TickCount {
+        clip: String,
+        frames: usize,
+        ticks: usize,
+    },
     #[error("{clip}: {source}")]
     Replay {
         clip: String,

@@ -10,18 +10,19 @@ use crate::names::Named;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum JsonClientMessage {
-    Start(JsonStart),
+    Start(Box<JsonStart>),
     /// The same object as one line of a JSONL recording.
     Frame(Box<Frame>),
     Calibrate(JsonCalibrate),
     End {},
 }
 
-/// `{"standing": {}}` or `{"offsets": {"left_leg_imu": [x, y, z, w], ...}}`.
+/// `{"standing": {}}`, `{"t_pose": {}}` or `{"offsets": {"left_leg_imu": [x, y, z, w], ...}}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum JsonCalibrate {
     Standing {},
+    TPose {},
     Offsets(JsonMountOffsets),
 }
 
@@ -40,6 +41,7 @@ pub fn calibration_from_json(c: JsonCalibrate) -> Calibration {
     let q = |v: Option<[f64; 4]>| v.map(DQuat::from_array);
     match c {
         JsonCalibrate::Standing {} => Calibration::Standing,
+        JsonCalibrate::TPose {} => Calibration::TPose,
         JsonCalibrate::Offsets(o) => {
             Calibration::Offsets([q(o.left_leg_imu), q(o.right_leg_imu), q(o.pelvis_imu)])
         }
@@ -50,6 +52,7 @@ pub fn calibration_to_json(c: &Calibration) -> JsonCalibrate {
     let v = |q: &Option<DQuat>| q.map(|q| q.to_array());
     match c {
         Calibration::Standing => JsonCalibrate::Standing {},
+        Calibration::TPose => JsonCalibrate::TPose {},
         Calibration::Offsets([l, r, p]) => JsonCalibrate::Offsets(JsonMountOffsets {
             left_leg_imu: v(l),
             right_leg_imu: v(r),
@@ -76,6 +79,65 @@ pub struct JsonStart {
     pub fixed_betas: Vec<f32>,
     #[serde(skip_serializing_if = "String::is_empty")]
     pub client_session_id: String,
+    /// A `DeviceProfile` name; absent: "joints".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub device_profile: Option<String>,
+    /// "grip" (default) | "aim".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub controller_pose: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub device_offsets: Option<JsonDeviceOffsets>,
+}
+
+/// `{"head": {"position": [x, y, z], "orientation": [x, y, z, w]}, "left_hand": ..., ...}`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JsonDeviceOffsets {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head: Option<JsonDeviceOffset>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub left_hand: Option<JsonDeviceOffset>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub right_hand: Option<JsonDeviceOffset>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JsonDeviceOffset {
+    pub position: [f64; 3],
+    pub orientation: [f64; 4],
+}
+
+impl JsonDeviceOffsets {
+    fn to_offsets(&self) -> DeviceOffsets {
+        let o = |e: &Option<JsonDeviceOffset>| {
+            e.map(|e| {
+                (
+                    glam::DVec3::from_array(e.position),
+                    DQuat::from_array(e.orientation),
+                )
+            })
+        };
+        DeviceOffsets {
+            head: o(&self.head),
+            left_hand: o(&self.left_hand),
+            right_hand: o(&self.right_hand),
+        }
+    }
+
+    fn from_offsets(offsets: &DeviceOffsets) -> Self {
+        let e = |o: &Option<(glam::DVec3, DQuat)>| {
+            o.map(|(t, q)| JsonDeviceOffset {
+                position: t.to_array(),
+                orientation: q.to_array(),
+            })
+        };
+        JsonDeviceOffsets {
+            head: e(&offsets.head),
+            left_hand: e(&offsets.left_hand),
+            right_hand: e(&offsets.right_hand),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -90,7 +152,7 @@ pub struct JsonOutput {
 }
 
 /// A named value of a start message, or `invalid_start` naming the field and the choices.
-fn named<T: Named>(name: Option<&str>, field: &str) -> Result<Option<T>, ServiceError> {
+pub(super) fn named<T: Named>(name: Option<&str>, field: &str) -> Result<Option<T>, ServiceError> {
     name.map(|n| T::parse_name(n).map_err(|e| ServiceError::invalid_start(field, e.to_string())))
         .transpose()
 }
@@ -117,13 +179,19 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             output,
             fixed_betas: None,
             client_session_id: s.client_session_id,
+            devices: DeviceSetup::default(),
         },
         s.fixed_betas,
+        DeviceFields {
+            profile: s.device_profile.as_deref().unwrap_or_default(),
+            controller_pose: s.controller_pose.as_deref().unwrap_or_default(),
+            offsets: s.device_offsets.as_ref().map(JsonDeviceOffsets::to_offsets),
+        },
     )
 }
 
-pub fn start_to_json(p: &StartParams) -> JsonStart {
-    JsonStart {
+pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
+    Box::new(JsonStart {
         scenario: p.scenario.map(|s| s.name().to_owned()),
         input_convention: Some(p.input_convention.name().to_owned()),
         acceleration_input: Some(p.acceleration_input.name().to_owned()),
@@ -137,7 +205,14 @@ pub fn start_to_json(p: &StartParams) -> JsonStart {
         },
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
-    }
+        device_profile: Some(p.devices.profile.name().to_owned()),
+        controller_pose: Some(p.devices.controller_pose.name().to_owned()),
+        device_offsets: p
+            .devices
+            .custom
+            .as_ref()
+            .map(JsonDeviceOffsets::from_offsets),
+    })
 }
 
 /// Decodes one JSON text message; serde's message names the offending field and position.
@@ -145,7 +220,7 @@ pub fn inbound_from_json(text: &str) -> Result<Inbound, ServiceError> {
     let message: JsonClientMessage = serde_json::from_str(text)
         .map_err(|e| ServiceError::invalid_message(format!("bad JSON message: {e}")))?;
     match message {
-        JsonClientMessage::Start(s) => start_from_json(s).map(Inbound::Start),
+        JsonClientMessage::Start(s) => start_from_json(*s).map(Inbound::Start),
         JsonClientMessage::Frame(f) => Ok(Inbound::Frame(f)),
         JsonClientMessage::Calibrate(c) => Ok(Inbound::Calibrate(calibration_from_json(c))),
         JsonClientMessage::End {} => Ok(Inbound::End),
@@ -370,6 +445,15 @@ mod tests {
             },
             fixed_betas: Some([0.5; NUM_BETAS]),
             client_session_id: "x".into(),
+            devices: DeviceSetup::new(
+                DeviceProfile::Custom,
+                ControllerPose::Aim,
+                Some(DeviceOffsets {
+                    left_hand: Some((glam::DVec3::new(0.0, 0.02, 0.05), DQuat::IDENTITY)),
+                    ..DeviceOffsets::default()
+                }),
+            )
+            .unwrap(),
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

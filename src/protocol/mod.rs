@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 use crate::body::{BodyModel, JOINT_NAMES, MAX_ABS_BETA, NUM_BETAS, NUM_JOINTS, SMPL_PARENTS};
 use crate::calibration::Calibration;
 use crate::convention::{AccelerationInput, Convention};
+use crate::device_profile::{ControllerPose, DeviceOffsets, DeviceProfile, DeviceSetup};
 use crate::features::Scenario;
 use crate::frame::{Frame, InputSettings};
 use crate::model::Model;
@@ -43,6 +44,7 @@ pub struct StartParams {
     pub output: OutputSelection,
     pub fixed_betas: Option<[f32; NUM_BETAS]>,
     pub client_session_id: String,
+    pub devices: DeviceSetup,
 }
 
 impl StartParams {
@@ -58,6 +60,7 @@ impl StartParams {
                 acceleration: self.acceleration_input,
                 ..InputSettings::default()
             },
+            devices: self.devices,
             output: self.output,
             fixed_betas: self.fixed_betas,
             max_pending_ticks,
@@ -146,6 +149,8 @@ pub struct ModelInfo {
     pub body: BodyInfo,
     /// A `Runtime` name; a string, so that a client can read a newer server's.
     pub runtime: String,
+    /// `DeviceProfile` names, likewise strings.
+    pub device_profiles: Vec<String>,
 }
 
 impl ModelInfo {
@@ -176,6 +181,10 @@ impl ModelInfo {
                 parents: SMPL_PARENTS.iter().map(|&p| p as i32).collect(),
             },
             runtime: model.runtime().name().to_owned(),
+            device_profiles: DeviceProfile::ALL
+                .iter()
+                .map(|p| p.name().to_owned())
+                .collect(),
         }
     }
 }
@@ -189,12 +198,44 @@ pub struct BodyInfo {
     pub parents: Vec<i32>,
 }
 
-/// Completes a `SessionStart` decoded from either wire format (`params.fixed_betas` still
-/// unset; `fixed_betas` as sent): the checks both formats share.
+/// The device fields of a `SessionStart` as either wire format has them.
+struct DeviceFields<'a> {
+    profile: &'a str,
+    controller_pose: &'a str,
+    offsets: Option<DeviceOffsets>,
+}
+
+/// Completes a `SessionStart` decoded from either wire format (`params.fixed_betas` and
+/// `params.devices` still unset; `fixed_betas` and `devices` as sent): the checks both formats
+/// share.
 fn validate_start(
     mut params: StartParams,
     fixed_betas: Vec<f32>,
+    devices: DeviceFields<'_>,
 ) -> Result<StartParams, ServiceError> {
+    let or_default = |name: &str| (!name.is_empty()).then(|| name.to_owned());
+    let profile: Option<DeviceProfile> = json::named(
+        or_default(devices.profile).as_deref(),
+        "start.device_profile",
+    )?;
+    let controller_pose: Option<ControllerPose> = json::named(
+        or_default(devices.controller_pose).as_deref(),
+        "start.controller_pose",
+    )?;
+    params.devices = DeviceSetup::new(
+        profile.unwrap_or_default(),
+        controller_pose.unwrap_or_default(),
+        devices.offsets,
+    )
+    .map_err(|e| {
+        let field = match e {
+            crate::device_profile::DeviceProfileError::NoAimOffset { .. } => {
+                "start.controller_pose"
+            }
+            _ => "start.device_offsets",
+        };
+        ServiceError::invalid_start(field, e.to_string())
+    })?;
     let rate = params.expected_input_rate_hz;
     if !rate.is_finite() || rate < 0.0 {
         return Err(ServiceError::invalid_start(
@@ -232,21 +273,38 @@ fn validate_start(
     Ok(params)
 }
 
-/// The offsets a calibration set, as the `calibrated` notice states them.
-pub fn describe_offsets(offsets: &crate::frame::MountOffsets) -> String {
+/// What a calibration set, as the `calibrated` notice states it.
+pub fn describe_calibration(calibrated: &crate::session::Calibrated) -> String {
+    let offsets = &calibrated.mounts;
     let parts: Vec<String> = crate::calibration::IMU_DEVICES
         .iter()
         .map(|&d| {
             let q = offsets.get(d);
+            let heading = 2.0 * offsets.heading(d).z.atan2(offsets.heading(d).w);
             format!(
-                "{} [{:.4}, {:.4}, {:.4}, {:.4}]",
+                "{} [{:.4}, {:.4}, {:.4}, {:.4}] heading {:.1} deg",
                 d.name(),
                 q.x,
                 q.y,
                 q.z,
-                q.w
+                q.w,
+                heading.to_degrees()
             )
         })
         .collect();
-    format!("mount offsets (x, y, z, w): {}", parts.join(", "))
+    let mut text = format!("mount offsets (x, y, z, w): {}", parts.join(", "));
+    if let Some(size) = &calibrated.size {
+        text += &format!(
+            "; stature {:.3} m, head joint {:.3} m above the floor",
+            size.stature_m, size.head_joint_height_m
+        );
+        if let Some(span) = size.wrist_span_m {
+            text += &format!(", wrist span {span:.3} m");
+        }
+    }
+    if let Some(betas) = &calibrated.betas {
+        let shown: Vec<String> = betas.iter().map(|b| format!("{b:.3}")).collect();
+        text += &format!("; fixed_betas [{}]", shown.join(", "));
+    }
+    text
 }

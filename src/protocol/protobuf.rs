@@ -100,8 +100,14 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     output,
                     fixed_betas: None,
                     client_session_id: start.client_session_id,
+                    devices: DeviceSetup::default(),
                 },
                 start.fixed_betas,
+                DeviceFields {
+                    profile: &start.device_profile,
+                    controller_pose: &start.controller_pose,
+                    offsets: start.device_offsets.map(device_offsets_from_proto),
+                },
             )
             .map(Inbound::Start)
         }
@@ -122,15 +128,57 @@ fn calibration_from_proto(c: pb::Calibrate) -> Result<Calibration, ServiceError>
     };
     match c.method {
         Some(Method::Standing(_)) => Ok(Calibration::Standing),
+        Some(Method::TPose(_)) => Ok(Calibration::TPose),
         Some(Method::Offsets(o)) => Ok(Calibration::Offsets([
             offset(o.left_leg_imu),
             offset(o.right_leg_imu),
             offset(o.pelvis_imu),
         ])),
         None => Err(ServiceError::InvalidMessage {
-            message: "calibrate needs a method: standing or offsets".into(),
+            message: "calibrate needs a method: standing, t_pose or offsets".into(),
             field: Some("calibrate".into()),
         }),
+    }
+}
+
+fn device_offsets_from_proto(o: pb::DeviceOffsets) -> DeviceOffsets {
+    let entry = |e: Option<pb::DeviceOffset>| {
+        e.map(|e| {
+            let p = e.position.unwrap_or_default();
+            let q = e.orientation.unwrap_or_default();
+            (
+                glam::DVec3::new(p.x as f64, p.y as f64, p.z as f64),
+                DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64),
+            )
+        })
+    };
+    DeviceOffsets {
+        head: entry(o.head),
+        left_hand: entry(o.left_hand),
+        right_hand: entry(o.right_hand),
+    }
+}
+
+fn device_offsets_to_proto(o: &DeviceOffsets) -> pb::DeviceOffsets {
+    let entry = |e: &Option<(glam::DVec3, DQuat)>| {
+        e.map(|(t, q)| pb::DeviceOffset {
+            position: Some(pb::Vec3 {
+                x: t.x as f32,
+                y: t.y as f32,
+                z: t.z as f32,
+            }),
+            orientation: Some(pb::Quat {
+                x: q.x as f32,
+                y: q.y as f32,
+                z: q.z as f32,
+                w: q.w as f32,
+            }),
+        })
+    };
+    pb::DeviceOffsets {
+        head: entry(&o.head),
+        left_hand: entry(&o.left_hand),
+        right_hand: entry(&o.right_hand),
     }
 }
 
@@ -148,6 +196,7 @@ pub fn calibration_to_proto(c: &Calibration) -> pb::Calibrate {
     pb::Calibrate {
         method: Some(match c {
             Calibration::Standing => Method::Standing(pb::StandingPose {}),
+            Calibration::TPose => Method::TPose(pb::TPose {}),
             Calibration::Offsets([l, r, p]) => Method::Offsets(pb::MountOffsets {
                 left_leg_imu: quat(l),
                 right_leg_imu: quat(r),
@@ -266,6 +315,9 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
         acceleration_input: acceleration_to_proto(p.acceleration_input) as i32,
+        device_profile: p.devices.profile.name().to_owned(),
+        controller_pose: p.devices.controller_pose.name().to_owned(),
+        device_offsets: p.devices.custom.as_ref().map(device_offsets_to_proto),
     }
 }
 
@@ -290,6 +342,7 @@ pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
             parents: m.body.parents.clone(),
         }),
         runtime: m.runtime.clone(),
+        device_profiles: m.device_profiles.clone(),
     }
 }
 
@@ -484,6 +537,7 @@ pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
             parents: body.parents,
         },
         runtime: m.runtime,
+        device_profiles: m.device_profiles,
     }
 }
 

@@ -178,6 +178,7 @@ pub fn start_params() -> StartParams {
         },
         fixed_betas: None,
         client_session_id: "test".into(),
+        devices: Default::default(),
     }
 }
 

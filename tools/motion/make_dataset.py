@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 import deepmimic
+import devices
 import inputs
 import procedural
 from skeleton import Body, DEFAULT_BODY, to_6d
@@ -23,10 +24,18 @@ DATASET_FORMAT = "hmdposer-dataset/1"
 STREAM_KEYS = ("head_rot", "head_pos", "hand_rot", "hand_pos", "imu_rot", "imu_acc")
 
 
-def clip_record(name: str, clip: dict, rng, noise: float) -> dict:
-    """Official dataloader fields (frames 1..T-1) plus the raw streams (frames 0..T-1)."""
+def clip_record(name: str, clip: dict, rng, noise: float, device_noise=None) -> dict:
+    """Official dataloader fields (frames 1..T-1) plus the raw streams (frames 0..T-1).
+    `device_noise` (profile, controller pose, cm, deg): the head and hands as a headset and
+    controllers on a user the profile's offsets fit only within that noise, read back with the
+    nominal offsets as the server does."""
     streams = inputs.sensor_streams(clip["global"], clip["joints"])
     feed = inputs.add_sensor_noise(streams, rng, noise) if noise > 0 else streams
+    if device_noise is not None:
+        profile, pose, cm, deg = device_noise
+        nominal = devices.offsets(profile, pose)
+        user = devices.perturbed(nominal, rng, cm, deg)
+        feed = devices.read(devices.render(feed, user), nominal)
     n = len(clip["joints"]) - 1
     return {
         "name": name,
@@ -105,7 +114,17 @@ def main() -> None:
     parser.add_argument("--deepmimic-variants", type=int, default=4)
     parser.add_argument("--noise", type=float, default=0.0,
                         help="sensor noise scale on the inputs (0: clean; 1: documented magnitudes)")
+    parser.add_argument("--device-profile", default="openxr-grip",
+                        help="device profile the head and hands are rendered with (devices.py)")
+    parser.add_argument("--controller-pose", default="grip", choices=("grip", "aim"))
+    parser.add_argument("--device-offset-noise", type=float, nargs=2, default=(0.0, 0.0),
+                        metavar=("CM", "DEG"),
+                        help="per-clip error of the profile's offsets on the user (0 0: inputs are "
+                             "the joints exactly)")
     args = parser.parse_args()
+    cm, deg = args.device_offset_noise
+    device_noise = ((args.device_profile, args.controller_pose, cm, deg)
+                    if cm > 0 or deg > 0 else None)
     body = Body(args.body)
     args.out.mkdir(parents=True, exist_ok=True)
     train_dm = [n for n in deepmimic.clip_names() if n not in deepmimic.HELD_OUT]
@@ -118,10 +137,13 @@ def main() -> None:
         rng = np.random.default_rng(seed)
         records = []
         for name, clip in procedural_clips(body, rng, minutes * 60, args.clip_seconds, f"procedural/{split}"):
-            records.append(clip_record(name, clip, rng, args.noise))
+            records.append(clip_record(name, clip, rng, args.noise, device_noise))
         for name, clip in deepmimic_clips(body, rng, dm_names, args.deepmimic_variants):
-            records.append(clip_record(name, clip, rng, args.noise))
+            records.append(clip_record(name, clip, rng, args.noise, device_noise))
         meta = {"split": split, "seed": seed, "fps": 60, "noise": args.noise,
+                "device_offset_noise": None if device_noise is None else {
+                    "profile": device_noise[0], "controller_pose": device_noise[1],
+                    "cm": cm, "deg": deg},
                 "body_provenance_seed": body.provenance["seed"], "deepmimic_clips": dm_names,
                 "generator": "tools/motion/make_dataset.py"}
         path = args.out / f"{split}.npz"

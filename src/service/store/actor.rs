@@ -14,7 +14,8 @@ use crate::frame::Frame;
 use crate::model::StepOutput;
 use crate::protocol::error::ServiceError;
 use crate::protocol::{
-    describe_offsets, Accepted, Closing, NoticeKind, Outbound, PoseMessage, StartParams, Timings,
+    describe_calibration, Accepted, Closing, NoticeKind, Outbound, PoseMessage, StartParams,
+    Timings,
 };
 use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
@@ -177,7 +178,7 @@ impl Store {
 
     fn on_command(&mut self, command: Command) {
         match command {
-            Command::Open { params, out, reply } => self.open(params, out, reply),
+            Command::Open { params, out, reply } => self.open(*params, out, reply),
             Command::Frame {
                 id,
                 frame,
@@ -311,11 +312,12 @@ impl Store {
         let Some(live) = self.sessions.get_mut(&id) else {
             return;
         };
-        match live.session.calibrate(calibration) {
-            Ok(offsets) => {
+        match live.session.calibrate(calibration, &self.parts.body) {
+            Ok(calibrated) => {
+                let text = describe_calibration(&calibrated);
                 live.span
-                    .in_scope(|| info!(?calibration, "IMU mounts calibrated"));
-                let notice = Outbound::Notice(NoticeKind::Calibrated, describe_offsets(&offsets));
+                    .in_scope(|| info!(?calibration, %text, "calibrated"));
+                let notice = Outbound::Notice(NoticeKind::Calibrated, text);
                 self.send_or_retire(id, notice);
             }
             Err(e) => self.reject_frame(id, e.into()),

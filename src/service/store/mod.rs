@@ -31,7 +31,7 @@ pub use crate::service::session_id::SessionId;
 #[derive(Debug)]
 pub enum Command {
     Open {
-        params: StartParams,
+        params: Box<StartParams>,
         out: Outlet,
         reply: oneshot::Sender<Result<SessionId, ServiceError>>,
     },
@@ -77,7 +77,11 @@ impl StoreHandle {
         let stopped = || ServiceError::ShuttingDown;
         let out = out.into();
         self.commands
-            .send(Command::Open { params, out, reply })
+            .send(Command::Open {
+                params: Box::new(params),
+                out,
+                reply,
+            })
             .await
             .map_err(|_| stopped())?;
         answer.await.map_err(|_| stopped())?
