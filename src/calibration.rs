@@ -130,6 +130,55 @@ pub fn standing_offsets(
     Ok(offsets)
 }
 
+/// How slowly a tracked IMU heading follows the headset's (time constant): long against a look
+/// to the side, short against the gyro drift of a consumer IMU (about 1-10 deg per minute).
+pub const HEADING_TRACKING_TIME_S: f64 = 20.0;
+/// Segment and headset headings further apart than this (a look over the shoulder, a sideways
+/// step) are not evidence of drift and are ignored.
+const HEADING_TRACKING_MAX_DEG: f64 = 60.0;
+/// A segment tipped further than this from upright (lying down, a kick) has no usable heading.
+const HEADING_TRACKING_MAX_TILT_DEG: f64 = 35.0;
+
+/// The horizontal heading (radians about world up) of a joint frame's forward axis (z), or
+/// `None` when its up axis (y) is tipped more than `max_tilt_deg` from world up.
+fn heading_of(rotation: DQuat, max_tilt_deg: f64) -> Option<f64> {
+    let up = rotation * DVec3::Y;
+    if up.z < max_tilt_deg.to_radians().cos() {
+        return None;
+    }
+    let forward = rotation * DVec3::Z;
+    Some(forward.y.atan2(forward.x))
+}
+
+/// Follows slow yaw drift of the IMUs against the headset: each upright segment's heading is
+/// pulled towards the head's by `dt_s / HEADING_TRACKING_TIME_S` of their difference (a
+/// first-order low-pass, so a steady drift of r deg/s leaves about r x 20 s behind, and head
+/// turns of a few seconds move it little). Assumes the body faces, on average, where the head
+/// looks: a user who keeps looking to one side for tens of seconds drags the IMUs with them.
+pub fn track_headings(frame: &ValidFrame, current: &MountOffsets, dt_s: f64) -> MountOffsets {
+    let Some(head) = heading_of(frame.head().rotation, 90.0) else {
+        return *current;
+    };
+    let gain = (dt_s / HEADING_TRACKING_TIME_S).clamp(0.0, 0.1);
+    let mut offsets = *current;
+    let readings = [frame.left_leg(), frame.right_leg(), frame.pelvis()];
+    for (device, reading) in IMU_DEVICES.into_iter().zip(readings) {
+        let Some(segment) =
+            reading.and_then(|r| heading_of(r.rotation, HEADING_TRACKING_MAX_TILT_DEG))
+        else {
+            continue;
+        };
+        let error = (head - segment + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        if error.abs().to_degrees() > HEADING_TRACKING_MAX_DEG {
+            continue;
+        }
+        let turn = DQuat::from_rotation_z(gain * error);
+        offsets.set_heading(device, turn * current.heading(device));
+    }
+    offsets
+}
+
 /// `current` with the explicitly given offsets replaced (each checked to be a rotation).
 pub fn explicit_offsets(
     given: &[Option<DQuat>; 3],
@@ -256,7 +305,7 @@ pub fn fit_betas(body: &BodyModel, size: &BodySize) -> [f32; NUM_BETAS] {
 mod tests {
     use super::*;
     use crate::convention::Convention;
-    use crate::frame::{validate, Frame, ImuSample, InputSettings, TrackedPose};
+    use crate::frame::{validate, Frame, ImuSample, InputSettings, MountOffsets, TrackedPose};
 
     fn quat(q: DQuat) -> [f32; 4] {
         [q.x as f32, q.y as f32, q.z as f32, q.w as f32]
@@ -407,6 +456,49 @@ mod tests {
             let heading = settings.mounts.heading(device);
             assert!(heading.dot(DQuat::from_rotation_z(2.0)).abs() > 1.0 - 1e-9);
         }
+    }
+
+    #[test]
+    fn heading_tracking_follows_a_slow_drift_and_ignores_head_turns() {
+        // Two minutes of walking straight along +y while looking around (+-25 deg every 4 s);
+        // the pelvis IMU's own world turns 10 deg per minute away from the headset's.
+        let mut tracked = z_up();
+        let untracked = z_up();
+        let fps = 60.0;
+        let (mut error_tracked, mut error_untracked) = (0.0, 0.0);
+        for i in 0..(120.0 * fps) as usize {
+            let t = i as f64 / fps;
+            let look = 25f64.to_radians() * (std::f64::consts::TAU * t / 4.0).sin();
+            let drift = 10f64.to_radians() * t / 60.0;
+            let mut frame = frame_with_worlds(0.0, [DQuat::IDENTITY; 3], [0.0, 0.0, drift]);
+            frame.time_s = t;
+            let head = standing(look);
+            frame.head.as_mut().unwrap().orientation = quat(head);
+            let v = validate(&frame, &tracked, None).unwrap();
+            tracked.mounts = track_headings(&v, &tracked.mounts, 1.0 / fps);
+            let body = standing(0.0);
+            let angle = |settings: &InputSettings| {
+                let v = validate(&frame, settings, None).unwrap();
+                v.pelvis()
+                    .unwrap()
+                    .rotation
+                    .angle_between(body)
+                    .to_degrees()
+            };
+            (error_tracked, error_untracked) = (angle(&tracked), angle(&untracked));
+        }
+        // A ramp of 10 deg/min through a 20 s low-pass lags by about 3.3 deg, plus the ripple
+        // of the head turns.
+        assert!(error_untracked > 19.0, "untracked {error_untracked}");
+        assert!(error_tracked < 4.5, "tracked {error_tracked}");
+        // A look over the shoulder (90 deg) is ignored.
+        let mut frame = standing_frame(0.0, [DQuat::IDENTITY; 3]);
+        frame.head.as_mut().unwrap().orientation = quat(standing(1.6));
+        let v = validate(&frame, &z_up(), None).unwrap();
+        assert_eq!(
+            track_headings(&v, &MountOffsets::default(), 0.5),
+            MountOffsets::default()
+        );
     }
 
     #[test]

@@ -88,6 +88,8 @@ pub struct SessionConfig {
     pub fixed_betas: Option<[f32; BETAS_LEN]>,
     /// Ticks that may wait for the model before new frames are refused (back-pressure).
     pub max_pending_ticks: usize,
+    /// Follow slow yaw drift of the IMUs against the headset (`calibration::track_headings`).
+    pub track_imu_headings: bool,
 }
 
 impl Default for SessionConfig {
@@ -100,6 +102,7 @@ impl Default for SessionConfig {
             output: OutputSelection::default(),
             fixed_betas: None,
             max_pending_ticks: 600,
+            track_imu_headings: false,
         }
     }
 }
@@ -239,7 +242,8 @@ impl Session {
                 limit: self.config.max_pending_ticks,
             });
         }
-        let valid = frame::validate(frame, &self.config.input, self.resampler.last_time_s())?;
+        let previous_s = self.resampler.last_time_s();
+        let valid = frame::validate(frame, &self.config.input, previous_s)?;
         let scenario = match (self.scenario, self.accepted_frames) {
             (Some(s), 0) => {
                 require_imus(&valid, s)?;
@@ -253,6 +257,12 @@ impl Session {
         let frame_number = self.accepted_frames;
         self.accepted_frames += 1;
         self.last_frame = Some(valid);
+        if let (true, Some(previous_s)) = (self.config.track_imu_headings, previous_s) {
+            // From the next frame on, like a calibration; this frame keeps its reading.
+            let dt_s = valid.time_s() - previous_s;
+            self.config.input.mounts =
+                calibration::track_headings(&valid, &self.config.input.mounts, dt_s);
+        }
         let ticks = self.resampler.push(&valid);
         for tick in ticks {
             let features = self.features.push(tick, scenario);

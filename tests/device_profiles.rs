@@ -307,3 +307,47 @@ async fn impossible_device_setups_are_refused_at_start() {
     }
     server.stop().await;
 }
+
+/// `track_imu_headings` turns a session's IMU headings towards the headset's as frames come;
+/// without it they stay where the last calibration put them.
+#[test]
+fn heading_tracking_is_a_session_option() {
+    use hmdposer::frame::{Device, ImuSample};
+    use hmdposer::session::{Session, SessionConfig};
+    let upright = Convention::OpenXr.joint_rotation_to_model(DQuat::IDENTITY);
+    // The pelvis IMU reports in a world turned 20 deg from the headset's.
+    let sensor =
+        Convention::OpenXr.joint_rotation_from_model(DQuat::from_rotation_z(0.35) * upright);
+    let frame = |i: usize| Frame {
+        time_s: i as f64 / 60.0,
+        seq: None,
+        head: Some(TrackedPose {
+            position: [0.0, 1.6, 0.0],
+            orientation: [0.0, 0.0, 0.0, 1.0],
+            tracked: true,
+        }),
+        left_hand: None,
+        right_hand: None,
+        left_leg_imu: None,
+        right_leg_imu: None,
+        pelvis_imu: Some(ImuSample {
+            orientation: quat(sensor),
+            acceleration: [0.0, 9.81, 0.0],
+        }),
+    };
+    let headings = |track: bool| {
+        let config = SessionConfig {
+            track_imu_headings: track,
+            ..SessionConfig::default()
+        };
+        let mut session = Session::new(config, 8);
+        for i in 0..600 {
+            session.push(&frame(i)).unwrap();
+        }
+        session.config().input.mounts.heading(Device::PelvisImu)
+    };
+    assert_eq!(headings(false), DQuat::IDENTITY);
+    // Ten seconds against a 20 s time constant: 1 - e^-0.5 = 39 % of the 20 deg taken out.
+    let turned = headings(true).angle_between(DQuat::IDENTITY).to_degrees();
+    assert!((turned - 20.0 * 0.39).abs() < 0.5, "{turned}");
+}

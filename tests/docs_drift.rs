@@ -147,6 +147,7 @@ fn schema_objects_have_the_fields_the_server_writes() {
             left_hand: Some(offset),
             right_hand: Some(offset),
         }),
+        track_imu_headings: true,
         ..JsonStart::default()
     };
     let start = serde_json::to_value(&start).unwrap();

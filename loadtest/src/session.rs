@@ -63,6 +63,7 @@ impl SessionPlan {
             client_session_id: format!("loadtest-{}", self.index),
             // The demo motion is rendered at the joints.
             devices: Default::default(),
+            track_imu_headings: false,
         }
     }
 

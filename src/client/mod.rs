@@ -130,6 +130,7 @@ impl ClientArgs {
             client_session_id: String::new(),
             devices: DeviceSetup::new(self.device_profile, self.controller_pose, None)
                 .map_err(|e| arg_error("device-profile", e.to_string()))?,
+            track_imu_headings: false,
         })
     }
 

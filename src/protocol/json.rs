@@ -87,6 +87,9 @@ pub struct JsonStart {
     pub controller_pose: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub device_offsets: Option<JsonDeviceOffsets>,
+    /// Follow slow yaw drift of the IMUs against the headset.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub track_imu_headings: bool,
 }
 
 /// `{"head": {"position": [x, y, z], "orientation": [x, y, z, w]}, "left_hand": ..., ...}`.
@@ -180,6 +183,7 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             fixed_betas: None,
             client_session_id: s.client_session_id,
             devices: DeviceSetup::default(),
+            track_imu_headings: s.track_imu_headings,
         },
         s.fixed_betas,
         DeviceFields {
@@ -212,6 +216,7 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
             .custom
             .as_ref()
             .map(JsonDeviceOffsets::from_offsets),
+        track_imu_headings: p.track_imu_headings,
     })
 }
 
@@ -454,6 +459,7 @@ mod tests {
                 }),
             )
             .unwrap(),
+            track_imu_headings: true,
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

@@ -45,6 +45,7 @@ pub struct StartParams {
     pub fixed_betas: Option<[f32; NUM_BETAS]>,
     pub client_session_id: String,
     pub devices: DeviceSetup,
+    pub track_imu_headings: bool,
 }
 
 impl StartParams {
@@ -64,6 +65,7 @@ impl StartParams {
             output: self.output,
             fixed_betas: self.fixed_betas,
             max_pending_ticks,
+            track_imu_headings: self.track_imu_headings,
             ..SessionConfig::default()
         }
     }

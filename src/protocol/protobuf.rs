@@ -101,6 +101,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     fixed_betas: None,
                     client_session_id: start.client_session_id,
                     devices: DeviceSetup::default(),
+                    track_imu_headings: start.track_imu_headings,
                 },
                 start.fixed_betas,
                 DeviceFields {
@@ -318,6 +319,7 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
         device_profile: p.devices.profile.name().to_owned(),
         controller_pose: p.devices.controller_pose.name().to_owned(),
         device_offsets: p.devices.custom.as_ref().map(device_offsets_to_proto),
+        track_imu_headings: p.track_imu_headings,
     }
 }
 

@@ -179,6 +179,7 @@ pub fn start_params() -> StartParams {
         fixed_betas: None,
         client_session_id: "test".into(),
         devices: Default::default(),
+        track_imu_headings: false,
     }
 }
 
