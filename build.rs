@@ -22,6 +22,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         compiler.encode_file_descriptor_set(),
     )?;
     tonic_prost_build::configure()
+        // A relay message's entries are boxed: a 256 KB message of empty entries would
+        // otherwise decode into ~48 MB (an entry is as large as its largest variant).
+        .boxed(".hmdposer.v1.ChannelClientMessage.message")
         .build_client(true)
         .build_server(false)
         .compile_fds(compiler.file_descriptor_set())?;

@@ -19,13 +19,18 @@ spec:
         prometheus.io/port: "8080"
         prometheus.io/path: /metrics
     spec:
-      # Longer than --drain-timeout-s: SIGTERM sends every session a draining notice and
-      # flushes complete ticks before the streams close.
+      # Above preStop + --drain-timeout-s: SIGTERM sends every session a draining notice,
+      # flushes complete ticks and closes the streams, all within the drain time-out.
       terminationGracePeriodSeconds: 15
       containers:
         - name: hmdposer
           image: hmdposer:latest
           args: ["--drain-timeout-s", "5"]
+          lifecycle:
+            # Time for the endpoints to drop this pod before SIGTERM, so that no new session
+            # lands on a replica that is about to drain (the kubelet's own sleep, Kubernetes 1.30+).
+            preStop:
+              sleep: {seconds: 3}
           env:
             # Below the default model's lowest measured knee on 2 cores (docs/performance.md).
             - {name: HMDPOSER_MAX_SESSIONS, value: "192"}

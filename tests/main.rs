@@ -14,6 +14,7 @@ mod docs_drift;
 mod embedded_model;
 mod eval_golden;
 mod features_golden;
+mod front_door;
 mod kinematics_golden;
 mod model_fixture;
 mod native_runtime;

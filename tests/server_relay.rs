@@ -90,9 +90,9 @@ impl RawRelay {
     async fn send(&self, channel: u32, message: pb::client_message::Message) {
         let relayed = pb::ChannelClientMessage {
             channel,
-            message: Some(pb::ClientMessage {
+            message: Some(Box::new(pb::ClientMessage {
                 message: Some(message),
-            }),
+            })),
         };
         self.send
             .send(pb::RelayClientMessage {
@@ -261,9 +261,9 @@ async fn a_client_that_sends_but_never_reads_is_cut_off() {
         messages: (0..1000)
             .map(|_| pb::ChannelClientMessage {
                 channel: 1,
-                message: Some(pb::ClientMessage {
+                message: Some(Box::new(pb::ClientMessage {
                     message: Some(Message::Frame(frame)),
-                }),
+                })),
             })
             .collect(),
     };
@@ -300,6 +300,56 @@ async fn a_dropped_client_connection_ends_its_session_only() {
         "{accepted:?}"
     );
     drop(kept);
+    server.wait_metric("hmdposer_sessions_live", 0.0).await;
+    server.stop().await;
+}
+
+/// One `TrackMany` stream may not take every session slot: past `MAX_CHANNELS_PER_STREAM`
+/// open channels a `start` is closed with `resource_exhausted`; and a message of more channel
+/// entries than a room has (an amplification attempt: each would queue an answer) ends the
+/// stream with RESOURCE_EXHAUSTED, freeing its sessions.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_relay_stream_is_bounded_in_channels_and_entries() {
+    use hmdposer::service::relay::MAX_CHANNELS_PER_STREAM;
+    let mut limits = limits();
+    limits.max_sessions = MAX_CHANNELS_PER_STREAM + 8;
+    let server = TestServer::start(limits).await;
+    let mut relay = RawRelay::open(&server).await;
+    for channel in 0..=MAX_CHANNELS_PER_STREAM as u32 {
+        relay.start(channel).await;
+    }
+    let mut refused = None;
+    for _ in 0..=MAX_CHANNELS_PER_STREAM {
+        let message = relay.next().await.expect("stream open");
+        if let Some(closed) = closed(&message) {
+            refused = Some((message.channel, closed.clone()));
+            break;
+        }
+    }
+    let (channel, closed) = refused.expect("one start is refused");
+    assert_eq!(channel, MAX_CHANNELS_PER_STREAM as u32);
+    assert_eq!(
+        closed.error.as_ref().map(|e| e.code),
+        Some(pb::ErrorCode::ResourceExhausted as i32),
+        "{closed:?}"
+    );
+    server
+        .wait_metric("hmdposer_sessions_live", MAX_CHANNELS_PER_STREAM as f64)
+        .await;
+
+    let empties = pb::RelayClientMessage {
+        messages: vec![pb::ChannelClientMessage::default(); 5000],
+    };
+    relay.send.send(empties).await.unwrap();
+    let ended = loop {
+        match tokio::time::timeout(Duration::from_secs(10), relay.receive.message()).await {
+            Ok(Ok(Some(_))) => continue,
+            Ok(Ok(None)) => panic!("ended without a status"),
+            Ok(Err(status)) => break status,
+            Err(_) => panic!("the stream is still open"),
+        }
+    };
+    assert_eq!(ended.code(), tonic::Code::ResourceExhausted, "{ended}");
     server.wait_metric("hmdposer_sessions_live", 0.0).await;
     server.stop().await;
 }

@@ -44,7 +44,7 @@ pub async fn connect(url: &str) -> Result<Relay, TransportError> {
                 .drain(..)
                 .map(|(channel, message)| pb::ChannelClientMessage {
                     channel,
-                    message: Some(client_message_to_proto(message)),
+                    message: Some(Box::new(client_message_to_proto(message))),
                 })
                 .collect();
             if packed_tx

@@ -47,9 +47,33 @@ pub enum ServiceError {
     /// The server is shutting down and accepts no new sessions.
     #[error("server is shutting down")]
     ShuttingDown,
+    /// The client sends frames faster than its device could produce them (more ticks per
+    /// wall-clock second than real time allows); this frame was dropped and the session
+    /// continues.
+    #[error("rate limited: {0}")]
+    RateLimited(String),
+    /// No `start` arrived within the start time-out; the connection is closed.
+    #[error("no start within {0:.1} s")]
+    StartTimeout(f64),
     /// Something failed inside the server; the session is closed.
     #[error("internal error: {0}")]
     Internal(String),
+}
+
+/// Longest error message the server sends or logs: messages quote client input (a misspelt
+/// field, an unknown name), which must not come back, or into a log line, at any length.
+pub const MAX_ERROR_MESSAGE_BYTES: usize = 512;
+
+/// `message` cut at `MAX_ERROR_MESSAGE_BYTES` (on a character boundary), saying how long it was.
+pub fn bounded(message: String) -> String {
+    if message.len() <= MAX_ERROR_MESSAGE_BYTES {
+        return message;
+    }
+    let mut end = MAX_ERROR_MESSAGE_BYTES;
+    while !message.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!("{}... ({} bytes in all)", &message[..end], message.len())
 }
 
 /// WebSocket close codes (RFC 6455 section 7.4.1).
@@ -66,16 +90,17 @@ pub mod close_code {
 }
 
 impl ServiceError {
+    /// Messages quoting client input are bounded (`bounded`).
     pub fn invalid_message(message: impl Into<String>) -> Self {
         ServiceError::InvalidMessage {
-            message: message.into(),
+            message: bounded(message.into()),
             field: None,
         }
     }
 
     pub fn invalid_start(field: &str, message: impl Into<String>) -> Self {
         ServiceError::InvalidStart {
-            message: message.into(),
+            message: bounded(message.into()),
             field: Some(field.to_owned()),
         }
     }
@@ -100,6 +125,8 @@ impl ServiceError {
             | ServiceError::ShuttingDown => pb::ErrorCode::ResourceExhausted,
             ServiceError::Unreadable(_) => pb::ErrorCode::InvalidMessage,
             ServiceError::SlowConsumer(_) => pb::ErrorCode::SlowConsumer,
+            ServiceError::RateLimited(_) => pb::ErrorCode::RateLimited,
+            ServiceError::StartTimeout(_) => pb::ErrorCode::Timeout,
             ServiceError::Internal(_) => pb::ErrorCode::Internal,
         }
     }
@@ -116,6 +143,8 @@ impl ServiceError {
             ServiceError::MessageTooLarge(_) => "message_too_large",
             ServiceError::Unreadable(_) => "unreadable",
             ServiceError::ShuttingDown => "shutting_down",
+            ServiceError::RateLimited(_) => "rate_limited",
+            ServiceError::StartTimeout(_) => "start_timeout",
             ServiceError::Internal(_) => "internal",
         }
     }
@@ -131,7 +160,9 @@ impl ServiceError {
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)
             | ServiceError::MessageTooLarge(_)
+            | ServiceError::RateLimited(_)
             | ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
+            ServiceError::StartTimeout(_) => tonic::Status::deadline_exceeded(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
         }
@@ -143,10 +174,11 @@ impl ServiceError {
             ServiceError::InvalidFrame { .. }
             | ServiceError::InvalidMessage { .. }
             | ServiceError::InvalidStart { .. }
+            | ServiceError::StartTimeout(_)
             | ServiceError::SlowConsumer(_) => close_code::POLICY,
-            ServiceError::Backlogged(_) | ServiceError::Overloaded(_) => {
-                close_code::TRY_AGAIN_LATER
-            }
+            ServiceError::Backlogged(_)
+            | ServiceError::Overloaded(_)
+            | ServiceError::RateLimited(_) => close_code::TRY_AGAIN_LATER,
             ServiceError::MessageTooLarge(_) => close_code::MESSAGE_TOO_BIG,
             ServiceError::Unreadable(_) => close_code::INVALID_PAYLOAD,
             ServiceError::ShuttingDown => close_code::GOING_AWAY,

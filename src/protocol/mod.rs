@@ -29,6 +29,16 @@ use crate::frame::{Frame, InputSettings};
 use crate::model::Model;
 use crate::session::{OutputSelection, PoseOut, ScenarioChoice, SessionConfig};
 
+/// Longest `client_session_id`; it is logged, so it is also limited to a safe alphabet.
+pub const MAX_CLIENT_SESSION_ID_BYTES: usize = 64;
+
+fn client_session_id_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || matches!(b, b'.' | b'_' | b':' | b'@' | b'-')
+}
+
+/// Highest `expected_input_rate_hz` a session may declare (above any tracking runtime's).
+pub const MAX_INPUT_RATE_HZ: f64 = 1000.0;
+
 /// Largest client message a server decodes, on either transport. A relay tick for 256 users is
 /// ~64 KB; tonic's 4 MB default would let one message of tiny empty entries decode to ~1 GB.
 pub const MAX_CLIENT_MESSAGE_BYTES: usize = 256 * 1024;
@@ -238,11 +248,22 @@ fn validate_start(
         };
         ServiceError::invalid_start(field, e.to_string())
     })?;
+    let id = &params.client_session_id;
+    if id.len() > MAX_CLIENT_SESSION_ID_BYTES || !id.bytes().all(client_session_id_byte) {
+        return Err(ServiceError::invalid_start(
+            "start.client_session_id",
+            format!(
+                "at most {MAX_CLIENT_SESSION_ID_BYTES} of A-Z a-z 0-9 . _ : @ - (it goes into \
+                 log lines), got {} bytes",
+                id.len()
+            ),
+        ));
+    }
     let rate = params.expected_input_rate_hz;
-    if !rate.is_finite() || rate < 0.0 {
+    if !(0.0..=MAX_INPUT_RATE_HZ).contains(&rate) {
         return Err(ServiceError::invalid_start(
             "start.expected_input_rate_hz",
-            format!("must be a finite rate >= 0 Hz, got {rate}"),
+            format!("must be a finite rate from 0 to {MAX_INPUT_RATE_HZ} Hz, got {rate}"),
         ));
     }
     params.fixed_betas = match <[f32; NUM_BETAS]>::try_from(fixed_betas.as_slice()) {

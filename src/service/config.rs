@@ -5,6 +5,7 @@ use std::net::SocketAddr;
 use std::time::Duration;
 
 use crate::cli::ModelArgs;
+use crate::service::rate;
 
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
 #[derive(Debug, Clone, clap::Args)]
@@ -54,6 +55,48 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_IDLE_TIMEOUT_S", default_value_t = 30.0)]
     pub idle_timeout_s: f64,
 
+    /// A connection must send `start` within this many seconds, or it is closed (TIMEOUT).
+    #[arg(long, env = "HMDPOSER_START_TIMEOUT_S", default_value_t = 10.0)]
+    pub start_timeout_s: f64,
+
+    /// Most model ticks a session may produce per second of wall-clock time, sustained (a device
+    /// runs in real time: 60, plus catching up); frames beyond it are dropped (RATE_LIMITED).
+    /// Frames per second are limited to twice the larger of the declared rate, 120 and this.
+    #[arg(long, env = "HMDPOSER_MAX_TICK_RATE", default_value_t = rate::DEFAULT_MAX_TICK_RATE)]
+    pub max_tick_rate: f64,
+
+    /// Seconds of frames and ticks a session may send at once above those rates (a burst after a
+    /// network stall).
+    #[arg(long, env = "HMDPOSER_RATE_BURST_S", default_value_t = rate::DEFAULT_BURST_S)]
+    pub rate_burst_s: f64,
+
+    /// The HTTP port closes a connection whose request headers take longer than this, seconds.
+    #[arg(long, env = "HMDPOSER_HEADER_READ_TIMEOUT_S", default_value_t = 10.0)]
+    pub header_read_timeout_s: f64,
+
+    /// Most open HTTP/WebSocket connections from one IP address.
+    #[arg(long, env = "HMDPOSER_MAX_CONNECTIONS_PER_IP", default_value_t = 256)]
+    pub max_connections_per_ip: usize,
+
+    /// Most concurrent HTTP/2 streams (sessions) per gRPC connection.
+    #[arg(long, env = "HMDPOSER_GRPC_MAX_STREAMS", default_value_t = 256)]
+    pub grpc_max_streams: u32,
+
+    /// gRPC keepalive: ping an idle connection this often, in seconds, and close it when a ping
+    /// is not answered within as long again.
+    #[arg(long, env = "HMDPOSER_GRPC_KEEPALIVE_S", default_value_t = 20.0)]
+    pub grpc_keepalive_s: f64,
+
+    /// Close gRPC connections older than this, in seconds (after a grace of the drain time-out),
+    /// so that clients rebalance across replicas. Default: never.
+    #[arg(long, env = "HMDPOSER_GRPC_MAX_CONNECTION_AGE_S")]
+    pub grpc_max_connection_age_s: Option<f64>,
+
+    /// A WebSocket write that does not complete within this many seconds (a client that stopped
+    /// reading) closes the socket.
+    #[arg(long, env = "HMDPOSER_WS_SEND_TIMEOUT_S", default_value_t = 10.0)]
+    pub ws_send_timeout_s: f64,
+
     /// WebSocket ping interval in seconds; a socket silent for three intervals is dropped.
     #[arg(long, env = "HMDPOSER_WS_PING_S", default_value_t = 10.0)]
     pub ws_ping_s: f64,
@@ -93,6 +136,20 @@ pub struct Config {
     pub ws_ping: Duration,
     pub cors_origins: Vec<String>,
     pub drain_timeout: Duration,
+    /// Longest a connection may take to send `start`.
+    pub start_timeout: Duration,
+    /// Longest one WebSocket write may take.
+    pub ws_send_timeout: Duration,
+    pub http: crate::service::http::HttpLimits,
+    pub grpc: GrpcLimits,
+}
+
+/// Connection-level bounds of the gRPC endpoint.
+#[derive(Debug, Clone)]
+pub struct GrpcLimits {
+    pub max_streams: u32,
+    pub keepalive: Duration,
+    pub max_connection_age: Option<Duration>,
 }
 
 /// The session-store and batcher knobs.
@@ -106,6 +163,19 @@ pub struct Limits {
     pub max_queued_ticks: usize,
     pub max_session_backlog: usize,
     pub idle_timeout: Duration,
+    /// Sustained ticks per wall-clock second per session.
+    pub max_tick_rate: f64,
+    /// Seconds of ticks (and frames) a session may send at once above its rates.
+    pub rate_burst_s: f64,
+    /// Faults to inject, for tests of the supervision; never set by `hmdposer serve`.
+    pub fault_injection: Option<FaultInjection>,
+}
+
+/// Test-only faults: the store marks the model call of a batch holding this client's session
+/// to panic inside the worker, as a kernel bug would.
+#[derive(Debug, Clone)]
+pub struct FaultInjection {
+    pub panic_for_client: String,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -121,6 +191,17 @@ fn duration(flag: &'static str, seconds: f64, min: f64) -> Result<Duration, Conf
         Err(ConfigError::Invalid {
             flag,
             message: format!("must be a finite number >= {min}, got {seconds}"),
+        })
+    }
+}
+
+fn positive(flag: &'static str, value: f64) -> Result<f64, ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ConfigError::Invalid {
+            flag,
+            message: format!("must be a finite number > 0, got {value}"),
         })
     }
 }
@@ -156,6 +237,9 @@ impl ServeArgs {
             )?,
             max_session_backlog: at_least_one("max-session-backlog", self.max_session_backlog)?,
             idle_timeout: duration("idle-timeout-s", self.idle_timeout_s, 0.01)?,
+            max_tick_rate: positive("max-tick-rate", self.max_tick_rate)?,
+            rate_burst_s: positive("rate-burst-s", self.rate_burst_s)?,
+            fault_injection: None,
         };
         Ok(Config {
             model: self.model.clone(),
@@ -163,6 +247,28 @@ impl ServeArgs {
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
+            start_timeout: duration("start-timeout-s", self.start_timeout_s, 0.01)?,
+            ws_send_timeout: duration("ws-send-timeout-s", self.ws_send_timeout_s, 0.01)?,
+            http: crate::service::http::HttpLimits {
+                header_read_timeout: duration(
+                    "header-read-timeout-s",
+                    self.header_read_timeout_s,
+                    0.01,
+                )?,
+                max_connections_per_ip: at_least_one(
+                    "max-connections-per-ip",
+                    self.max_connections_per_ip,
+                )?,
+            },
+            grpc: GrpcLimits {
+                max_streams: at_least_one("grpc-max-streams", self.grpc_max_streams as usize)?
+                    as u32,
+                keepalive: duration("grpc-keepalive-s", self.grpc_keepalive_s, 0.01)?,
+                max_connection_age: self
+                    .grpc_max_connection_age_s
+                    .map(|s| duration("grpc-max-connection-age-s", s, 1.0))
+                    .transpose()?,
+            },
         })
     }
 }

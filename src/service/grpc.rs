@@ -4,6 +4,7 @@
 use std::future::Future;
 use std::pin::Pin;
 use std::sync::Arc;
+use std::time::Duration;
 
 use futures_util::Stream;
 use tokio::net::TcpListener;
@@ -29,6 +30,7 @@ mod stub {
 
 /// Client messages of a `Track` stream as read.
 type TrackInbound = Streaming<Lenient<pb::ClientMessage>>;
+use crate::service::config::GrpcLimits;
 use crate::service::relay;
 use crate::service::store::{SessionGuard, SessionId, StoreHandle, OUTBOUND_CAPACITY};
 use crate::service::Readiness;
@@ -41,6 +43,7 @@ const SERVICE_NAME: &str = "hmdposer.v1.PoseTracker";
 pub fn server(
     tracker: TrackerService,
     listener: TcpListener,
+    limits: &GrpcLimits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<impl Future<Output = Result<(), tonic::transport::Error>> + Send> {
     let (health, health_service) = tonic_health::server::health_reporter();
@@ -68,7 +71,19 @@ pub fn server(
     let reflection_error = |e| std::io::Error::other(format!("reflection descriptors: {e}"));
     let reflection_v1 = reflection().build_v1().map_err(reflection_error)?;
     let reflection_v1alpha = reflection().build_v1alpha().map_err(reflection_error)?;
-    Ok(tonic::transport::Server::builder()
+    let mut builder = tonic::transport::Server::builder()
+        // Bounds on what one connection can make the server hold: streams, and silence (a
+        // peer that stops answering pings is dropped, with its streams).
+        .max_concurrent_streams(limits.max_streams)
+        .http2_keepalive_interval(Some(limits.keepalive))
+        .http2_keepalive_timeout(Some(limits.keepalive))
+        .http2_max_pending_accept_reset_streams(Some(64));
+    if let Some(age) = limits.max_connection_age {
+        builder = builder
+            .max_connection_age(age)
+            .max_connection_age_grace(limits.keepalive);
+    }
+    Ok(builder
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
@@ -85,14 +100,22 @@ pub struct TrackerService {
     store: StoreHandle,
     model_info: Arc<ModelInfo>,
     readiness: Arc<Readiness>,
+    /// Longest a `Track` stream may take to send `start`.
+    start_timeout: Duration,
 }
 
 impl TrackerService {
-    pub fn new(store: StoreHandle, model_info: Arc<ModelInfo>, readiness: Arc<Readiness>) -> Self {
+    pub fn new(
+        store: StoreHandle,
+        model_info: Arc<ModelInfo>,
+        readiness: Arc<Readiness>,
+        start_timeout: Duration,
+    ) -> Self {
         TrackerService {
             store,
             model_info,
             readiness,
+            start_timeout,
         }
     }
 }
@@ -109,7 +132,12 @@ impl PoseTracker for TrackerService {
         request: Request<TrackInbound>,
     ) -> Result<Response<Self::TrackStream>, Status> {
         let mut inbound = request.into_inner();
-        let first = match inbound.message().await {
+        let first = tokio::time::timeout(self.start_timeout, inbound.message()).await;
+        let Ok(first) = first else {
+            let error = ServiceError::StartTimeout(self.start_timeout.as_secs_f64());
+            return Err(error.to_status());
+        };
+        let first = match first {
             Ok(Some(first)) => first,
             Ok(None) => return Err(Status::invalid_argument("the stream ended before start")),
             Err(status) => return Err(stream_error(status).map_or_else(|s| s, |e| e.to_status())),

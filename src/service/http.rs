@@ -2,9 +2,20 @@
 //! `/healthz` (the process serves), `/readyz` (every model worker has stepped the model and the
 //! server is not draining) and `/v1/model`.
 
+use std::collections::HashMap;
 use std::future::Future;
-use std::sync::Arc;
+use std::net::IpAddr;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
+
+use axum::body::Body;
+use axum::extract::Request;
+use hyper::body::Incoming;
+use hyper_util::rt::{TokioExecutor, TokioIo, TokioTimer};
+use hyper_util::server::conn::auto::Builder;
+use hyper_util::server::graceful::GracefulShutdown;
+use hyper_util::service::TowerToHyperService;
+use tower::ServiceExt;
 
 use axum::extract::State;
 use axum::http::{header, HeaderValue, Method, StatusCode};
@@ -27,7 +38,7 @@ pub struct AppState {
     pub metrics: Arc<Metrics>,
     pub readiness: Arc<Readiness>,
     pub model_info: Arc<ModelInfo>,
-    pub ws_ping: Duration,
+    pub ws: ws::WsConfig,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -56,18 +67,106 @@ pub fn cors(origins: &[String]) -> Result<CorsLayer, BadOrigin> {
         .allow_methods([Method::GET]))
 }
 
-/// The HTTP server on `listener` until `shutdown` completes.
+/// Connection-level bounds of the HTTP endpoint.
+#[derive(Debug, Clone)]
+pub struct HttpLimits {
+    /// A client must send its request headers within this (slowloris).
+    pub header_read_timeout: Duration,
+    /// Most open connections from one IP address; further ones are closed at once.
+    pub max_connections_per_ip: usize,
+}
+
+/// Open connections per client address, released by the connection's guard.
+#[derive(Default)]
+struct PerIp(Mutex<HashMap<IpAddr, usize>>);
+
+struct IpGuard {
+    table: Arc<PerIp>,
+    ip: IpAddr,
+}
+
+impl PerIp {
+    fn admit(self: &Arc<Self>, ip: IpAddr, max: usize) -> Option<IpGuard> {
+        let mut table = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let open = table.entry(ip).or_insert(0);
+        if *open >= max {
+            return None;
+        }
+        *open += 1;
+        Some(IpGuard {
+            table: Arc::clone(self),
+            ip,
+        })
+    }
+}
+
+impl Drop for IpGuard {
+    fn drop(&mut self) {
+        let mut table = self.table.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(open) = table.get_mut(&self.ip) {
+            *open -= 1;
+            if *open == 0 {
+                table.remove(&self.ip);
+            }
+        }
+    }
+}
+
+/// The HTTP server on `listener` until `shutdown` completes, then until its connections have
+/// closed (the caller bounds that). Its own accept loop rather than `axum::serve`, which sets
+/// no header-read time-out and no per-address limit.
 pub fn server(
     state: AppState,
     cors: CorsLayer,
     listener: TcpListener,
+    limits: HttpLimits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> impl Future<Output = std::io::Result<()>> + Send {
-    let app = app(state, cors);
+    let app = app(state.clone(), cors);
     async move {
-        axum::serve(listener, app)
-            .with_graceful_shutdown(shutdown)
-            .await
+        let graceful = GracefulShutdown::new();
+        let per_ip = Arc::new(PerIp::default());
+        let mut shutdown = std::pin::pin!(shutdown);
+        loop {
+            let (stream, peer) = tokio::select! {
+                accepted = listener.accept() => match accepted {
+                    Ok(accepted) => accepted,
+                    Err(error) => {
+                        // Out of file descriptors, usually: back off instead of spinning.
+                        tracing::warn!(%error, "accepting an HTTP connection");
+                        tokio::time::sleep(Duration::from_millis(50)).await;
+                        continue;
+                    }
+                },
+                _ = &mut shutdown => break,
+            };
+            let Some(guard) = per_ip.admit(peer.ip(), limits.max_connections_per_ip) else {
+                state.metrics.connections_refused.inc();
+                tracing::debug!(%peer, "refusing a connection: too many from this address");
+                continue;
+            };
+            let _ = stream.set_nodelay(true);
+            let service = TowerToHyperService::new(
+                app.clone()
+                    .map_request(|request: Request<Incoming>| request.map(Body::new)),
+            );
+            let mut builder = Builder::new(TokioExecutor::new());
+            builder
+                .http1()
+                .timer(TokioTimer::new())
+                .header_read_timeout(limits.header_read_timeout);
+            let connection = builder
+                .serve_connection_with_upgrades(TokioIo::new(stream), service)
+                .into_owned();
+            let connection = graceful.watch(connection);
+            tokio::spawn(async move {
+                let _ = connection.await;
+                drop(guard);
+            });
+        }
+        drop(listener);
+        graceful.shutdown().await;
+        Ok(())
     }
 }
 
@@ -77,12 +176,12 @@ pub fn app(state: AppState, cors: CorsLayer) -> Router {
             "/v1/track",
             get(ws::track).with_state(ws::WsState {
                 store: state.store.clone(),
-                ping: state.ws_ping,
+                config: state.ws.clone(),
             }),
         )
         .route("/v1/model", get(model))
         .route("/metrics", get(metrics))
-        .route("/healthz", get(|| async { "ok\n" }))
+        .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
         .layer(cors)
         .with_state(state)
@@ -96,6 +195,25 @@ async fn metrics(State(app): State<AppState>) -> impl IntoResponse {
         )],
         app.metrics.render(),
     )
+}
+
+/// Liveness: the store's loop answers within a second and no model call has hung.
+async fn healthz(State(app): State<AppState>) -> impl IntoResponse {
+    match app.store.health(Duration::from_secs(1)).await {
+        None => (
+            StatusCode::SERVICE_UNAVAILABLE,
+            "unhealthy: the session store does not answer\n".to_owned(),
+        ),
+        Some(health) if !health.stuck_workers.is_empty() => (
+            StatusCode::SERVICE_UNAVAILABLE,
+            format!(
+                "unhealthy: model workers {:?} have been in one call for over {} s\n",
+                health.stuck_workers,
+                crate::service::store::STUCK_AFTER.as_secs()
+            ),
+        ),
+        Some(_) => (StatusCode::OK, "ok\n".to_owned()),
+    }
 }
 
 async fn readyz(State(app): State<AppState>) -> impl IntoResponse {

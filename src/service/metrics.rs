@@ -51,6 +51,10 @@ pub struct Metrics {
     pub model_cpu_seconds: Counter<f64, AtomicU64>,
     pub latency_seconds: Histogram,
     pub session_tick_rate_hz: Histogram,
+    /// HTTP connections closed at accept: too many from one address.
+    pub connections_refused: Counter,
+    /// Model calls that panicked (their sessions were closed, the worker went on).
+    pub worker_panics: Counter,
 }
 
 /// The process's CPU time, read on each scrape (the Prometheus client convention's name, so
@@ -98,6 +102,8 @@ impl Metrics {
             registry: Registry::default(),
             sessions_live: Gauge::default(),
             sessions_opened: Counter::default(),
+            connections_refused: Counter::default(),
+            worker_panics: Counter::default(),
             sessions_refused: Family::default(),
             sessions_closed: Family::default(),
             frames_received: Counter::default(),
@@ -126,6 +132,16 @@ impl Metrics {
             "hmdposer_sessions_opened",
             "Sessions accepted",
             m.sessions_opened.clone(),
+        );
+        registry.register(
+            "hmdposer_connections_refused",
+            "HTTP connections closed at accept (too many from one address)",
+            m.connections_refused.clone(),
+        );
+        registry.register(
+            "hmdposer_worker_panics",
+            "Model calls that panicked; their sessions were closed with INTERNAL",
+            m.worker_panics.clone(),
         );
         registry.register(
             "hmdposer_sessions_refused",

@@ -11,6 +11,7 @@ pub mod cpu;
 pub mod grpc;
 pub mod http;
 pub mod metrics;
+pub mod rate;
 pub mod relay;
 pub mod session_id;
 pub mod store;
@@ -48,6 +49,14 @@ impl Readiness {
             draining: AtomicBool::new(false),
             changed: watch::Sender::new(false),
         }
+    }
+
+    /// A worker that had been ready is gone (its thread stopped).
+    pub(crate) fn worker_lost(&self) {
+        let _ = self
+            .workers_ready
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |n| n.checked_sub(1));
+        self.changed.send_replace(self.is_ready());
     }
 
     pub fn not_ready_reason(&self) -> Option<String> {
@@ -115,6 +124,10 @@ pub enum ServeError {
     Io(#[from] std::io::Error),
     #[error("gRPC server: {0}")]
     Grpc(#[from] tonic::transport::Error),
+    #[error(
+        "the session store stopped unexpectedly ({0}); exiting so that the process is restarted"
+    )]
+    StoreDied(String),
 }
 
 /// Sets up `tracing` output for the server process.
@@ -184,7 +197,7 @@ pub async fn run(
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new(config.limits.workers));
-    let (store, store_task) = store::spawn(store::StoreParts {
+    let (store, mut store_task) = store::spawn(store::StoreParts {
         limits: config.limits.clone(),
         model: Arc::new(model),
         model_info: Arc::clone(&model_info),
@@ -203,8 +216,10 @@ pub async fn run(
             store.clone(),
             Arc::clone(&model_info),
             Arc::clone(&readiness),
+            config.start_timeout,
         ),
         grpc,
+        &config.grpc,
         stop_signal(stopped.clone()),
     )?;
     let http_addr = http.local_addr()?;
@@ -214,10 +229,16 @@ pub async fn run(
             metrics,
             readiness: Arc::clone(&readiness),
             model_info,
-            ws_ping: config.ws_ping,
+            ws: ws::WsConfig {
+                ping: config.ws_ping,
+                start_timeout: config.start_timeout,
+                send_timeout: config.ws_send_timeout,
+                origins: ws::OriginPolicy::from_list(&config.cors_origins),
+            },
         },
         cors,
         http,
+        config.http.clone(),
         stop_signal(stopped),
     );
     let mut grpc_task = tokio::spawn(grpc_server);
@@ -228,9 +249,25 @@ pub async fn run(
         _ = shutdown => info!("shutting down: draining sessions"),
         result = &mut grpc_task => warn!(?result, "gRPC server stopped"),
         result = &mut http_task => warn!(?result, "HTTP server stopped"),
+        // The store owns every session: without it nothing can be served, so the process
+        // ends with an error for its supervisor to restart it rather than look alive.
+        result = &mut store_task => {
+            let why = match result {
+                Ok(()) => "it returned".to_owned(),
+                Err(error) => error.to_string(),
+            };
+            tracing::error!(%why, "the session store stopped");
+            readiness.set_draining();
+            grpc_task.abort();
+            http_task.abort();
+            return Err(ServeError::StoreDied(why));
+        }
     }
     readiness.set_draining();
-    if tokio::time::timeout(config.drain_timeout, store.drain())
+    // The whole shutdown fits in the drain time-out (an orchestrator's grace period is set
+    // above it): flushing sessions, then whatever the servers and the store still hold.
+    let deadline = tokio::time::Instant::now() + config.drain_timeout;
+    if tokio::time::timeout_at(deadline, store.drain())
         .await
         .is_err()
     {
@@ -238,15 +275,21 @@ pub async fn run(
     }
     let _ = stop.send(true);
     drop(store);
-    // Streams still open after the drain time-out would hold the servers forever.
-    finish(grpc_task, config.drain_timeout).await;
-    finish(http_task, config.drain_timeout).await;
-    finish(store_task, config.drain_timeout).await;
+    // Streams still open at the deadline would hold the servers forever.
+    let patience = deadline.max(tokio::time::Instant::now() + LAST_WORDS);
+    tokio::join!(
+        finish(grpc_task, patience),
+        finish(http_task, patience),
+        finish(store_task, patience)
+    );
     Ok(())
 }
 
-async fn finish<T>(mut task: tokio::task::JoinHandle<T>, patience: std::time::Duration) {
-    if tokio::time::timeout(patience, &mut task).await.is_err() {
+/// What the servers get to close their connections when the drain used all its time.
+const LAST_WORDS: std::time::Duration = std::time::Duration::from_millis(250);
+
+async fn finish<T>(mut task: tokio::task::JoinHandle<T>, deadline: tokio::time::Instant) {
+    if tokio::time::timeout_at(deadline, &mut task).await.is_err() {
         task.abort();
     }
 }

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use futures_util::Stream;
+use tokio::sync::Notify;
 use tonic::{Status, Streaming};
 
 use crate::protocol::error::ServiceError;
@@ -19,8 +20,13 @@ use crate::service::store::{
 };
 use crate::service::Readiness;
 
-/// Most channel messages packed into one `RelayServerMessage`.
+/// Most channel messages packed into one `RelayServerMessage`, and most a client may send in
+/// one `RelayClientMessage` (a tick of every user of a large room).
 const MAX_PACKED: usize = 1024;
+
+/// Most sessions one `TrackMany` stream may hold open: a relay backend serves a room, and one
+/// stream must not take every session slot of the server.
+pub const MAX_CHANNELS_PER_STREAM: usize = 256;
 
 pub type RelayStream = Pin<Box<dyn Stream<Item = Result<pb::RelayServerMessage, Status>> + Send>>;
 
@@ -95,13 +101,15 @@ pub fn serve(
         store: store.clone(),
         channels: channels.clone(),
     };
+    let aborted = Arc::new(Abort::default());
     let reader = Reader {
         store,
         queue: queue.clone(),
         channels,
+        aborted: Arc::clone(&aborted),
     };
     tokio::spawn(reader.run(inbound, readiness));
-    Box::pin(relay_stream(outbound, guard))
+    Box::pin(relay_stream(outbound, guard, aborted))
 }
 
 struct Reader {
@@ -109,6 +117,16 @@ struct Reader {
     /// The reader's own sender keeps the stream open while the client may still open sessions.
     queue: RelayQueue,
     channels: Channels,
+    /// Told when the reader gives up on the client: the response stream then ends at once,
+    /// dropping what it still queues, instead of holding it for a client that does not read.
+    aborted: Arc<Abort>,
+}
+
+/// How a reader that gave up ends the response stream.
+#[derive(Default)]
+struct Abort {
+    notify: Notify,
+    status: Mutex<Option<Status>>,
 }
 
 impl Reader {
@@ -124,13 +142,22 @@ impl Reader {
                 _ = &mut draining => return,
             };
             match next {
+                Ok(Some(relayed)) if relayed.messages.len() > MAX_PACKED => {
+                    tracing::debug!(entries = relayed.messages.len(), "relay message too long");
+                    return self.abort(Status::resource_exhausted(format!(
+                        "{} channel messages in one RelayClientMessage; at most {MAX_PACKED}",
+                        relayed.messages.len()
+                    )));
+                }
                 Ok(Some(relayed)) => {
                     for message in relayed.messages {
                         if self.on_message(message).await.is_err() {
                             // The client sends but does not read: its answers have filled
                             // the relay's bound. Free everything rather than queue more.
                             tracing::debug!("relay client does not read its answers");
-                            return self.channels.disconnect_all(&self.store);
+                            return self.abort(Status::resource_exhausted(
+                                "the client does not read its answers",
+                            ));
                         }
                     }
                 }
@@ -148,17 +175,28 @@ impl Reader {
         }
     }
 
+    /// Frees every session and ends the response stream with `status`.
+    fn abort(&self, status: Status) {
+        self.channels.disconnect_all(&self.store);
+        *self
+            .aborted
+            .status
+            .lock()
+            .unwrap_or_else(|e| e.into_inner()) = Some(status);
+        self.aborted.notify.notify_one();
+    }
+
     /// Err when an answer of the relay's own could not be queued (the stream is full or gone).
     async fn on_message(&self, relayed: pb::ChannelClientMessage) -> Result<(), Undeliverable> {
         let channel = relayed.channel;
         let is_start = matches!(
-            &relayed.message,
+            relayed.message.as_deref(),
             Some(pb::ClientMessage {
                 message: Some(pb::client_message::Message::Start(_))
             })
         );
         let message = match relayed.message {
-            Some(message) => protocol::inbound_from_proto(message),
+            Some(message) => protocol::inbound_from_proto(*message),
             None => Err(ServiceError::invalid_message(
                 "a channel message without a message",
             )),
@@ -185,6 +223,15 @@ impl Reader {
     }
 
     async fn open(&self, channel: u32, params: protocol::StartParams) -> Result<(), Undeliverable> {
+        let open = self.channels.open_sessions().len();
+        if open >= MAX_CHANNELS_PER_STREAM {
+            let error = ServiceError::Overloaded(format!(
+                "{open} sessions open on this TrackMany stream, the maximum; open another stream"
+            ));
+            return self
+                .queue
+                .send(channel, Outbound::Close(Closing::Error(error)));
+        }
         let closed = Arc::new(AtomicBool::new(false));
         let outlet = Outlet::Relay(RelayOutlet {
             channel,
@@ -209,15 +256,32 @@ impl Reader {
 fn relay_stream(
     outbound: RelayReceiver,
     guard: RelayGuard,
+    aborted: Arc<Abort>,
 ) -> impl Stream<Item = Result<pb::RelayServerMessage, Status>> + Send {
-    let state = (outbound, guard, Vec::with_capacity(64));
-    futures_util::stream::unfold(state, |(mut outbound, guard, mut taken)| async move {
-        if outbound.recv_many(&mut taken, MAX_PACKED).await == 0 {
-            return None;
+    let state = Some((outbound, guard, Vec::with_capacity(64)));
+    futures_util::stream::unfold(state, move |state| {
+        let aborted = Arc::clone(&aborted);
+        async move {
+            let (mut outbound, guard, mut taken) = state?;
+            tokio::select! {
+                biased;
+                _ = aborted.notify.notified() => {
+                    let status = aborted.status.lock().unwrap_or_else(|e| e.into_inner()).take();
+                    let status = status.unwrap_or_else(|| Status::aborted("relay stream aborted"));
+                    // Dropping the queue here frees what the client never read.
+                    drop((outbound, guard, taken));
+                    Some((Err(status), None))
+                }
+                n = outbound.recv_many(&mut taken, MAX_PACKED) => {
+                    if n == 0 {
+                        return None;
+                    }
+                    let messages = taken.drain(..).map(channel_message).collect();
+                    let packed = pb::RelayServerMessage { messages };
+                    Some((Ok(packed), Some((outbound, guard, taken))))
+                }
+            }
         }
-        let messages = taken.drain(..).map(channel_message).collect();
-        let packed = pb::RelayServerMessage { messages };
-        Some((Ok(packed), (outbound, guard, taken)))
     })
 }
 

@@ -33,6 +33,8 @@ pub struct Job {
     pub frames: usize,
     pub items: Vec<JobItem>,
     pub dispatched: Instant,
+    /// Fault injection (tests only, `Limits::fault_injection`): the call panics.
+    pub panic: bool,
 }
 
 /// A finished model call; `outputs[i]` belongs to `job.items[i]`.
@@ -41,6 +43,8 @@ pub struct JobDone {
     pub worker: usize,
     pub job: Job,
     pub outputs: Result<Vec<StepOutput>, String>,
+    /// The call panicked (the worker caught it and goes on with a fresh model worker).
+    pub panicked: bool,
     pub inference: Duration,
     /// CPU time the worker thread spent in the call (None where the OS cannot say).
     pub inference_cpu: Option<Duration>,
@@ -162,10 +166,29 @@ fn serve_jobs(
                 state: &mut item.state,
             })
             .collect();
-        let outputs = worker
-            .step(job.frames, &mut requests)
-            .map_err(|e| e.to_string());
+        // A panic in a model call (a kernel bug, a bad weights file found late) fails this
+        // batch's sessions, not the worker: the thread survives and steps later batches with
+        // a fresh model worker, since the panicked one's scratch may be half-written.
+        let inject = job.panic;
+        let stepped = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            if inject {
+                panic!("injected fault (Limits::fault_injection)");
+            }
+            worker.step(job.frames, &mut requests)
+        }));
         drop(requests);
+        let (outputs, panicked) = match stepped {
+            Ok(result) => (result.map_err(|e| e.to_string()), false),
+            Err(payload) => {
+                let message = payload
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| payload.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "a model call panicked".to_owned());
+                worker = model.worker();
+                (Err(format!("model call panicked: {message}")), true)
+            }
+        };
         let inference_cpu = cpu_started
             .zip(cpu::thread_time())
             .map(|(start, end)| end.saturating_sub(start));
@@ -173,6 +196,7 @@ fn serve_jobs(
             worker: index,
             job,
             outputs,
+            panicked,
             inference: started.elapsed(),
             inference_cpu,
         };

@@ -6,7 +6,8 @@ use std::time::Duration;
 
 use axum::extract::ws::{CloseFrame, Message, WebSocket, WebSocketUpgrade};
 use axum::extract::State;
-use axum::response::Response;
+use axum::http::{header, HeaderMap, StatusCode};
+use axum::response::{IntoResponse, Response};
 use futures_util::stream::{SplitSink, SplitStream};
 use futures_util::{SinkExt, StreamExt};
 use tokio::sync::mpsc;
@@ -23,11 +24,83 @@ type Sink = SplitSink<WebSocket, Message>;
 #[derive(Clone)]
 pub struct WsState {
     pub store: StoreHandle,
-    /// Keepalive ping interval; a socket silent for three is dropped.
-    pub ping: Duration,
+    pub config: WsConfig,
 }
 
-pub async fn track(upgrade: WebSocketUpgrade, State(app): State<WsState>) -> Response {
+/// The WebSocket endpoint's knobs.
+#[derive(Debug, Clone)]
+pub struct WsConfig {
+    /// Keepalive ping interval; a socket silent for three is dropped.
+    pub ping: Duration,
+    /// Longest a socket may take to send `start`.
+    pub start_timeout: Duration,
+    /// Longest one write may take before the socket is given up.
+    pub send_timeout: Duration,
+    /// Which pages may open a socket.
+    pub origins: OriginPolicy,
+}
+
+/// Which web pages may open a WebSocket (browsers send `Origin`; other clients usually do not):
+/// without this check any page a user visits could open sessions with the user's credentials
+/// (cross-site WebSocket hijacking). CORS does not cover WebSocket upgrades.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OriginPolicy {
+    /// Only pages served from this host (the default).
+    SameOrigin,
+    /// These origins, and this host.
+    List(Vec<String>),
+    Any,
+}
+
+impl OriginPolicy {
+    /// From `--cors-origins`: empty is same-origin only, "*" any.
+    pub fn from_list(origins: &[String]) -> Self {
+        if origins.iter().any(|o| o == "*") {
+            OriginPolicy::Any
+        } else if origins.is_empty() {
+            OriginPolicy::SameOrigin
+        } else {
+            OriginPolicy::List(origins.to_vec())
+        }
+    }
+
+    /// Whether an upgrade with these headers may proceed.
+    pub fn allows(&self, headers: &HeaderMap) -> bool {
+        let Some(origin) = headers.get(header::ORIGIN) else {
+            // Not a browser: nothing to hijack.
+            return true;
+        };
+        let Ok(origin) = origin.to_str() else {
+            return false;
+        };
+        let same_host = headers
+            .get(header::HOST)
+            .and_then(|h| h.to_str().ok())
+            .is_some_and(|host| {
+                origin
+                    .split_once("://")
+                    .is_some_and(|(_, rest)| rest.eq_ignore_ascii_case(host))
+            });
+        match self {
+            OriginPolicy::Any => true,
+            OriginPolicy::SameOrigin => same_host,
+            OriginPolicy::List(list) => same_host || list.iter().any(|o| o == origin),
+        }
+    }
+}
+
+pub async fn track(
+    upgrade: WebSocketUpgrade,
+    headers: HeaderMap,
+    State(app): State<WsState>,
+) -> Response {
+    if !app.config.origins.allows(&headers) {
+        return (
+            StatusCode::FORBIDDEN,
+            "this origin may not open WebSocket sessions (see --cors-origins)\n",
+        )
+            .into_response();
+    }
     // The socket buffers a message whole before handing it over: bound it as gRPC is.
     upgrade
         .max_message_size(MAX_CLIENT_MESSAGE_BYTES)
@@ -50,6 +123,21 @@ enum ReadEnd {
     Gone,
     /// The socket failed on a message that cannot be skipped.
     Broken(ServiceError),
+}
+
+/// The socket's first data frame, which must come within the start time-out.
+async fn first_data(
+    stream: &mut SplitStream<WebSocket>,
+    start_timeout: Duration,
+) -> Result<Message, ReadEnd> {
+    // The inner silence is longer, so that it is the start time-out that fires.
+    let silence = start_timeout * 2;
+    match tokio::time::timeout(start_timeout, next_data(stream, silence)).await {
+        Ok(result) => result,
+        Err(_) => Err(ReadEnd::Broken(ServiceError::StartTimeout(
+            start_timeout.as_secs_f64(),
+        ))),
+    }
 }
 
 /// The next data frame, skipping control frames.
@@ -101,22 +189,24 @@ async fn linger(stream: SplitStream<WebSocket>) {
     drop(stream);
 }
 
-async fn close(mut sink: Sink, code: u16, reason: &str) {
+async fn close(mut sink: Sink, code: u16, reason: &str, patience: Duration) {
     let frame = CloseFrame {
         code,
         reason: close_reason(reason).into(),
     };
-    let _ = sink.send(Message::Close(Some(frame))).await;
+    let _ = tokio::time::timeout(patience, sink.send(Message::Close(Some(frame)))).await;
 }
 
 async fn serve_socket(socket: WebSocket, app: WsState) {
     let (sink, mut stream) = socket.split();
-    let silence = app.ping * 3;
-    let first = match next_data(&mut stream, silence).await {
+    let config = &app.config;
+    let silence = config.ping * 3;
+    let first = match first_data(&mut stream, config.start_timeout).await {
         Ok(first) => first,
         // Nothing said which encoding the client reads: answer in JSON.
         Err(ReadEnd::Broken(error)) => {
-            refuse(sink, Encoding::Json, error).await;
+            tracing::debug!(%error, "refusing a WebSocket before start");
+            refuse(sink, Encoding::Json, error, config.send_timeout).await;
             return linger(stream).await;
         }
         Err(ReadEnd::Gone) => return,
@@ -129,30 +219,38 @@ async fn serve_socket(socket: WebSocket, app: WsState) {
         Ok(Inbound::Start(params)) => params,
         Ok(_) => {
             let error = ServiceError::invalid_message("the first message must be start");
-            return refuse(sink, encoding, error).await;
+            return refuse(sink, encoding, error, config.send_timeout).await;
         }
-        Err(error) => return refuse(sink, encoding, error).await,
+        Err(error) => return refuse(sink, encoding, error, config.send_timeout).await,
     };
     let (out, outbound) = mpsc::channel(OUTBOUND_CAPACITY);
     let id = match app.store.open(params, out).await {
         Ok(id) => id,
-        Err(error) => return refuse(sink, encoding, error).await,
+        Err(error) => return refuse(sink, encoding, error, config.send_timeout).await,
     };
     let mut writer = tokio::spawn(write_socket(
         sink,
         outbound,
         encoding,
-        app.ping,
+        config.clone(),
         app.store.guard(id),
     ));
     let end = loop {
-        match next_data(&mut stream, silence).await {
-            Ok(message) => {
-                if let Some(payload) = payload(&message) {
-                    app.store.forward(id, encoding.decode_client(payload)).await;
+        tokio::select! {
+            read = next_data(&mut stream, silence) => match read {
+                Ok(message) => {
+                    if let Some(payload) = payload(&message) {
+                        app.store.forward(id, encoding.decode_client(payload)).await;
+                    }
                 }
+                Err(end) => break end,
+            },
+            // The writer gave up (a client that stopped reading): so does the reader, and the
+            // socket is dropped rather than held for a client that will not read it.
+            _ = &mut writer => {
+                app.store.disconnected(id);
+                return;
             }
-            Err(end) => break end,
         }
     };
     if let ReadEnd::Broken(error) = end {
@@ -169,22 +267,48 @@ async fn serve_socket(socket: WebSocket, app: WsState) {
 }
 
 /// Ends a socket that never became a session: the error in-band, then the close code.
-async fn refuse(mut sink: Sink, encoding: Encoding, error: ServiceError) {
-    if send(&mut sink, encoding, &Outbound::Error(error.clone()))
-        .await
-        .is_ok()
+async fn refuse(mut sink: Sink, encoding: Encoding, error: ServiceError, patience: Duration) {
+    if send(
+        &mut sink,
+        encoding,
+        &Outbound::Error(error.clone()),
+        patience,
+    )
+    .await
+    .is_ok()
     {
-        close(sink, error.close_code(), &error.to_string()).await;
+        close(sink, error.close_code(), &error.to_string(), patience).await;
     }
 }
 
-async fn send(sink: &mut Sink, encoding: Encoding, message: &Outbound) -> Result<(), axum::Error> {
+/// Why a write failed.
+#[derive(Debug)]
+enum SendFailed {
+    Broken,
+    /// The client did not take it within the send time-out.
+    TimedOut,
+}
+
+async fn send(
+    sink: &mut Sink,
+    encoding: Encoding,
+    message: &Outbound,
+    patience: Duration,
+) -> Result<(), SendFailed> {
     let frame = match encoding.encode_server(message) {
         None => return Ok(()),
         Some(Encoded::Text(text)) => Message::Text(text.into()),
         Some(Encoded::Binary(bytes)) => Message::Binary(bytes.into()),
     };
-    sink.send(frame).await
+    send_frame(sink, frame, patience).await
+}
+
+async fn send_frame(sink: &mut Sink, frame: Message, patience: Duration) -> Result<(), SendFailed> {
+    match tokio::time::timeout(patience, sink.send(frame)).await {
+        Ok(Ok(())) => Ok(()),
+        Ok(Err(_)) => Err(SendFailed::Broken),
+        Err(_) => Err(SendFailed::TimedOut),
+    }
 }
 
 /// Writes the session's messages and keepalive pings until the session closes, then sends the
@@ -193,37 +317,48 @@ async fn write_socket(
     mut sink: Sink,
     mut outbound: mpsc::Receiver<Outbound>,
     encoding: Encoding,
-    ping_every: Duration,
+    config: WsConfig,
     _guard: SessionGuard,
 ) {
-    let mut ping = tokio::time::interval(ping_every);
+    let patience = config.send_timeout;
+    let mut ping = tokio::time::interval(config.ping);
     ping.tick().await;
-    loop {
+    let failed = loop {
         tokio::select! {
             message = outbound.recv() => match message {
-                None => return close(sink, close_code::NORMAL, "session closed").await,
+                None => return close(sink, close_code::NORMAL, "session closed", patience).await,
                 Some(Outbound::Close(closing)) => {
                     let (code, reason) = match closing {
                         Closing::Normal(reason) => (close_code::NORMAL, reason),
                         Closing::Draining => (close_code::GOING_AWAY, "server shutting down".into()),
                         Closing::Error(error) => {
-                            let _ = send(&mut sink, encoding, &Outbound::Error(error.clone())).await;
+                            let message = Outbound::Error(error.clone());
+                            if let Err(failed) = send(&mut sink, encoding, &message, patience).await {
+                                break failed;
+                            }
                             (error.close_code(), error.to_string())
                         }
                     };
-                    return close(sink, code, &reason).await;
+                    return close(sink, code, &reason, patience).await;
                 }
                 Some(message) => {
-                    if send(&mut sink, encoding, &message).await.is_err() {
-                        return;
+                    if let Err(failed) = send(&mut sink, encoding, &message, patience).await {
+                        break failed;
                     }
                 }
             },
             _ = ping.tick() => {
-                if sink.send(Message::Ping(Vec::new().into())).await.is_err() {
-                    return;
+                let ping = Message::Ping(Vec::new().into());
+                if let Err(failed) = send_frame(&mut sink, ping, patience).await {
+                    break failed;
                 }
             }
         }
+    };
+    if matches!(failed, SendFailed::TimedOut) {
+        tracing::warn!(
+            timeout_s = patience.as_secs_f64(),
+            "a WebSocket client stopped reading; dropping its socket"
+        );
     }
 }

@@ -43,6 +43,37 @@ pub fn limits() -> Limits {
         max_queued_ticks: 1 << 20,
         max_session_backlog: 600,
         idle_timeout: Duration::from_secs(30),
+        // Tests stream recordings unpaced; the rate limit has its own tests.
+        max_tick_rate: 1e9,
+        rate_burst_s: 2.0,
+        fault_injection: None,
+    }
+}
+
+/// The server configuration of the tests: `limits`, the fixture model and body, and the
+/// connection bounds at their `hmdposer serve` defaults.
+pub fn config(limits: Limits) -> Config {
+    Config {
+        model: ModelArgs {
+            model_dir: Some(model_dir()),
+            body_model: Some(body_model()),
+            ..ModelArgs::default()
+        },
+        limits,
+        ws_ping: Duration::from_secs(10),
+        cors_origins: vec![],
+        drain_timeout: Duration::from_secs(2),
+        start_timeout: Duration::from_secs(10),
+        ws_send_timeout: Duration::from_secs(10),
+        http: hmdposer::service::http::HttpLimits {
+            header_read_timeout: Duration::from_secs(10),
+            max_connections_per_ip: 256,
+        },
+        grpc: hmdposer::service::config::GrpcLimits {
+            max_streams: 256,
+            keepalive: Duration::from_secs(20),
+            max_connection_age: None,
+        },
     }
 }
 
@@ -65,17 +96,14 @@ impl TestServer {
         body_model: Option<PathBuf>,
         limits: Limits,
     ) -> TestServer {
-        let config = Config {
-            model: ModelArgs {
-                model_dir,
-                body_model,
-                ..ModelArgs::default()
-            },
-            limits,
-            ws_ping: Duration::from_secs(10),
-            cors_origins: vec![],
-            drain_timeout: Duration::from_secs(2),
-        };
+        let mut config = config(limits);
+        config.model.model_dir = model_dir;
+        config.model.body_model = body_model;
+        TestServer::start_config(config).await
+    }
+
+    /// A server of `config`, on loopback ports of its own.
+    pub async fn start_config(config: Config) -> TestServer {
         let grpc = TcpListener::bind("127.0.0.1:0").await.unwrap();
         let http = TcpListener::bind("127.0.0.1:0").await.unwrap();
         let (grpc_addr, http_addr) = (grpc.local_addr().unwrap(), http.local_addr().unwrap());

@@ -19,10 +19,14 @@ use crate::protocol::{
 };
 use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
+use crate::service::rate::{self, TokenBucket};
 use crate::service::worker::{Event, Job, JobDone, JobItem, WorkerPool};
 use crate::session::Session;
 
-use super::{Command, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY};
+use super::{
+    Command, Health, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY,
+    STUCK_AFTER,
+};
 
 /// Starts the worker threads and the store task.
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
@@ -53,6 +57,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         next_id: 0,
         queued_ticks: 0,
         draining: None,
+        busy_since: vec![None; parts.limits.workers],
         parts,
     };
     let task = tokio::spawn(store.run(commands, control, events));
@@ -81,6 +86,12 @@ struct Live {
     opened: Instant,
     last_frame: Instant,
     ticks_sent: u64,
+    /// Wall-clock budgets of frames and ticks (`rate`).
+    frame_budget: TokenBucket,
+    tick_budget: TokenBucket,
+    /// The client was told it is rate limited and frames are being dropped: one error per
+    /// episode, or a flood of frames would become a flood of errors.
+    rate_limited: bool,
 }
 
 impl Live {
@@ -132,6 +143,8 @@ struct Store {
     /// Ready ticks of all sessions not yet handed to a worker.
     queued_ticks: usize,
     draining: Option<Vec<oneshot::Sender<()>>>,
+    /// When each worker's current model call was handed over (None: idle).
+    busy_since: Vec<Option<Instant>>,
 }
 
 impl Store {
@@ -195,6 +208,19 @@ impl Store {
             }
             Command::Disconnected { id } => self.retire(id, Retire::Gone),
             Command::Drain { done } => self.drain(done),
+            Command::Health { reply } => {
+                let now = Instant::now();
+                let stuck_workers = (0..self.busy_since.len())
+                    .filter(|&w| {
+                        self.busy_since[w].is_some_and(|at| now.duration_since(at) > STUCK_AFTER)
+                    })
+                    .collect();
+                let _ = reply.send(Health {
+                    stuck_workers,
+                    failed_workers: self.failed_workers,
+                    workers: self.parts.limits.workers,
+                });
+            }
         }
     }
 
@@ -241,6 +267,7 @@ impl Store {
             self.state_len,
         );
         let span = tracing::info_span!("session", id = %id, client = %params.client_session_id);
+        let params_rate = params.expected_input_rate_hz;
         let now = Instant::now();
         let accepted = Outbound::Accepted(Accepted {
             session_id: id.to_string(),
@@ -261,6 +288,17 @@ impl Store {
             opened: now,
             last_frame: now,
             ticks_sent: 0,
+            frame_budget: TokenBucket::new(
+                rate::max_frame_rate(params_rate, self.parts.limits.max_tick_rate),
+                self.parts.limits.rate_burst_s,
+                now,
+            ),
+            tick_budget: TokenBucket::new(
+                self.parts.limits.max_tick_rate,
+                self.parts.limits.rate_burst_s,
+                now,
+            ),
+            rate_limited: false,
         };
         live.span
             .in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
@@ -284,8 +322,28 @@ impl Store {
             let error = ServiceError::invalid_message("frame after end");
             return self.reject_frame(id, error);
         }
+        if !live.frame_budget.has_token(received) || !live.tick_budget.has_token(received) {
+            let reason = Reason::of(ServiceError::RateLimited(String::new()).reason());
+            metrics.frames_rejected.get_or_create(&reason).inc();
+            if std::mem::replace(&mut live.rate_limited, true) {
+                return;
+            }
+            let error = ServiceError::RateLimited(format!(
+                "frames arrive faster than a device sends them (at most {:.0} frames and {:.0} \
+                 model ticks per second); frames are dropped until the rate falls back",
+                live.frame_budget.rate(),
+                live.tick_budget.rate()
+            ));
+            return self.send_or_retire(id, Outbound::Error(error));
+        }
+        live.rate_limited = false;
         let scenario_known = live.session.scenario().is_some();
-        match live.session.push(frame) {
+        let result = live.session.push(frame);
+        live.frame_budget.spend(1.0, received);
+        if let Ok(ready) = result {
+            live.tick_budget.spend(ready as f64, received);
+        }
+        match result {
             Ok(ready) => {
                 metrics.frames_processed.inc();
                 if let (false, Some(scenario)) = (scenario_known, live.session.scenario()) {
@@ -428,10 +486,18 @@ impl Store {
             metrics.queued_ticks.set(self.queued_ticks as i64);
             metrics.batch_sessions.observe(items.len() as f64);
             metrics.batch_frames.observe(plan.frames as f64);
+            let panic = self.parts.limits.fault_injection.as_ref().is_some_and(|f| {
+                items.iter().any(|item| {
+                    self.sessions
+                        .get(&item.session)
+                        .is_some_and(|live| live.params.client_session_id == f.panic_for_client)
+                })
+            });
             let job = Job {
                 frames: plan.frames,
                 items,
                 dispatched: now,
+                panic,
             };
             self.idle_workers.pop();
             let pool = self
@@ -441,7 +507,10 @@ impl Store {
             if let Err(job) = pool.submit(worker, job) {
                 warn!(worker, "model worker stopped; its batch fails");
                 self.failed_workers += 1;
+                self.parts.readiness.worker_lost();
                 self.fail_job(job, "model worker stopped".into());
+            } else if let Some(busy) = self.busy_since.get_mut(worker) {
+                *busy = Some(now);
             }
         }
     }
@@ -464,6 +533,9 @@ impl Store {
 
     fn on_job_done(&mut self, done: JobDone) {
         self.idle_workers.push(done.worker);
+        if let Some(busy) = self.busy_since.get_mut(done.worker) {
+            *busy = None;
+        }
         let metrics = Arc::clone(&self.parts.metrics);
         metrics
             .inference_seconds
@@ -471,10 +543,13 @@ impl Store {
         if let Some(cpu) = done.inference_cpu {
             metrics.model_cpu_seconds.inc_by(cpu.as_secs_f64());
         }
+        if done.panicked {
+            metrics.worker_panics.inc();
+        }
         let outputs = match done.outputs {
             Ok(outputs) => outputs,
             Err(message) => {
-                warn!(%message, "model call failed");
+                warn!(worker = done.worker, %message, "model call failed; its sessions close");
                 return self.fail_job(done.job, message);
             }
         };

@@ -56,7 +56,22 @@ pub enum Command {
     Disconnected { id: SessionId },
     /// Shutting down: notify every session, flush, close; `done` fires when none is left.
     Drain { done: oneshot::Sender<()> },
+    /// Liveness: the store answers while its loop turns, with what it knows of the workers.
+    Health { reply: oneshot::Sender<Health> },
 }
+
+/// What `/healthz` reports, from the store's loop.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Health {
+    /// Workers whose current model call has run longer than `STUCK_AFTER`.
+    pub stuck_workers: Vec<usize>,
+    /// Workers that could not start or whose thread is gone.
+    pub failed_workers: usize,
+    pub workers: usize,
+}
+
+/// A model call this long is not slow but hung (a batch takes milliseconds).
+pub const STUCK_AFTER: std::time::Duration = std::time::Duration::from_secs(30);
 
 /// The front ends' way into the store.
 #[derive(Clone)]
@@ -130,6 +145,13 @@ impl StoreHandle {
             id,
             store: self.clone(),
         }
+    }
+
+    /// The store's health, or `None` when its loop does not answer within `patience`.
+    pub async fn health(&self, patience: std::time::Duration) -> Option<Health> {
+        let (reply, answer) = oneshot::channel();
+        self.control.send(Command::Health { reply }).ok()?;
+        tokio::time::timeout(patience, answer).await.ok()?.ok()
     }
 
     /// Drains every session; returns when none is left (or the store has stopped).
