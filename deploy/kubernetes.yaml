@@ -32,10 +32,14 @@ spec:
             preStop:
               sleep: {seconds: 3}
           env:
+            # Tenants and their quotas (docs/api.md); without them the server binds loopback only.
+            - {name: HMDPOSER_API_KEYS, value: /etc/hmdposer/keys.json}
             # Below the default model's lowest measured knee on 2 cores (docs/performance.md).
             - {name: HMDPOSER_MAX_SESSIONS, value: "192"}
             # One model worker per core the pod may use.
             - {name: HMDPOSER_WORKERS, value: "2"}
+          volumeMounts:
+            - {name: api-keys, mountPath: /etc/hmdposer, readOnly: true}
           ports:
             - {name: grpc, containerPort: 50051}
             - {name: http, containerPort: 8080}
@@ -53,6 +57,10 @@ spec:
             httpGet: {path: /healthz, port: http}
             failureThreshold: 30
             periodSeconds: 2
+      volumes:
+        # kubectl create secret generic hmdposer-api-keys --from-file=keys.json
+        - name: api-keys
+          secret: {secretName: hmdposer-api-keys}
 ---
 apiVersion: v1
 kind: Service

@@ -23,7 +23,8 @@
 //!
 //! ```text
 //! protocol   the wire (protobuf + JSON mirror, error and close codes), for server and client
-//! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers
+//! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers,
+//!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md)
 //! client     the other end of the protocol: a command-line client and the relay client
 //! ```
 //!

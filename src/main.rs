@@ -43,6 +43,19 @@ enum Command {
     Eval(EvalArgs),
     /// Print the built-in device profiles' offsets as JSON (tools/motion/device_profiles.json).
     Devices,
+    /// Make a new API key: the key (for the tenant) on standard output, its `--api-keys` entry
+    /// (which holds only the key's hash) on standard error.
+    ApiKey(ApiKeyArgs),
+}
+
+#[derive(clap::Args)]
+struct ApiKeyArgs {
+    /// The tenant's name, as logs and metrics show it.
+    #[arg(long)]
+    tenant: String,
+    /// Most sessions the tenant may hold at once.
+    #[arg(long, default_value_t = 64)]
+    max_sessions: usize,
 }
 
 #[derive(clap::Args)]
@@ -112,6 +125,13 @@ fn main() -> Result<()> {
         Command::Replay(args) => run_replay(args),
         Command::Kinematics(args) => run_kinematics(args),
         Command::Eval(args) => run_eval(args),
+        Command::ApiKey(args) => {
+            let (key, entry) =
+                hmdposer::service::auth::new_key(&args.tenant, args.max_sessions.max(1))?;
+            eprintln!("{}", serde_json::to_string(&entry)?);
+            println!("{key}");
+            Ok(())
+        }
         Command::Devices => {
             let table = hmdposer::device_profile::table_json();
             println!("{}", serde_json::to_string_pretty(&table)?);

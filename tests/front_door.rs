@@ -272,10 +272,10 @@ async fn connections_per_address_are_bounded() {
     }
     let metrics = served.expect("a slot frees");
     // The extra connection, and any retry above that came before the slot was freed.
-    let refused = metrics
-        .lines()
-        .find_map(|l| l.strip_prefix("hmdposer_connections_refused_total "))
-        .and_then(|v| v.parse::<f64>().ok());
+    let refused = metric_value(
+        &metrics,
+        r#"hmdposer_connections_refused_total{port="http",reason="too_many_from_address"}"#,
+    );
     assert!(refused >= Some(1.0), "{metrics}");
     server.stop().await;
 }

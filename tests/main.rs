@@ -8,6 +8,7 @@ mod model_support;
 #[allow(dead_code)]
 mod server_support;
 
+mod auth;
 mod client_errors;
 mod device_profiles;
 mod docs_drift;
@@ -25,3 +26,4 @@ mod server_relay;
 mod server_ws;
 mod session_replay;
 mod store_paused_time;
+mod tls;

@@ -41,7 +41,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
 async fn open(store: &StoreHandle) -> (store::SessionId, mpsc::Receiver<Outbound>) {
     let (out, mut received) = mpsc::channel(OUTBOUND_CAPACITY);
     let id = store
-        .open(start_params(), out)
+        .open(None, start_params(), out)
         .await
         .expect("session opens");
     assert!(matches!(received.recv().await, Some(Outbound::Accepted(_))));
@@ -122,7 +122,7 @@ async fn the_session_limit_refuses_with_overload_until_one_closes() {
     let (first, _out1) = open(&store).await;
     let (_second, _out2) = open(&store).await;
     let (out, _refused) = mpsc::channel(OUTBOUND_CAPACITY);
-    let refusal = store.open(start_params(), out).await.unwrap_err();
+    let refusal = store.open(None, start_params(), out).await.unwrap_err();
     assert!(
         matches!(refusal, ServiceError::Overloaded(_)),
         "{refusal:?}"

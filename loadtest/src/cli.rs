@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;
 
+use hmdposer::client::transport;
 use hmdposer::protocol::Encoding;
 
 use crate::error::{arg_error, LoadtestError};
@@ -59,6 +60,23 @@ pub struct TargetArgs {
     /// Allow a --url that is not a loopback address.
     #[arg(long)]
     pub allow_remote: bool,
+
+    /// --url server's API key (sent as `authorization: Bearer`).
+    #[arg(long, env = "HMDPOSER_API_KEY", hide_env_values = true)]
+    pub api_key: Option<String>,
+
+    /// grpcs:// and wss:// --url only: trust the CA certificates in this PEM file instead of
+    /// the system's.
+    #[arg(long)]
+    pub ca_cert: Option<PathBuf>,
+
+    /// PEM certificate chain to present to a server that requires client certificates.
+    #[arg(long, requires = "client_key")]
+    pub client_cert: Option<PathBuf>,
+
+    /// PEM private key of --client-cert.
+    #[arg(long, requires = "client_cert")]
+    pub client_key: Option<PathBuf>,
 
     /// The --url server's HTTP address (host:port, e.g. 127.0.0.1:8080), to report its CPU
     /// split from /metrics: model calls against the rest of the process. An in-process server's
@@ -237,9 +255,10 @@ fn count(flag: &'static str, value: usize, max: usize) -> Result<usize, Loadtest
     }
 }
 
-/// The sessions' destination: a URL, and the in-process server behind it if one was started.
+/// The sessions' destination: a URL with its credentials, and the in-process server behind it
+/// if one was started.
 pub struct Target {
-    pub url: String,
+    pub target: transport::Target,
     pub encoding: Encoding,
     pub metrics: Option<MetricsSource>,
     pub server: Option<InProcessServer>,
@@ -289,7 +308,7 @@ impl TargetArgs {
                 };
                 let server = InProcessServer::start(self.serve_model.as_deref(), &knobs).await?;
                 Ok(Target {
-                    url: server.url(self.transport),
+                    target: transport::Target::new(server.url(self.transport)),
                     encoding,
                     metrics: Some(MetricsSource {
                         http: server.http,
@@ -304,7 +323,12 @@ impl TargetArgs {
                     check_loopback(&format!("http://{addr}"), self.allow_remote)?;
                 }
                 Ok(Target {
-                    url: url.clone(),
+                    target: transport::Target {
+                        url: url.clone(),
+                        api_key: self.api_key.clone(),
+                        ca_cert: self.ca_cert.clone(),
+                        client_identity: self.client_cert.clone().zip(self.client_key.clone()),
+                    },
                     encoding,
                     metrics: self.metrics_addr.map(|http| MetricsSource {
                         http,
@@ -325,7 +349,7 @@ impl StreamArgs {
         sessions: usize,
         duration_s: f64,
     ) -> Result<LoadSpec, LoadtestError> {
-        let url = target.url.as_str();
+        let url = target.target.url.as_str();
         let rate_hz = within("rate-hz", self.rate_hz, 24.0, 240.0)?;
         let budget_ms = within("budget-ms", self.budget_ms, 1.0, 10_000.0)?;
         let per_stream = count(
@@ -333,14 +357,14 @@ impl StreamArgs {
             self.sessions_per_stream,
             MAX_SESSIONS,
         )?;
-        if per_stream > 1 && !url.starts_with("grpc://") {
+        if per_stream > 1 && !crate::run::is_grpc(url) {
             return Err(arg_error(
                 "sessions-per-stream",
                 "relay streams are gRPC (TrackMany): use a grpc:// URL or --transport grpc",
             ));
         }
         Ok(LoadSpec {
-            url: url.to_owned(),
+            target: target.target.clone(),
             encoding: target.encoding,
             sessions,
             duration: Duration::from_secs_f64(duration_s),

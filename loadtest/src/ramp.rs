@@ -171,7 +171,7 @@ mod tests {
     fn counts_step_up_to_max() {
         let spec = RampSpec {
             load: crate::run::LoadSpec {
-                url: String::new(),
+                target: Default::default(),
                 encoding: hmdposer::protocol::Encoding::Json,
                 sessions: 0,
                 duration: Duration::from_secs(1),

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use hmdposer::client::demo::demo_frames;
-use hmdposer::client::transport::Connection;
+use hmdposer::client::transport::{Connection, Target};
 use hmdposer::frame::Frame;
 use hmdposer::protocol::Encoding;
 use serde::Serialize;
@@ -36,10 +36,16 @@ pub fn load_motion(recording: Option<&Path>, rate_hz: f64) -> Result<Vec<Frame>,
     Ok(motion)
 }
 
+/// Whether `url` names the gRPC port (plain or TLS).
+pub fn is_grpc(url: &str) -> bool {
+    url.starts_with("grpc://") || url.starts_with("grpcs://")
+}
+
 /// One load: how many sessions, where, for how long, at which device rate.
 #[derive(Debug, Clone)]
 pub struct LoadSpec {
-    pub url: String,
+    /// The server, with credentials and TLS settings.
+    pub target: Target,
     pub encoding: Encoding,
     pub sessions: usize,
     pub duration: Duration,
@@ -71,7 +77,7 @@ impl LoadSpec {
         let period = Duration::from_secs_f64(1.0 / self.rate_hz);
         SessionPlan {
             index,
-            url: self.url.clone(),
+            target: self.target.clone(),
             encoding: self.encoding,
             rate_hz: self.rate_hz,
             frames: (self.duration.as_secs_f64() * self.rate_hz).round() as usize,
@@ -84,7 +90,7 @@ impl LoadSpec {
 
     /// The transport as reports name it.
     pub fn transport(&self) -> &'static str {
-        match (self.url.starts_with("grpc://"), self.encoding) {
+        match (is_grpc(&self.target.url), self.encoding) {
             (true, _) if self.per_stream > 1 => "grpc-relay",
             (true, _) => "grpc",
             (false, Encoding::Json) => "ws-json",
@@ -180,7 +186,7 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
         _ => None,
     };
     RunReport {
-        url: spec.url.clone(),
+        url: spec.target.url.clone(),
         transport: spec.transport(),
         sessions: spec.sessions,
         sessions_per_stream: spec.per_stream.max(1),
@@ -197,7 +203,7 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
 async fn connect_group(group: &[SessionPlan], relayed: bool) -> Vec<Result<Connection, String>> {
     let relay = match relayed {
         false => None,
-        true => match hmdposer::client::relay::connect(&group[0].url).await {
+        true => match hmdposer::client::relay::connect_to(&group[0].target).await {
             Ok(relay) => Some(relay),
             Err(e) => return group.iter().map(|_| Err(e.to_string())).collect(),
         },
@@ -395,7 +401,7 @@ mod tests {
     #[test]
     fn plans_spread_phase_and_motion() {
         let spec = LoadSpec {
-            url: "grpc://127.0.0.1:1".into(),
+            target: Target::new("grpc://127.0.0.1:1"),
             encoding: Encoding::Json,
             sessions: 4,
             duration: Duration::from_secs(2),

@@ -75,6 +75,10 @@ pub fn service_config(
     if let Some(n) = knobs.max_sessions {
         flag("max-sessions", n.to_string().into());
     }
+    // Every session of the load, and the reads of /metrics, come from 127.0.0.1.
+    let per_address = (crate::cli::MAX_SESSIONS + 64).to_string();
+    flag("max-connections-per-ip", per_address.clone().into());
+    flag("grpc-max-connections-per-ip", per_address.into());
     let serve = Serve::try_parse_from(argv)
         .map_err(|e| arg_error("serve-model", format!("server flags: {e}")))?;
     serve

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use hmdposer::client::relay::Relay;
-use hmdposer::client::transport::{self, Connection, Received};
+use hmdposer::client::transport::{self, Connection, Received, Target};
 use hmdposer::convention::Convention;
 use hmdposer::frame::Frame;
 use hmdposer::protocol::Encoding;
@@ -32,7 +32,7 @@ const UNSENT: u64 = u64::MAX;
 #[derive(Debug, Clone)]
 pub struct SessionPlan {
     pub index: usize,
-    pub url: String,
+    pub target: Target,
     pub encoding: Encoding,
     pub rate_hz: f64,
     /// Frames to send, one per device period.
@@ -84,7 +84,7 @@ pub async fn connect(plan: &SessionPlan, relay: Option<&Relay>) -> Result<Connec
     let opening = async {
         let opened = match relay {
             Some(relay) => relay.open(start).await,
-            None => transport::connect(&plan.url, plan.encoding, start).await,
+            None => transport::connect_to(&plan.target, plan.encoding, start).await,
         };
         let mut connection = opened.map_err(|e| e.to_string())?;
         match connection.receive.recv().await {

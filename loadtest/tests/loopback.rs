@@ -29,7 +29,7 @@ async fn fixture_server() -> InProcessServer {
 
 fn spec(url: String, encoding: Encoding, sessions: usize, seconds: f64) -> LoadSpec {
     LoadSpec {
-        url,
+        target: hmdposer::client::transport::Target::new(url),
         encoding,
         sessions,
         duration: Duration::from_secs_f64(seconds),

@@ -22,7 +22,7 @@ use transport::Received;
 /// `hmdposer client`: stream frames to a server and receive poses.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ClientArgs {
-    /// Server: grpc://host:port or ws://host:port/v1/track.
+    /// Server: grpc://host:port or ws://host:port/v1/track; grpcs:// and wss:// for TLS.
     #[arg(long)]
     pub url: String,
 
@@ -84,6 +84,34 @@ pub struct ClientArgs {
     /// Which controller pose the hands are.
     #[arg(long, value_enum, default_value_t = ControllerPose::Grip)]
     pub controller_pose: ControllerPose,
+
+    /// API key for a server that authenticates (sent as `authorization: Bearer`).
+    #[arg(long, env = "HMDPOSER_API_KEY", hide_env_values = true)]
+    pub api_key: Option<String>,
+
+    /// grpcs:// and wss:// only: trust the CA certificates in this PEM file instead of the
+    /// system's (a self-signed or private CA).
+    #[arg(long, env = "HMDPOSER_CA_CERT")]
+    pub ca_cert: Option<PathBuf>,
+
+    /// PEM certificate chain to present to a server that requires client certificates.
+    #[arg(long, env = "HMDPOSER_CLIENT_CERT", requires = "client_key")]
+    pub client_cert: Option<PathBuf>,
+
+    /// PEM private key of --client-cert.
+    #[arg(long, env = "HMDPOSER_CLIENT_KEY", requires = "client_cert")]
+    pub client_key: Option<PathBuf>,
+}
+
+impl ClientArgs {
+    fn target(&self) -> transport::Target {
+        transport::Target {
+            url: self.url.clone(),
+            api_key: self.api_key.clone(),
+            ca_cert: self.ca_cert.clone(),
+            client_identity: self.client_cert.clone().zip(self.client_key.clone()),
+        }
+    }
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -188,7 +216,8 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
         source,
     };
 
-    let mut connection = transport::connect(&args.url, encoding, Inbound::Start(start)).await?;
+    let mut connection =
+        transport::connect_to(&args.target(), encoding, Inbound::Start(start)).await?;
     match connection.receive.recv().await {
         Some(Received::Message(JsonServerMessage::Accepted(accepted))) => eprintln!(
             "session {} accepted (model {} from {}, body {})",

@@ -10,10 +10,9 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
 use crate::protocol::proto as pb;
-use crate::protocol::proto::pose_tracker_client::PoseTrackerClient;
 use crate::protocol::{client_message_to_proto, error_code_name, server_message_to_json, Inbound};
 
-use super::transport::{Connection, Received, TransportError, CHANNEL};
+use super::transport::{self, Connection, Received, Target, TransportError, CHANNEL};
 
 /// Most channel messages packed into one `RelayClientMessage`.
 const MAX_PACKED: usize = 1024;
@@ -31,10 +30,12 @@ pub struct Relay {
 
 /// Opens a relay stream to `url` (grpc://host:port).
 pub async fn connect(url: &str) -> Result<Relay, TransportError> {
-    let rest = url
-        .strip_prefix("grpc://")
-        .ok_or_else(|| TransportError::Url(url.to_owned()))?;
-    let mut client = PoseTrackerClient::connect(format!("http://{rest}")).await?;
+    connect_to(&Target::new(url)).await
+}
+
+/// `connect` with credentials and TLS settings (grpcs://).
+pub async fn connect_to(target: &Target) -> Result<Relay, TransportError> {
+    let mut client = transport::grpc_client(target).await?;
     let (outgoing, mut pending) = mpsc::channel::<(u32, Inbound)>(CHANNEL * 16);
     let (packed_tx, packed_rx) = mpsc::channel(CHANNEL);
     tokio::spawn(async move {
@@ -56,10 +57,8 @@ pub async fn connect(url: &str) -> Result<Relay, TransportError> {
             }
         }
     });
-    let incoming = client
-        .track_many(ReceiverStream::new(packed_rx))
-        .await?
-        .into_inner();
+    let request = transport::authorized(target, ReceiverStream::new(packed_rx))?;
+    let incoming = client.track_many(request).await?.into_inner();
     let routes = Routes::new(Mutex::new(Some(HashMap::new())));
     tokio::spawn(route_incoming(incoming, Arc::clone(&routes)));
     Ok(Relay {

@@ -52,6 +52,9 @@ pub enum ServiceError {
     /// continues.
     #[error("rate limited: {0}")]
     RateLimited(String),
+    /// The client's tenant is at its quota; the session is not opened.
+    #[error("quota exceeded: {0}")]
+    QuotaExceeded(String),
     /// No `start` arrived within the start time-out; the connection is closed.
     #[error("no start within {0:.1} s")]
     StartTimeout(f64),
@@ -127,6 +130,7 @@ impl ServiceError {
             ServiceError::SlowConsumer(_) => pb::ErrorCode::SlowConsumer,
             ServiceError::RateLimited(_) => pb::ErrorCode::RateLimited,
             ServiceError::StartTimeout(_) => pb::ErrorCode::Timeout,
+            ServiceError::QuotaExceeded(_) => pb::ErrorCode::PermissionDenied,
             ServiceError::Internal(_) => pb::ErrorCode::Internal,
         }
     }
@@ -145,6 +149,7 @@ impl ServiceError {
             ServiceError::ShuttingDown => "shutting_down",
             ServiceError::RateLimited(_) => "rate_limited",
             ServiceError::StartTimeout(_) => "start_timeout",
+            ServiceError::QuotaExceeded(_) => "tenant_quota",
             ServiceError::Internal(_) => "internal",
         }
     }
@@ -163,6 +168,7 @@ impl ServiceError {
             | ServiceError::RateLimited(_)
             | ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
             ServiceError::StartTimeout(_) => tonic::Status::deadline_exceeded(message),
+            ServiceError::QuotaExceeded(_) => tonic::Status::permission_denied(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
         }
@@ -175,6 +181,7 @@ impl ServiceError {
             | ServiceError::InvalidMessage { .. }
             | ServiceError::InvalidStart { .. }
             | ServiceError::StartTimeout(_)
+            | ServiceError::QuotaExceeded(_)
             | ServiceError::SlowConsumer(_) => close_code::POLICY,
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)

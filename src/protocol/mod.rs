@@ -1,7 +1,7 @@
 //! The wire protocol, shared by the server and the client: the protobuf messages (gRPC and
 //! binary WebSocket frames) and their JSON mirror (text WebSocket frames), decoded into one
 //! `Inbound` and encoded from one `Outbound`, the error codes and close codes, and the model
-//! description clients see. Neither the session core nor the front ends see a wire format.
+//! description clients see, and what both ends of TLS agree on. Neither the session core nor the front ends see a wire format.
 
 mod encoding;
 pub mod error;
@@ -9,6 +9,7 @@ mod json;
 pub mod lenient;
 pub mod proto;
 mod protobuf;
+pub mod tls;
 
 pub use encoding::{Encoded, Encoding, Payload};
 pub use error::{close_code, close_reason, error_code_name, ServiceError};
@@ -163,6 +164,8 @@ pub struct ModelInfo {
     pub runtime: String,
     /// `DeviceProfile` names, likewise strings.
     pub device_profiles: Vec<String>,
+    /// How clients authenticate: "api-key" or "none".
+    pub auth: String,
 }
 
 impl ModelInfo {
@@ -197,6 +200,7 @@ impl ModelInfo {
                 .iter()
                 .map(|p| p.name().to_owned())
                 .collect(),
+            auth: "none".to_owned(),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! variable, parsed once into a `Config` the rest of the service reads.
 
 use std::net::SocketAddr;
+use std::path::PathBuf;
 use std::time::Duration;
 
 use crate::cli::ModelArgs;
@@ -11,12 +12,42 @@ use crate::service::rate;
 #[derive(Debug, Clone, clap::Args)]
 pub struct ServeArgs {
     /// Address of the gRPC endpoint (service hmdposer.v1.PoseTracker, health, reflection).
-    #[arg(long, env = "HMDPOSER_GRPC_ADDR", default_value = "0.0.0.0:50051")]
-    pub grpc_addr: SocketAddr,
+    /// Default: 0.0.0.0:50051 with --api-keys or --allow-unauthenticated, else 127.0.0.1:50051.
+    #[arg(long, env = "HMDPOSER_GRPC_ADDR")]
+    pub grpc_addr: Option<SocketAddr>,
 
     /// Address of the HTTP endpoint: WebSocket /v1/track, /metrics, /healthz, /readyz, /v1/model.
-    #[arg(long, env = "HMDPOSER_HTTP_ADDR", default_value = "0.0.0.0:8080")]
-    pub http_addr: SocketAddr,
+    /// Default: 0.0.0.0:8080 with --api-keys or --allow-unauthenticated, else 127.0.0.1:8080.
+    #[arg(long, env = "HMDPOSER_HTTP_ADDR")]
+    pub http_addr: Option<SocketAddr>,
+
+    /// API keys of the tenants allowed in (JSON: {"tenants": [{"name", "key_sha256",
+    /// "max_sessions"}]}; `hmdposer api-key` makes entries). Without it nobody authenticates,
+    /// and the server binds loopback only unless --allow-unauthenticated.
+    #[arg(long, env = "HMDPOSER_API_KEYS")]
+    pub api_keys: Option<std::path::PathBuf>,
+
+    /// Serve non-loopback addresses without authentication (behind an authenticating proxy).
+    #[arg(long, env = "HMDPOSER_ALLOW_UNAUTHENTICATED")]
+    pub allow_unauthenticated: bool,
+
+    /// PEM certificate chain (leaf first): both ports serve TLS only (gRPC over h2, WebSocket
+    /// as wss://). Reloaded without a restart when the file changes or on SIGHUP.
+    #[arg(long, env = "HMDPOSER_TLS_CERT", requires = "tls_key")]
+    pub tls_cert: Option<PathBuf>,
+
+    /// PEM private key of --tls-cert (PKCS#8, PKCS#1 or SEC1).
+    #[arg(long, env = "HMDPOSER_TLS_KEY", requires = "tls_cert")]
+    pub tls_key: Option<PathBuf>,
+
+    /// PEM CA certificates: every client must present a certificate one of them signed
+    /// (mutual TLS); such clients count as authenticated.
+    #[arg(long, env = "HMDPOSER_TLS_CLIENT_CA", requires = "tls_cert")]
+    pub tls_client_ca: Option<PathBuf>,
+
+    /// A TLS client must complete its handshake within this many seconds.
+    #[arg(long, env = "HMDPOSER_TLS_HANDSHAKE_TIMEOUT_S", default_value_t = 10.0)]
+    pub tls_handshake_timeout_s: f64,
 
     #[command(flatten)]
     pub model: ModelArgs,
@@ -77,6 +108,15 @@ pub struct ServeArgs {
     /// Most open HTTP/WebSocket connections from one IP address.
     #[arg(long, env = "HMDPOSER_MAX_CONNECTIONS_PER_IP", default_value_t = 256)]
     pub max_connections_per_ip: usize,
+
+    /// Most open gRPC connections from one IP address (each carries up to --grpc-max-streams
+    /// sessions).
+    #[arg(
+        long,
+        env = "HMDPOSER_GRPC_MAX_CONNECTIONS_PER_IP",
+        default_value_t = 1024
+    )]
+    pub grpc_max_connections_per_ip: usize,
 
     /// Most concurrent HTTP/2 streams (sessions) per gRPC connection.
     #[arg(long, env = "HMDPOSER_GRPC_MAX_STREAMS", default_value_t = 256)]
@@ -142,11 +182,23 @@ pub struct Config {
     pub ws_send_timeout: Duration,
     pub http: crate::service::http::HttpLimits,
     pub grpc: GrpcLimits,
+    /// The tenants' API keys; None: no authentication.
+    pub api_keys: Option<std::sync::Arc<crate::service::auth::ApiKeys>>,
+    /// TLS on both ports; None: plaintext.
+    pub tls: Option<TlsConfig>,
+}
+
+/// TLS as configured (the files are read by `run`).
+#[derive(Debug, Clone)]
+pub struct TlsConfig {
+    pub files: crate::service::tls::TlsFiles,
+    pub handshake_timeout: Duration,
 }
 
 /// Connection-level bounds of the gRPC endpoint.
 #[derive(Debug, Clone)]
 pub struct GrpcLimits {
+    pub max_connections_per_ip: usize,
     pub max_streams: u32,
     pub keepalive: Duration,
     pub max_connection_age: Option<Duration>,
@@ -182,6 +234,16 @@ pub struct FaultInjection {
 pub enum ConfigError {
     #[error("--{flag}: {message}")]
     Invalid { flag: &'static str, message: String },
+    #[error(transparent)]
+    ApiKeys(#[from] crate::service::auth::AuthError),
+    #[error(
+        "--{flag} {addr} is not a loopback address and nothing authenticates clients: give \
+         --api-keys FILE, or --allow-unauthenticated behind an authenticating proxy"
+    )]
+    Unprotected {
+        flag: &'static str,
+        addr: SocketAddr,
+    },
 }
 
 fn duration(flag: &'static str, seconds: f64, min: f64) -> Result<Duration, ConfigError> {
@@ -218,6 +280,28 @@ fn at_least_one(flag: &'static str, value: usize) -> Result<usize, ConfigError> 
 }
 
 impl ServeArgs {
+    /// The addresses to bind (gRPC, HTTP). Secure by default, like Redis's protected mode:
+    /// with nothing authenticating clients, only loopback unless explicitly allowed.
+    pub fn addresses(&self) -> Result<(SocketAddr, SocketAddr), ConfigError> {
+        let open =
+            self.api_keys.is_some() || self.tls_client_ca.is_some() || self.allow_unauthenticated;
+        let host: std::net::IpAddr = if open {
+            std::net::Ipv4Addr::UNSPECIFIED.into()
+        } else {
+            std::net::Ipv4Addr::LOCALHOST.into()
+        };
+        let grpc = self.grpc_addr.unwrap_or(SocketAddr::new(host, 50051));
+        let http = self.http_addr.unwrap_or(SocketAddr::new(host, 8080));
+        if !open {
+            for (flag, addr) in [("grpc-addr", grpc), ("http-addr", http)] {
+                if !addr.ip().is_loopback() {
+                    return Err(ConfigError::Unprotected { flag, addr });
+                }
+            }
+        }
+        Ok((grpc, http))
+    }
+
     /// Validates the flags into a `Config` (files are opened later, by `run`).
     pub fn to_config(&self) -> Result<Config, ConfigError> {
         let workers = match self.workers {
@@ -261,6 +345,10 @@ impl ServeArgs {
                 )?,
             },
             grpc: GrpcLimits {
+                max_connections_per_ip: at_least_one(
+                    "grpc-max-connections-per-ip",
+                    self.grpc_max_connections_per_ip,
+                )?,
                 max_streams: at_least_one("grpc-max-streams", self.grpc_max_streams as usize)?
                     as u32,
                 keepalive: duration("grpc-keepalive-s", self.grpc_keepalive_s, 0.01)?,
@@ -269,6 +357,91 @@ impl ServeArgs {
                     .map(|s| duration("grpc-max-connection-age-s", s, 1.0))
                     .transpose()?,
             },
+            api_keys: match &self.api_keys {
+                Some(path) => Some(std::sync::Arc::new(crate::service::auth::ApiKeys::load(
+                    path,
+                )?)),
+                None => None,
+            },
+            tls: match (&self.tls_cert, &self.tls_key) {
+                (Some(cert), Some(key)) => Some(TlsConfig {
+                    files: crate::service::tls::TlsFiles {
+                        cert: cert.clone(),
+                        key: key.clone(),
+                        client_ca: self.tls_client_ca.clone(),
+                    },
+                    handshake_timeout: duration(
+                        "tls-handshake-timeout-s",
+                        self.tls_handshake_timeout_s,
+                        0.01,
+                    )?,
+                }),
+                _ => None,
+            },
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        serve: ServeArgs,
+    }
+
+    fn args(flags: &[&str]) -> ServeArgs {
+        let argv = std::iter::once("hmdposer").chain(flags.iter().copied());
+        Cli::parse_from(argv).serve
+    }
+
+    #[test]
+    fn without_authentication_only_loopback_is_served() {
+        let (grpc, http) = args(&[]).addresses().unwrap();
+        assert!(grpc.ip().is_loopback() && http.ip().is_loopback());
+        assert!(matches!(
+            args(&["--http-addr", "0.0.0.0:8080"]).addresses(),
+            Err(ConfigError::Unprotected {
+                flag: "http-addr",
+                ..
+            })
+        ));
+        let (grpc, http) = args(&["--allow-unauthenticated"]).addresses().unwrap();
+        assert!(grpc.ip().is_unspecified() && http.ip().is_unspecified());
+        let (_, http) = args(&["--api-keys", "keys.json"]).addresses().unwrap();
+        assert!(http.ip().is_unspecified());
+        let mtls = [
+            "--tls-cert",
+            "c.pem",
+            "--tls-key",
+            "k.pem",
+            "--tls-client-ca",
+            "ca.pem",
+        ];
+        let (grpc, _) = args(&mtls).addresses().unwrap();
+        assert!(grpc.ip().is_unspecified());
+    }
+
+    #[test]
+    fn tls_needs_both_files() {
+        assert!(Cli::try_parse_from(["hmdposer", "--tls-cert", "c.pem"]).is_err());
+        let config = args(&["--tls-cert", "c.pem", "--tls-key", "k.pem"])
+            .to_config()
+            .unwrap();
+        let tls = config.tls.expect("TLS configured");
+        assert_eq!(tls.files.client_ca, None);
+        assert_eq!(tls.handshake_timeout, Duration::from_secs(10));
+        assert!(args(&[]).to_config().unwrap().tls.is_none());
+    }
+
+    #[test]
+    fn every_default_is_valid() {
+        let config = args(&[]).to_config().unwrap();
+        assert_eq!(config.start_timeout, Duration::from_secs(10));
+        assert!(config.api_keys.is_none());
+        assert_eq!(config.limits.max_tick_rate, rate::DEFAULT_MAX_TICK_RATE);
     }
 }

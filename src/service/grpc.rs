@@ -7,9 +7,8 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use futures_util::Stream;
-use tokio::net::TcpListener;
 use tokio::sync::mpsc;
-use tonic::transport::server::TcpIncoming;
+use tokio_stream::wrappers::ReceiverStream;
 use tonic::{Request, Response, Status, Streaming};
 
 use crate::protocol::lenient::Lenient;
@@ -30,7 +29,9 @@ mod stub {
 
 /// Client messages of a `Track` stream as read.
 type TrackInbound = Streaming<Lenient<pb::ClientMessage>>;
+use crate::service::auth::{self, ApiKeys, Tenant};
 use crate::service::config::GrpcLimits;
+use crate::service::listener::Conn;
 use crate::service::relay;
 use crate::service::store::{SessionGuard, SessionId, StoreHandle, OUTBOUND_CAPACITY};
 use crate::service::Readiness;
@@ -38,11 +39,11 @@ use crate::service::Readiness;
 /// The name clients and health checks know the service by.
 const SERVICE_NAME: &str = "hmdposer.v1.PoseTracker";
 
-/// The gRPC server on `listener`: the tracker, the standard health service (following
+/// The gRPC server on `connections`: the tracker, the standard health service (following
 /// readiness) and server reflection, until `shutdown` completes.
 pub fn server(
     tracker: TrackerService,
-    listener: TcpListener,
+    connections: ReceiverStream<std::io::Result<Conn>>,
     limits: &GrpcLimits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<impl Future<Output = Result<(), tonic::transport::Error>> + Send> {
@@ -90,10 +91,7 @@ pub fn server(
         .add_service(
             PoseTrackerServer::new(tracker).max_decoding_message_size(MAX_CLIENT_MESSAGE_BYTES),
         )
-        .serve_with_incoming_shutdown(
-            TcpIncoming::from(listener).with_nodelay(Some(true)),
-            shutdown,
-        ))
+        .serve_with_incoming_shutdown(connections, shutdown))
 }
 
 pub struct TrackerService {
@@ -102,6 +100,7 @@ pub struct TrackerService {
     readiness: Arc<Readiness>,
     /// Longest a `Track` stream may take to send `start`.
     start_timeout: Duration,
+    api_keys: Option<Arc<ApiKeys>>,
 }
 
 impl TrackerService {
@@ -110,13 +109,31 @@ impl TrackerService {
         model_info: Arc<ModelInfo>,
         readiness: Arc<Readiness>,
         start_timeout: Duration,
+        api_keys: Option<Arc<ApiKeys>>,
     ) -> Self {
         TrackerService {
             store,
             model_info,
             readiness,
             start_timeout,
+            api_keys,
         }
+    }
+
+    /// The caller's tenant from `authorization: Bearer KEY`, before any session work; None
+    /// when the server does not authenticate.
+    fn tenant<T>(&self, request: &Request<T>) -> Result<Option<Arc<Tenant>>, Status> {
+        let Some(keys) = &self.api_keys else {
+            return Ok(None);
+        };
+        let key = request
+            .metadata()
+            .get("authorization")
+            .and_then(|v| v.to_str().ok())
+            .and_then(auth::bearer);
+        keys.tenant(key)
+            .map(Some)
+            .map_err(|refusal| Status::unauthenticated(refusal.to_string()))
     }
 }
 
@@ -131,6 +148,7 @@ impl PoseTracker for TrackerService {
         &self,
         request: Request<TrackInbound>,
     ) -> Result<Response<Self::TrackStream>, Status> {
+        let tenant = self.tenant(&request)?;
         let mut inbound = request.into_inner();
         let first = tokio::time::timeout(self.start_timeout, inbound.message()).await;
         let Ok(first) = first else {
@@ -153,7 +171,7 @@ impl PoseTracker for TrackerService {
         let (out, outbound) = mpsc::channel(OUTBOUND_CAPACITY);
         let id = self
             .store
-            .open(params, out)
+            .open(tenant, params, out)
             .await
             .map_err(|e| e.to_status())?;
         let guard = self.store.guard(id);
@@ -165,9 +183,11 @@ impl PoseTracker for TrackerService {
         &self,
         request: Request<Streaming<pb::RelayClientMessage>>,
     ) -> Result<Response<Self::TrackManyStream>, Status> {
+        let tenant = self.tenant(&request)?;
         let stream = relay::serve(
             self.store.clone(),
             Arc::clone(&self.readiness),
+            tenant,
             request.into_inner(),
         );
         Ok(Response::new(stream))
@@ -175,8 +195,9 @@ impl PoseTracker for TrackerService {
 
     async fn get_model_info(
         &self,
-        _request: Request<pb::GetModelInfoRequest>,
+        request: Request<pb::GetModelInfoRequest>,
     ) -> Result<Response<pb::ModelInfo>, Status> {
+        self.tenant(&request)?;
         Ok(Response::new(protocol::model_info_to_proto(
             &self.model_info,
         )))

@@ -2,10 +2,8 @@
 //! `/healthz` (the process serves), `/readyz` (every model worker has stepped the model and the
 //! server is not draining) and `/v1/model`.
 
-use std::collections::HashMap;
 use std::future::Future;
-use std::net::IpAddr;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::body::Body;
@@ -18,15 +16,18 @@ use hyper_util::service::TowerToHyperService;
 use tower::ServiceExt;
 
 use axum::extract::State;
-use axum::http::{header, HeaderValue, Method, StatusCode};
+use axum::http::{header, HeaderMap, HeaderValue, Method, StatusCode};
 use axum::response::IntoResponse;
 use axum::routing::get;
 use axum::{Json, Router};
 use tower_http::cors::{AllowOrigin, CorsLayer};
 
-use tokio::net::TcpListener;
+use tokio_stream::wrappers::ReceiverStream;
+use tokio_stream::StreamExt;
 
 use crate::protocol::ModelInfo;
+use crate::service::auth::ApiKeys;
+use crate::service::listener::Conn;
 use crate::service::metrics::Metrics;
 use crate::service::store::StoreHandle;
 use crate::service::{ws, Readiness};
@@ -39,6 +40,7 @@ pub struct AppState {
     pub readiness: Arc<Readiness>,
     pub model_info: Arc<ModelInfo>,
     pub ws: ws::WsConfig,
+    pub api_keys: Option<Arc<ApiKeys>>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -76,76 +78,30 @@ pub struct HttpLimits {
     pub max_connections_per_ip: usize,
 }
 
-/// Open connections per client address, released by the connection's guard.
-#[derive(Default)]
-struct PerIp(Mutex<HashMap<IpAddr, usize>>);
-
-struct IpGuard {
-    table: Arc<PerIp>,
-    ip: IpAddr,
-}
-
-impl PerIp {
-    fn admit(self: &Arc<Self>, ip: IpAddr, max: usize) -> Option<IpGuard> {
-        let mut table = self.0.lock().unwrap_or_else(|e| e.into_inner());
-        let open = table.entry(ip).or_insert(0);
-        if *open >= max {
-            return None;
-        }
-        *open += 1;
-        Some(IpGuard {
-            table: Arc::clone(self),
-            ip,
-        })
-    }
-}
-
-impl Drop for IpGuard {
-    fn drop(&mut self) {
-        let mut table = self.table.0.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(open) = table.get_mut(&self.ip) {
-            *open -= 1;
-            if *open == 0 {
-                table.remove(&self.ip);
-            }
-        }
-    }
-}
-
-/// The HTTP server on `listener` until `shutdown` completes, then until its connections have
-/// closed (the caller bounds that). Its own accept loop rather than `axum::serve`, which sets
-/// no header-read time-out and no per-address limit.
+/// The HTTP server on `connections` until `shutdown` completes, then until its connections
+/// have closed (the caller bounds that). Its own loop rather than `axum::serve`, which sets no
+/// header-read time-out, no per-address limit and no TLS.
 pub fn server(
     state: AppState,
     cors: CorsLayer,
-    listener: TcpListener,
+    connections: ReceiverStream<std::io::Result<Conn>>,
     limits: HttpLimits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> impl Future<Output = std::io::Result<()>> + Send {
-    let app = app(state.clone(), cors);
+    let app = app(state, cors);
     async move {
         let graceful = GracefulShutdown::new();
-        let per_ip = Arc::new(PerIp::default());
         let mut shutdown = std::pin::pin!(shutdown);
+        let mut connections = connections;
         loop {
-            let (stream, peer) = tokio::select! {
-                accepted = listener.accept() => match accepted {
-                    Ok(accepted) => accepted,
-                    Err(error) => {
-                        // Out of file descriptors, usually: back off instead of spinning.
-                        tracing::warn!(%error, "accepting an HTTP connection");
-                        tokio::time::sleep(Duration::from_millis(50)).await;
-                        continue;
-                    }
+            let conn = tokio::select! {
+                next = connections.next() => match next {
+                    Some(Ok(conn)) => conn,
+                    Some(Err(_)) => continue,
+                    None => break,
                 },
                 _ = &mut shutdown => break,
             };
-            let Some(guard) = per_ip.admit(peer.ip(), limits.max_connections_per_ip) else {
-                state.metrics.connections_refused.inc();
-                tracing::debug!(%peer, "refusing a connection: too many from this address");
-                continue;
-            };
-            let _ = stream.set_nodelay(true);
             let service = TowerToHyperService::new(
                 app.clone()
                     .map_request(|request: Request<Incoming>| request.map(Body::new)),
@@ -156,15 +112,13 @@ pub fn server(
                 .timer(TokioTimer::new())
                 .header_read_timeout(limits.header_read_timeout);
             let connection = builder
-                .serve_connection_with_upgrades(TokioIo::new(stream), service)
+                .serve_connection_with_upgrades(TokioIo::new(conn), service)
                 .into_owned();
             let connection = graceful.watch(connection);
-            tokio::spawn(async move {
-                let _ = connection.await;
-                drop(guard);
-            });
+            tokio::spawn(connection);
         }
-        drop(listener);
+        // Closes the listening socket.
+        drop(connections);
         graceful.shutdown().await;
         Ok(())
     }
@@ -177,6 +131,7 @@ pub fn app(state: AppState, cors: CorsLayer) -> Router {
             get(ws::track).with_state(ws::WsState {
                 store: state.store.clone(),
                 config: state.ws.clone(),
+                api_keys: state.api_keys.clone(),
             }),
         )
         .route("/v1/model", get(model))
@@ -226,6 +181,9 @@ async fn readyz(State(app): State<AppState>) -> impl IntoResponse {
     }
 }
 
-async fn model(State(app): State<AppState>) -> Json<ModelInfo> {
-    Json((*app.model_info).clone())
+async fn model(State(app): State<AppState>, headers: HeaderMap) -> axum::response::Response {
+    if let Err(refused) = ws::authenticate(app.api_keys.as_deref(), &headers) {
+        return refused;
+    }
+    Json((*app.model_info).clone()).into_response()
 }

@@ -30,6 +30,15 @@ impl Reason {
     }
 }
 
+/// Why a connection was closed before it was served.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct ConnectionRefusal {
+    /// "grpc" or "http".
+    pub port: &'static str,
+    /// "too_many_from_address", "tls_handshake_failed" or "tls_handshake_timeout".
+    pub reason: &'static str,
+}
+
 /// Every metric the service updates; cheap to share (`Arc`), all updates are atomic.
 pub struct Metrics {
     registry: Registry,
@@ -51,8 +60,8 @@ pub struct Metrics {
     pub model_cpu_seconds: Counter<f64, AtomicU64>,
     pub latency_seconds: Histogram,
     pub session_tick_rate_hz: Histogram,
-    /// HTTP connections closed at accept: too many from one address.
-    pub connections_refused: Counter,
+    /// Connections closed before they were served, by port and reason.
+    pub connections_refused: Family<ConnectionRefusal, Counter>,
     /// Model calls that panicked (their sessions were closed, the worker went on).
     pub worker_panics: Counter,
 }
@@ -102,7 +111,7 @@ impl Metrics {
             registry: Registry::default(),
             sessions_live: Gauge::default(),
             sessions_opened: Counter::default(),
-            connections_refused: Counter::default(),
+            connections_refused: Family::default(),
             worker_panics: Counter::default(),
             sessions_refused: Family::default(),
             sessions_closed: Family::default(),
@@ -135,7 +144,8 @@ impl Metrics {
         );
         registry.register(
             "hmdposer_connections_refused",
-            "HTTP connections closed at accept (too many from one address)",
+            "Connections closed before they were served: too many from one address, or a failed or \
+             slow TLS handshake",
             m.connections_refused.clone(),
         );
         registry.register(

@@ -3,6 +3,7 @@
 //! batches ready ticks of all sessions into model calls on worker threads. All async code of
 //! the crate lives here and in `client`.
 
+pub mod auth;
 pub mod batcher;
 pub mod config;
 // The thread and process CPU clocks are libc calls.
@@ -10,11 +11,13 @@ pub mod config;
 pub mod cpu;
 pub mod grpc;
 pub mod http;
+pub mod listener;
 pub mod metrics;
 pub mod rate;
 pub mod relay;
 pub mod session_id;
 pub mod store;
+pub mod tls;
 pub mod worker;
 pub mod ws;
 
@@ -115,6 +118,8 @@ pub enum ServeError {
     Cors(#[from] http::BadOrigin),
     #[error(transparent)]
     Open(#[from] OpenError),
+    #[error(transparent)]
+    Tls(#[from] tls::TlsError),
     #[error("binding {addr}: {source}")]
     Bind {
         addr: std::net::SocketAddr,
@@ -152,8 +157,21 @@ pub async fn serve(args: ServeArgs) -> Result<(), ServeError> {
             .await
             .map_err(|source| ServeError::Bind { addr, source })
     };
-    let grpc = bind(args.grpc_addr).await?;
-    let http = bind(args.http_addr).await?;
+    let (grpc_addr, http_addr) = args.addresses()?;
+    match &config.api_keys {
+        Some(keys) => info!(tenants = keys.len(), "clients authenticate with API keys"),
+        None if grpc_addr.ip().is_loopback() && http_addr.ip().is_loopback() => {
+            info!("no authentication: serving loopback only")
+        }
+        None => warn!(
+            %grpc_addr,
+            %http_addr,
+            "NO AUTHENTICATION: anyone who reaches these addresses can open sessions \
+             (--allow-unauthenticated)"
+        ),
+    }
+    let grpc = bind(grpc_addr).await?;
+    let http = bind(http_addr).await?;
     run(config, grpc, http, shutdown_signal()).await
 }
 
@@ -181,12 +199,24 @@ pub async fn run(
     shutdown: impl Future<Output = ()> + Send,
 ) -> Result<(), ServeError> {
     let cors = http::cors(&config.cors_origins)?;
+    // Before the model loads: a wrong path should fail at once.
+    let tls = match &config.tls {
+        Some(tls) => Some((
+            Arc::new(tls::Tls::load(tls.files.clone(), tls::Alpn::Grpc)?),
+            Arc::new(tls::Tls::load(tls.files.clone(), tls::Alpn::Http)?),
+        )),
+        None => None,
+    };
     let ModelAndBody {
         model,
         body,
         body_label,
     } = load(&config).await?;
-    let model_info = Arc::new(ModelInfo::new(&model, &body, &body_label));
+    let mut model_info = ModelInfo::new(&model, &body, &body_label);
+    if config.api_keys.is_some() {
+        model_info.auth = "api-key".to_owned();
+    }
+    let model_info = Arc::new(model_info);
     info!(
         model = %model.dir().label(),
         hidden = model.hidden_size(),
@@ -210,25 +240,59 @@ pub async fn run(
     let stop_signal = |mut stopped: watch::Receiver<bool>| async move {
         let _ = stopped.wait_for(|stop| *stop).await;
     };
+    let admission = |port, max_per_ip, tls: Option<&Arc<tls::Tls>>| listener::Admission {
+        port,
+        max_per_ip,
+        tls: tls.cloned(),
+        handshake_timeout: config
+            .tls
+            .as_ref()
+            .map_or(std::time::Duration::ZERO, |t| t.handshake_timeout),
+        metrics: Arc::clone(&metrics),
+    };
     let grpc_addr = grpc.local_addr()?;
+    let grpc = listener::incoming(
+        grpc,
+        admission(
+            "grpc",
+            config.grpc.max_connections_per_ip,
+            tls.as_ref().map(|t| &t.0),
+        ),
+    );
+    let http_addr = http.local_addr()?;
+    let http = listener::incoming(
+        http,
+        admission(
+            "http",
+            config.http.max_connections_per_ip,
+            tls.as_ref().map(|t| &t.1),
+        ),
+    );
+    let _reload = tls.as_ref().map(|(grpc, http)| {
+        AbortOnDrop(tokio::spawn(tls::watch(vec![
+            Arc::clone(grpc),
+            Arc::clone(http),
+        ])))
+    });
     let grpc_server = grpc::server(
         grpc::TrackerService::new(
             store.clone(),
             Arc::clone(&model_info),
             Arc::clone(&readiness),
             config.start_timeout,
+            config.api_keys.clone(),
         ),
         grpc,
         &config.grpc,
         stop_signal(stopped.clone()),
     )?;
-    let http_addr = http.local_addr()?;
     let http_server = http::server(
         http::AppState {
             store: store.clone(),
             metrics,
             readiness: Arc::clone(&readiness),
             model_info,
+            api_keys: config.api_keys.clone(),
             ws: ws::WsConfig {
                 ping: config.ws_ping,
                 start_timeout: config.start_timeout,
@@ -243,7 +307,7 @@ pub async fn run(
     );
     let mut grpc_task = tokio::spawn(grpc_server);
     let mut http_task = tokio::spawn(http_server);
-    info!(%grpc_addr, %http_addr, "serving");
+    info!(%grpc_addr, %http_addr, tls = tls.is_some(), "serving");
 
     tokio::select! {
         _ = shutdown => info!("shutting down: draining sessions"),
@@ -283,6 +347,15 @@ pub async fn run(
         finish(store_task, patience)
     );
     Ok(())
+}
+
+/// Ends a background task when the server it belongs to returns (tests run many in a process).
+struct AbortOnDrop(tokio::task::JoinHandle<()>);
+
+impl Drop for AbortOnDrop {
+    fn drop(&mut self) {
+        self.0.abort();
+    }
 }
 
 /// What the servers get to close their connections when the drain used all its time.

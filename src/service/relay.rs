@@ -14,6 +14,7 @@ use tonic::{Status, Streaming};
 use crate::protocol::error::ServiceError;
 use crate::protocol::proto as pb;
 use crate::protocol::{self, Closing, Inbound, Outbound};
+use crate::service::auth::Tenant;
 use crate::service::store::{
     Outlet, RelayMessage, RelayOutlet, RelayQueue, RelayReceiver, SessionId, StoreHandle,
     Undeliverable,
@@ -93,6 +94,7 @@ impl Drop for RelayGuard {
 pub fn serve(
     store: StoreHandle,
     readiness: Arc<Readiness>,
+    tenant: Option<Arc<Tenant>>,
     inbound: Streaming<pb::RelayClientMessage>,
 ) -> RelayStream {
     let (queue, outbound) = RelayQueue::new();
@@ -107,6 +109,7 @@ pub fn serve(
         queue: queue.clone(),
         channels,
         aborted: Arc::clone(&aborted),
+        tenant,
     };
     tokio::spawn(reader.run(inbound, readiness));
     Box::pin(relay_stream(outbound, guard, aborted))
@@ -120,6 +123,8 @@ struct Reader {
     /// Told when the reader gives up on the client: the response stream then ends at once,
     /// dropping what it still queues, instead of holding it for a client that does not read.
     aborted: Arc<Abort>,
+    /// The stream's tenant: every channel's session is theirs.
+    tenant: Option<Arc<Tenant>>,
 }
 
 /// How a reader that gave up ends the response stream.
@@ -238,7 +243,7 @@ impl Reader {
             queue: self.queue.clone(),
             closed: Arc::clone(&closed),
         });
-        match self.store.open(params, outlet).await {
+        match self.store.open(self.tenant.clone(), params, outlet).await {
             Ok(session) => {
                 self.channels.insert(channel, Channel { session, closed });
                 Ok(())

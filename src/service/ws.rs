@@ -2,6 +2,7 @@
 //! frames or protobuf binary frames (the client's first message decides), with ping keepalive
 //! and close codes that say why a session ended.
 
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::extract::ws::{CloseFrame, Message, WebSocket, WebSocketUpgrade};
@@ -16,6 +17,7 @@ use crate::protocol::{
     close_code, close_reason, Closing, Encoded, Encoding, Inbound, Outbound, Payload, ServiceError,
     MAX_CLIENT_MESSAGE_BYTES,
 };
+use crate::service::auth::{self, ApiKeys, Tenant};
 use crate::service::store::{SessionGuard, StoreHandle, OUTBOUND_CAPACITY};
 
 type Sink = SplitSink<WebSocket, Message>;
@@ -25,6 +27,7 @@ type Sink = SplitSink<WebSocket, Message>;
 pub struct WsState {
     pub store: StoreHandle,
     pub config: WsConfig,
+    pub api_keys: Option<Arc<ApiKeys>>,
 }
 
 /// The WebSocket endpoint's knobs.
@@ -101,11 +104,41 @@ pub async fn track(
         )
             .into_response();
     }
-    // The socket buffers a message whole before handing it over: bound it as gRPC is.
+    let tenant = match authenticate(app.api_keys.as_deref(), &headers) {
+        Ok(tenant) => tenant,
+        Err(refused) => return refused,
+    };
+    // The socket buffers a message whole before handing it over: bound it as gRPC is. A
+    // browser that sent its key as a subprotocol is answered with ours.
     upgrade
+        .protocols([auth::SUBPROTOCOL])
         .max_message_size(MAX_CLIENT_MESSAGE_BYTES)
         .max_frame_size(MAX_CLIENT_MESSAGE_BYTES)
-        .on_upgrade(move |socket| serve_socket(socket, app))
+        .on_upgrade(move |socket| serve_socket(socket, app, tenant))
+}
+
+/// The tenant of an HTTP request (an `Authorization: Bearer` header, or for a WebSocket from a
+/// browser the subprotocol `hmdposer.bearer.KEY`), or the 401 to answer; None when the server
+/// does not authenticate.
+pub fn authenticate(
+    keys: Option<&ApiKeys>,
+    headers: &HeaderMap,
+) -> Result<Option<Arc<Tenant>>, Response> {
+    let Some(keys) = keys else {
+        return Ok(None);
+    };
+    let text = |name| headers.get(name).and_then(|v| v.to_str().ok());
+    let key = text(header::AUTHORIZATION)
+        .and_then(auth::bearer)
+        .or_else(|| text(header::SEC_WEBSOCKET_PROTOCOL).and_then(auth::bearer_subprotocol));
+    keys.tenant(key).map(Some).map_err(|refusal| {
+        (
+            StatusCode::UNAUTHORIZED,
+            [(header::WWW_AUTHENTICATE, "Bearer")],
+            format!("{refusal}\n"),
+        )
+            .into_response()
+    })
 }
 
 fn payload(message: &Message) -> Option<Payload<'_>> {
@@ -197,7 +230,7 @@ async fn close(mut sink: Sink, code: u16, reason: &str, patience: Duration) {
     let _ = tokio::time::timeout(patience, sink.send(Message::Close(Some(frame)))).await;
 }
 
-async fn serve_socket(socket: WebSocket, app: WsState) {
+async fn serve_socket(socket: WebSocket, app: WsState, tenant: Option<Arc<Tenant>>) {
     let (sink, mut stream) = socket.split();
     let config = &app.config;
     let silence = config.ping * 3;
@@ -224,7 +257,7 @@ async fn serve_socket(socket: WebSocket, app: WsState) {
         Err(error) => return refuse(sink, encoding, error, config.send_timeout).await,
     };
     let (out, outbound) = mpsc::channel(OUTBOUND_CAPACITY);
-    let id = match app.store.open(params, out).await {
+    let id = match app.store.open(tenant, params, out).await {
         Ok(id) => id,
         Err(error) => return refuse(sink, encoding, error, config.send_timeout).await,
     };

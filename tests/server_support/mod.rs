@@ -70,10 +70,13 @@ pub fn config(limits: Limits) -> Config {
             max_connections_per_ip: 256,
         },
         grpc: hmdposer::service::config::GrpcLimits {
+            max_connections_per_ip: 1024,
             max_streams: 256,
             keepalive: Duration::from_secs(20),
             max_connection_age: None,
         },
+        api_keys: None,
+        tls: None,
     }
 }
 
@@ -104,6 +107,13 @@ impl TestServer {
 
     /// A server of `config`, on loopback ports of its own.
     pub async fn start_config(config: Config) -> TestServer {
+        let server = TestServer::spawn(config).await;
+        server.wait_ready().await;
+        server
+    }
+
+    /// `start_config` without waiting for readiness (which the caller checks its own way).
+    pub async fn spawn(config: Config) -> TestServer {
         let grpc = TcpListener::bind("127.0.0.1:0").await.unwrap();
         let http = TcpListener::bind("127.0.0.1:0").await.unwrap();
         let (grpc_addr, http_addr) = (grpc.local_addr().unwrap(), http.local_addr().unwrap());
@@ -115,14 +125,12 @@ impl TestServer {
             .await
             .expect("server runs");
         });
-        let server = TestServer {
+        TestServer {
             grpc: grpc_addr,
             http: http_addr,
             stop: Some(stop),
             task,
-        };
-        server.wait_ready().await;
-        server
+        }
     }
 
     async fn wait_ready(&self) {

@@ -17,6 +17,7 @@ use crate::protocol::{
     describe_calibration, Accepted, Closing, NoticeKind, Outbound, PoseMessage, StartParams,
     Timings,
 };
+use crate::service::auth::Tenant;
 use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
 use crate::service::rate::{self, TokenBucket};
@@ -58,6 +59,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         queued_ticks: 0,
         draining: None,
         busy_since: vec![None; parts.limits.workers],
+        tenant_sessions: HashMap::new(),
         parts,
     };
     let task = tokio::spawn(store.run(commands, control, events));
@@ -92,6 +94,7 @@ struct Live {
     /// The client was told it is rate limited and frames are being dropped: one error per
     /// episode, or a flood of frames would become a flood of errors.
     rate_limited: bool,
+    tenant: Option<Arc<Tenant>>,
 }
 
 impl Live {
@@ -145,6 +148,8 @@ struct Store {
     draining: Option<Vec<oneshot::Sender<()>>>,
     /// When each worker's current model call was handed over (None: idle).
     busy_since: Vec<Option<Instant>>,
+    /// Open sessions per tenant name.
+    tenant_sessions: HashMap<String, usize>,
 }
 
 impl Store {
@@ -191,7 +196,12 @@ impl Store {
 
     fn on_command(&mut self, command: Command) {
         match command {
-            Command::Open { params, out, reply } => self.open(*params, out, reply),
+            Command::Open {
+                params,
+                out,
+                tenant,
+                reply,
+            } => self.open(*params, out, tenant, reply),
             Command::Frame {
                 id,
                 frame,
@@ -224,10 +234,17 @@ impl Store {
         }
     }
 
-    fn refusal(&self) -> Option<ServiceError> {
+    fn refusal(&self, tenant: Option<&Tenant>) -> Option<ServiceError> {
         let limits = &self.parts.limits;
+        let tenant_open = |t: &Tenant| self.tenant_sessions.get(&t.name).copied().unwrap_or(0);
         if self.draining.is_some() {
             Some(ServiceError::ShuttingDown)
+        } else if let Some(t) = tenant.filter(|t| tenant_open(t) >= t.max_sessions) {
+            Some(ServiceError::QuotaExceeded(format!(
+                "tenant {} has {} sessions open, its quota",
+                t.name,
+                tenant_open(t)
+            )))
         } else if self.failed_workers == limits.workers {
             Some(ServiceError::Internal("no model worker could start".into()))
         } else if self.sessions.len() >= limits.max_sessions {
@@ -249,9 +266,10 @@ impl Store {
         &mut self,
         params: StartParams,
         out: Outlet,
+        tenant: Option<Arc<Tenant>>,
         reply: oneshot::Sender<Result<SessionId, ServiceError>>,
     ) {
-        if let Some(refusal) = self.refusal() {
+        if let Some(refusal) = self.refusal(tenant.as_deref()) {
             self.parts
                 .metrics
                 .sessions_refused
@@ -266,7 +284,16 @@ impl Store {
             params.session_config(self.parts.limits.max_session_backlog),
             self.state_len,
         );
-        let span = tracing::info_span!("session", id = %id, client = %params.client_session_id);
+        let tenant_name = tenant.as_ref().map_or("", |t| t.name.as_str());
+        let span = tracing::info_span!(
+            "session",
+            id = %id,
+            client = %params.client_session_id,
+            tenant = tenant_name
+        );
+        if let Some(t) = &tenant {
+            *self.tenant_sessions.entry(t.name.clone()).or_insert(0) += 1;
+        }
         let params_rate = params.expected_input_rate_hz;
         let now = Instant::now();
         let accepted = Outbound::Accepted(Accepted {
@@ -299,6 +326,7 @@ impl Store {
                 now,
             ),
             rate_limited: false,
+            tenant,
         };
         live.span
             .in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
@@ -653,6 +681,14 @@ impl Store {
             return;
         };
         self.queued_ticks -= live.ready_at.len();
+        if let Some(tenant) = &live.tenant {
+            if let Some(open) = self.tenant_sessions.get_mut(&tenant.name) {
+                *open -= 1;
+                if *open == 0 {
+                    self.tenant_sessions.remove(&tenant.name);
+                }
+            }
+        }
         let metrics = &self.parts.metrics;
         metrics.queued_ticks.set(self.queued_ticks as i64);
         metrics.sessions_live.dec();

@@ -16,6 +16,7 @@ use crate::frame::Frame;
 use crate::model::Model;
 use crate::protocol::error::ServiceError;
 use crate::protocol::{Inbound, ModelInfo, StartParams};
+use crate::service::auth::Tenant;
 use crate::service::config::Limits;
 use crate::service::metrics::Metrics;
 use crate::service::Readiness;
@@ -33,6 +34,8 @@ pub enum Command {
     Open {
         params: Box<StartParams>,
         out: Outlet,
+        /// Whose session it is, when the server authenticates (its quota applies).
+        tenant: Option<Arc<Tenant>>,
         reply: oneshot::Sender<Result<SessionId, ServiceError>>,
     },
     Frame {
@@ -82,9 +85,11 @@ pub struct StoreHandle {
 }
 
 impl StoreHandle {
-    /// Opens a session; `Outbound::Accepted` is the first message on `out`.
+    /// Opens a session of `tenant` (None: the server does not authenticate);
+    /// `Outbound::Accepted` is the first message on `out`.
     pub async fn open(
         &self,
+        tenant: Option<Arc<Tenant>>,
         params: StartParams,
         out: impl Into<Outlet>,
     ) -> Result<SessionId, ServiceError> {
@@ -95,6 +100,7 @@ impl StoreHandle {
             .send(Command::Open {
                 params: Box::new(params),
                 out,
+                tenant,
                 reply,
             })
             .await
