@@ -32,7 +32,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Run the streaming pose service (gRPC + WebSocket + metrics).
-    Serve(hmdposer::service::ServeArgs),
+    Serve(Box<hmdposer::service::ServeArgs>),
     /// Stream a recording or a demo motion to a server and print the poses.
     Client(hmdposer::client::ClientArgs),
     /// Replay features or a recorded session offline through the serving path.
@@ -117,7 +117,7 @@ struct EvalArgs {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
-        Command::Serve(args) => Ok(runtime()?.block_on(hmdposer::service::serve(args))?),
+        Command::Serve(args) => Ok(runtime()?.block_on(hmdposer::service::serve(*args))?),
         Command::Client(args) => {
             runtime()?.block_on(hmdposer::client::run(args))?;
             Ok(())

@@ -10,7 +10,7 @@ use hmdposer::client::transport::{self, http_get, Received};
 use hmdposer::protocol::{
     self, proto as pb, Encoding, Inbound, JsonClientMessage, JsonServerMessage,
 };
-use hmdposer::service::auth::{self, ApiKeys};
+use hmdposer::service::auth::{self, ApiKeys, Authenticator};
 use tokio_tungstenite::tungstenite::client::IntoClientRequest;
 use tokio_tungstenite::tungstenite::{Error as WsError, Message};
 
@@ -19,7 +19,8 @@ use crate::server_support::*;
 async fn server_with_tenant(max_sessions: usize) -> (TestServer, String) {
     let (key, tenant) = auth::new_key("room-7", max_sessions).unwrap();
     let mut config = config(limits());
-    config.api_keys = Some(Arc::new(ApiKeys::new(vec![tenant]).unwrap()));
+    let keys = ApiKeys::new(vec![tenant]).unwrap();
+    config.auth = Some(Arc::new(Authenticator::new(Some(keys), None).unwrap()));
     (TestServer::start_config(config).await, key)
 }
 

@@ -164,7 +164,7 @@ pub struct ModelInfo {
     pub runtime: String,
     /// `DeviceProfile` names, likewise strings.
     pub device_profiles: Vec<String>,
-    /// How clients authenticate: "api-key" or "none".
+    /// How clients authenticate: "none", or "+"-joined in this order "api-key", "jwt", "mtls".
     pub auth: String,
 }
 

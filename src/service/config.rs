@@ -6,6 +6,8 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use crate::cli::ModelArgs;
+use crate::service::auth::jwt::JwtKeys;
+use crate::service::auth::{ApiKeys, Authenticator, JwtConfig, JwtVerifier};
 use crate::service::rate;
 
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
@@ -26,6 +28,29 @@ pub struct ServeArgs {
     /// and the server binds loopback only unless --allow-unauthenticated.
     #[arg(long, env = "HMDPOSER_API_KEYS")]
     pub api_keys: Option<std::path::PathBuf>,
+
+    /// Accept JWTs your backend signs, verified with this key: a PEM public key (RSA: RS/PS,
+    /// EC: ES256/ES384, Ed25519: EdDSA) or a JWKS file ({"keys": [...]}, picked by `kid`).
+    /// Tokens need `exp`, `aud` (--jwt-audience) and `sub`; `tenant` (default: `sub`) names
+    /// the quota, `max_sessions` sets it.
+    #[arg(long, env = "HMDPOSER_JWT_KEY", conflicts_with = "jwt_secret")]
+    pub jwt_key: Option<PathBuf>,
+
+    /// Accept HS256 JWTs signed with the secret in this file (at least 32 bytes).
+    #[arg(long, env = "HMDPOSER_JWT_SECRET")]
+    pub jwt_secret: Option<PathBuf>,
+
+    /// The `aud` claim every JWT must carry.
+    #[arg(long, env = "HMDPOSER_JWT_AUDIENCE", default_value = "hmdposer")]
+    pub jwt_audience: String,
+
+    /// The `iss` claim every JWT must carry. Default: any issuer.
+    #[arg(long, env = "HMDPOSER_JWT_ISSUER")]
+    pub jwt_issuer: Option<String>,
+
+    /// Session quota of a JWT tenant whose token has no `max_sessions` claim.
+    #[arg(long, env = "HMDPOSER_JWT_MAX_SESSIONS", default_value_t = 16)]
+    pub jwt_max_sessions: usize,
 
     /// Serve non-loopback addresses without authentication (behind an authenticating proxy).
     #[arg(long, env = "HMDPOSER_ALLOW_UNAUTHENTICATED")]
@@ -182,8 +207,8 @@ pub struct Config {
     pub ws_send_timeout: Duration,
     pub http: crate::service::http::HttpLimits,
     pub grpc: GrpcLimits,
-    /// The tenants' API keys; None: no authentication.
-    pub api_keys: Option<std::sync::Arc<crate::service::auth::ApiKeys>>,
+    /// API keys and JWT verification; None: no authentication.
+    pub auth: Option<std::sync::Arc<Authenticator>>,
     /// TLS on both ports; None: plaintext.
     pub tls: Option<TlsConfig>,
 }
@@ -235,7 +260,7 @@ pub enum ConfigError {
     #[error("--{flag}: {message}")]
     Invalid { flag: &'static str, message: String },
     #[error(transparent)]
-    ApiKeys(#[from] crate::service::auth::AuthError),
+    Auth(#[from] crate::service::auth::AuthError),
     #[error(
         "--{flag} {addr} is not a loopback address and nothing authenticates clients: give \
          --api-keys FILE, or --allow-unauthenticated behind an authenticating proxy"
@@ -283,8 +308,11 @@ impl ServeArgs {
     /// The addresses to bind (gRPC, HTTP). Secure by default, like Redis's protected mode:
     /// with nothing authenticating clients, only loopback unless explicitly allowed.
     pub fn addresses(&self) -> Result<(SocketAddr, SocketAddr), ConfigError> {
-        let open =
-            self.api_keys.is_some() || self.tls_client_ca.is_some() || self.allow_unauthenticated;
+        let open = self.api_keys.is_some()
+            || self.jwt_key.is_some()
+            || self.jwt_secret.is_some()
+            || self.tls_client_ca.is_some()
+            || self.allow_unauthenticated;
         let host: std::net::IpAddr = if open {
             std::net::Ipv4Addr::UNSPECIFIED.into()
         } else {
@@ -357,12 +385,7 @@ impl ServeArgs {
                     .map(|s| duration("grpc-max-connection-age-s", s, 1.0))
                     .transpose()?,
             },
-            api_keys: match &self.api_keys {
-                Some(path) => Some(std::sync::Arc::new(crate::service::auth::ApiKeys::load(
-                    path,
-                )?)),
-                None => None,
-            },
+            auth: self.authenticator()?.map(std::sync::Arc::new),
             tls: match (&self.tls_cert, &self.tls_key) {
                 (Some(cert), Some(key)) => Some(TlsConfig {
                     files: crate::service::tls::TlsFiles {
@@ -379,6 +402,29 @@ impl ServeArgs {
                 _ => None,
             },
         })
+    }
+}
+
+impl ServeArgs {
+    /// Reads the API key file and the JWT keys; None when neither is given.
+    fn authenticator(&self) -> Result<Option<Authenticator>, ConfigError> {
+        let keys = self.api_keys.as_deref().map(ApiKeys::load).transpose()?;
+        let jwt_keys = match (&self.jwt_key, &self.jwt_secret) {
+            (Some(path), _) => Some(JwtKeys::Public(path.clone())),
+            (None, Some(path)) => Some(JwtKeys::Secret(path.clone())),
+            (None, None) => None,
+        };
+        let jwt = jwt_keys
+            .map(|keys| {
+                JwtVerifier::load(&JwtConfig {
+                    keys,
+                    audience: self.jwt_audience.clone(),
+                    issuer: self.jwt_issuer.clone(),
+                    default_max_sessions: self.jwt_max_sessions,
+                })
+            })
+            .transpose()?;
+        Ok(Authenticator::new(keys, jwt))
     }
 }
 
@@ -441,7 +487,7 @@ mod tests {
     fn every_default_is_valid() {
         let config = args(&[]).to_config().unwrap();
         assert_eq!(config.start_timeout, Duration::from_secs(10));
-        assert!(config.api_keys.is_none());
+        assert!(config.auth.is_none());
         assert_eq!(config.limits.max_tick_rate, rate::DEFAULT_MAX_TICK_RATE);
     }
 }

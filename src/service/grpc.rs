@@ -29,7 +29,7 @@ mod stub {
 
 /// Client messages of a `Track` stream as read.
 type TrackInbound = Streaming<Lenient<pb::ClientMessage>>;
-use crate::service::auth::{self, ApiKeys, Tenant};
+use crate::service::auth::{self, Authenticator, Tenant};
 use crate::service::config::GrpcLimits;
 use crate::service::listener::Conn;
 use crate::service::relay;
@@ -100,7 +100,7 @@ pub struct TrackerService {
     readiness: Arc<Readiness>,
     /// Longest a `Track` stream may take to send `start`.
     start_timeout: Duration,
-    api_keys: Option<Arc<ApiKeys>>,
+    auth: Option<Arc<Authenticator>>,
 }
 
 impl TrackerService {
@@ -109,21 +109,21 @@ impl TrackerService {
         model_info: Arc<ModelInfo>,
         readiness: Arc<Readiness>,
         start_timeout: Duration,
-        api_keys: Option<Arc<ApiKeys>>,
+        auth: Option<Arc<Authenticator>>,
     ) -> Self {
         TrackerService {
             store,
             model_info,
             readiness,
             start_timeout,
-            api_keys,
+            auth,
         }
     }
 
-    /// The caller's tenant from `authorization: Bearer KEY`, before any session work; None
+    /// The caller's tenant from `authorization: Bearer TOKEN`, before any session work; None
     /// when the server does not authenticate.
     fn tenant<T>(&self, request: &Request<T>) -> Result<Option<Arc<Tenant>>, Status> {
-        let Some(keys) = &self.api_keys else {
+        let Some(auth) = &self.auth else {
             return Ok(None);
         };
         let key = request
@@ -131,7 +131,7 @@ impl TrackerService {
             .get("authorization")
             .and_then(|v| v.to_str().ok())
             .and_then(auth::bearer);
-        keys.tenant(key)
+        auth.tenant(key)
             .map(Some)
             .map_err(|refusal| Status::unauthenticated(refusal.to_string()))
     }

@@ -26,7 +26,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use tokio_stream::StreamExt;
 
 use crate::protocol::ModelInfo;
-use crate::service::auth::ApiKeys;
+use crate::service::auth::Authenticator;
 use crate::service::listener::Conn;
 use crate::service::metrics::Metrics;
 use crate::service::store::StoreHandle;
@@ -40,7 +40,7 @@ pub struct AppState {
     pub readiness: Arc<Readiness>,
     pub model_info: Arc<ModelInfo>,
     pub ws: ws::WsConfig,
-    pub api_keys: Option<Arc<ApiKeys>>,
+    pub auth: Option<Arc<Authenticator>>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -131,7 +131,7 @@ pub fn app(state: AppState, cors: CorsLayer) -> Router {
             get(ws::track).with_state(ws::WsState {
                 store: state.store.clone(),
                 config: state.ws.clone(),
-                api_keys: state.api_keys.clone(),
+                auth: state.auth.clone(),
             }),
         )
         .route("/v1/model", get(model))
@@ -182,7 +182,7 @@ async fn readyz(State(app): State<AppState>) -> impl IntoResponse {
 }
 
 async fn model(State(app): State<AppState>, headers: HeaderMap) -> axum::response::Response {
-    if let Err(refused) = ws::authenticate(app.api_keys.as_deref(), &headers) {
+    if let Err(refused) = ws::authenticate(app.auth.as_deref(), &headers) {
         return refused;
     }
     Json((*app.model_info).clone()).into_response()

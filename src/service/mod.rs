@@ -158,8 +158,19 @@ pub async fn serve(args: ServeArgs) -> Result<(), ServeError> {
             .map_err(|source| ServeError::Bind { addr, source })
     };
     let (grpc_addr, http_addr) = args.addresses()?;
-    match &config.api_keys {
-        Some(keys) => info!(tenants = keys.len(), "clients authenticate with API keys"),
+    match &config.auth {
+        Some(auth) => info!(
+            methods = %auth.methods(),
+            key_tenants = auth.key_tenants(),
+            "clients authenticate"
+        ),
+        None if config
+            .tls
+            .as_ref()
+            .is_some_and(|t| t.files.client_ca.is_some()) =>
+        {
+            info!("clients authenticate with certificates (mutual TLS)")
+        }
         None if grpc_addr.ip().is_loopback() && http_addr.ip().is_loopback() => {
             info!("no authentication: serving loopback only")
         }
@@ -213,9 +224,17 @@ pub async fn run(
         body_label,
     } = load(&config).await?;
     let mut model_info = ModelInfo::new(&model, &body, &body_label);
-    if config.api_keys.is_some() {
-        model_info.auth = "api-key".to_owned();
-    }
+    let mtls = config
+        .tls
+        .as_ref()
+        .is_some_and(|t| t.files.client_ca.is_some());
+    let methods = config.auth.as_ref().map(|a| a.methods());
+    model_info.auth = match (methods, mtls) {
+        (Some(methods), true) => format!("{methods}+mtls"),
+        (Some(methods), false) => methods,
+        (None, true) => "mtls".to_owned(),
+        (None, false) => "none".to_owned(),
+    };
     let model_info = Arc::new(model_info);
     info!(
         model = %model.dir().label(),
@@ -280,7 +299,7 @@ pub async fn run(
             Arc::clone(&model_info),
             Arc::clone(&readiness),
             config.start_timeout,
-            config.api_keys.clone(),
+            config.auth.clone(),
         ),
         grpc,
         &config.grpc,
@@ -292,7 +311,7 @@ pub async fn run(
             metrics,
             readiness: Arc::clone(&readiness),
             model_info,
-            api_keys: config.api_keys.clone(),
+            auth: config.auth.clone(),
             ws: ws::WsConfig {
                 ping: config.ws_ping,
                 start_timeout: config.start_timeout,

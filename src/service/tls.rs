@@ -134,7 +134,11 @@ pub async fn watch(ports: Vec<Arc<Tls>>) {
         };
         for port in &ports {
             match port.reload(force) {
-                Ok(true) => tracing::info!(cert = %port.files.cert.display(), "TLS reloaded"),
+                Ok(true) => tracing::info!(
+                    cert = %port.files.cert.display(),
+                    alpn = ?port.alpn,
+                    "TLS reloaded"
+                ),
                 Ok(false) => {}
                 Err(error) => {
                     tracing::error!(%error, "TLS reload failed; the previous certificate stays")

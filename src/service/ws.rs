@@ -17,7 +17,7 @@ use crate::protocol::{
     close_code, close_reason, Closing, Encoded, Encoding, Inbound, Outbound, Payload, ServiceError,
     MAX_CLIENT_MESSAGE_BYTES,
 };
-use crate::service::auth::{self, ApiKeys, Tenant};
+use crate::service::auth::{self, Authenticator, Tenant};
 use crate::service::store::{SessionGuard, StoreHandle, OUTBOUND_CAPACITY};
 
 type Sink = SplitSink<WebSocket, Message>;
@@ -27,7 +27,7 @@ type Sink = SplitSink<WebSocket, Message>;
 pub struct WsState {
     pub store: StoreHandle,
     pub config: WsConfig,
-    pub api_keys: Option<Arc<ApiKeys>>,
+    pub auth: Option<Arc<Authenticator>>,
 }
 
 /// The WebSocket endpoint's knobs.
@@ -104,7 +104,7 @@ pub async fn track(
         )
             .into_response();
     }
-    let tenant = match authenticate(app.api_keys.as_deref(), &headers) {
+    let tenant = match authenticate(app.auth.as_deref(), &headers) {
         Ok(tenant) => tenant,
         Err(refused) => return refused,
     };
@@ -121,17 +121,17 @@ pub async fn track(
 /// browser the subprotocol `hmdposer.bearer.KEY`), or the 401 to answer; None when the server
 /// does not authenticate.
 pub fn authenticate(
-    keys: Option<&ApiKeys>,
+    auth: Option<&Authenticator>,
     headers: &HeaderMap,
 ) -> Result<Option<Arc<Tenant>>, Response> {
-    let Some(keys) = keys else {
+    let Some(auth) = auth else {
         return Ok(None);
     };
     let text = |name| headers.get(name).and_then(|v| v.to_str().ok());
     let key = text(header::AUTHORIZATION)
         .and_then(auth::bearer)
         .or_else(|| text(header::SEC_WEBSOCKET_PROTOCOL).and_then(auth::bearer_subprotocol));
-    keys.tenant(key).map(Some).map_err(|refusal| {
+    auth.tenant(key).map(Some).map_err(|refusal| {
         (
             StatusCode::UNAUTHORIZED,
             [(header::WWW_AUTHENTICATE, "Bearer")],

@@ -75,7 +75,7 @@ pub fn config(limits: Limits) -> Config {
             keepalive: Duration::from_secs(20),
             max_connection_age: None,
         },
-        api_keys: None,
+        auth: None,
         tls: None,
     }
 }

@@ -1,7 +1,5 @@
-//! Who may open sessions: API keys of tenants, from a file the operator keeps (`--api-keys`).
-//! The file holds only SHA-256 hashes of the keys; a key is never logged or echoed. Clients send
-//! `authorization: Bearer KEY` (gRPC metadata, WebSocket header) or, from a browser, which
-//! cannot set headers on a WebSocket, the subprotocol `hmdposer.bearer.KEY`.
+//! API keys of tenants, from a file the operator keeps (`--api-keys`). The file holds only
+//! SHA-256 hashes of the keys; a key is never logged or echoed.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -10,18 +8,16 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-/// The subprotocol a browser offers with its key, and the one the server then selects.
-pub const BEARER_SUBPROTOCOL_PREFIX: &str = "hmdposer.bearer.";
-pub const SUBPROTOCOL: &str = "hmdposer.v1";
+use super::{AuthError, Tenant};
 
 /// Longest key accepted (and hashed): a bound on what an unauthenticated client makes the
 /// server do.
 const MAX_KEY_BYTES: usize = 256;
 
-/// One tenant: a name for logs and metrics, and its quota.
+/// One entry of the file: a tenant and the hash of its key.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Tenant {
+pub struct KeyEntry {
     pub name: String,
     /// SHA-256 of the key, hex (`hmdposer api-key` prints it with a new key).
     pub key_sha256: String,
@@ -32,36 +28,7 @@ pub struct Tenant {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct KeysFile {
-    tenants: Vec<Tenant>,
-}
-
-#[derive(Debug, thiserror::Error)]
-pub enum AuthError {
-    #[error("{path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{path}: not an API key file ({{\"tenants\": [{{\"name\", \"key_sha256\", \"max_sessions\"}}]}}): {source}")]
-    Parse {
-        path: String,
-        source: serde_json::Error,
-    },
-    #[error("{path}: tenant {tenant:?}: {problem}")]
-    Tenant {
-        path: String,
-        tenant: String,
-        problem: String,
-    },
-}
-
-/// Why a request was not let in (the client is told only that, never what it sent).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-pub enum Refusal {
-    #[error("no API key: send `authorization: Bearer KEY`")]
-    Missing,
-    #[error("unknown API key")]
-    Unknown,
+    tenants: Vec<KeyEntry>,
 }
 
 /// The API keys in force, by hash.
@@ -87,7 +54,7 @@ impl ApiKeys {
             path: label.clone(),
             source,
         })?;
-        let file: KeysFile = serde_json::from_str(&text).map_err(|source| AuthError::Parse {
+        let file: KeysFile = serde_json::from_str(&text).map_err(|source| AuthError::KeysFile {
             path: label.clone(),
             source,
         })?;
@@ -99,10 +66,10 @@ impl ApiKeys {
     }
 
     /// From tenants already read; Err names the tenant and the problem.
-    pub fn new(tenants: Vec<Tenant>) -> Result<ApiKeys, (String, String)> {
+    pub fn new(entries: Vec<KeyEntry>) -> Result<ApiKeys, (String, String)> {
         let mut keys = ApiKeys::default();
         let mut names = std::collections::HashSet::new();
-        for tenant in tenants {
+        for tenant in entries {
             let bad = |problem: &str| Err((tenant.name.clone(), problem.to_owned()));
             let hash = match parse_hash(&tenant.key_sha256) {
                 Some(hash) => hash,
@@ -114,11 +81,11 @@ impl ApiKeys {
             if tenant.name.is_empty() || !names.insert(tenant.name.clone()) {
                 return bad("names must be non-empty and unique");
             }
-            if keys
-                .by_hash
-                .insert(hash, Arc::new(tenant.clone()))
-                .is_some()
-            {
+            let who = Tenant {
+                name: tenant.name.clone(),
+                max_sessions: tenant.max_sessions,
+            };
+            if keys.by_hash.insert(hash, Arc::new(who)).is_some() {
                 return bad("another tenant has the same key");
             }
         }
@@ -134,15 +101,11 @@ impl ApiKeys {
     }
 
     /// The tenant of `key`, if it is one of ours.
-    pub fn tenant(&self, key: Option<&str>) -> Result<Arc<Tenant>, Refusal> {
-        let key = key.ok_or(Refusal::Missing)?;
+    pub fn tenant(&self, key: &str) -> Option<Arc<Tenant>> {
         if key.len() > MAX_KEY_BYTES {
-            return Err(Refusal::Unknown);
+            return None;
         }
-        self.by_hash
-            .get(&sha256(key))
-            .cloned()
-            .ok_or(Refusal::Unknown)
+        self.by_hash.get(&sha256(key)).cloned()
     }
 }
 
@@ -157,40 +120,26 @@ fn parse_hash(hex_digits: &str) -> Option<[u8; 32]> {
     Some(out)
 }
 
-/// The key of an `authorization` header value (`Bearer KEY`, case-insensitive scheme).
-pub fn bearer(value: &str) -> Option<&str> {
-    let (scheme, key) = value.trim().split_once(' ')?;
-    scheme.eq_ignore_ascii_case("bearer").then(|| key.trim())
-}
-
-/// The key a browser offers among its WebSocket subprotocols (`Sec-WebSocket-Protocol`).
-pub fn bearer_subprotocol(protocols: &str) -> Option<&str> {
-    protocols
-        .split(',')
-        .map(str::trim)
-        .find_map(|p| p.strip_prefix(BEARER_SUBPROTOCOL_PREFIX))
-}
-
 /// A new random key (32 bytes from the OS, hex) and its tenant entry.
-pub fn new_key(name: &str, max_sessions: usize) -> std::io::Result<(String, Tenant)> {
+pub fn new_key(name: &str, max_sessions: usize) -> std::io::Result<(String, KeyEntry)> {
     use std::io::Read;
     let mut bytes = [0u8; 32];
     std::fs::File::open("/dev/urandom")?.read_exact(&mut bytes)?;
     let key = format!("hmdp_{}", hex(&bytes));
-    let tenant = Tenant {
+    let entry = KeyEntry {
         name: name.to_owned(),
         key_sha256: hex(&sha256(&key)),
         max_sessions,
     };
-    Ok((key, tenant))
+    Ok((key, entry))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn tenant(name: &str, key: &str, max_sessions: usize) -> Tenant {
-        Tenant {
+    fn tenant(name: &str, key: &str, max_sessions: usize) -> KeyEntry {
+        KeyEntry {
             name: name.into(),
             key_sha256: hex(&sha256(key)),
             max_sessions,
@@ -200,13 +149,9 @@ mod tests {
     #[test]
     fn keys_are_found_by_their_hash_only() {
         let keys = ApiKeys::new(vec![tenant("a", "key-a", 3), tenant("b", "key-b", 1)]).unwrap();
-        assert_eq!(keys.tenant(Some("key-b")).unwrap().name, "b");
-        assert_eq!(keys.tenant(Some("key-c")), Err(Refusal::Unknown));
-        assert_eq!(keys.tenant(None), Err(Refusal::Missing));
-        assert_eq!(
-            keys.tenant(Some(&"k".repeat(10_000))),
-            Err(Refusal::Unknown)
-        );
+        assert_eq!(keys.tenant("key-b").unwrap().name, "b");
+        assert_eq!(keys.tenant("key-c"), None);
+        assert_eq!(keys.tenant(&"k".repeat(10_000)), None);
     }
 
     #[test]
@@ -216,7 +161,7 @@ mod tests {
             (vec![tenant("a", "k", 1), tenant("a", "j", 1)], "unique"),
             (vec![tenant("a", "k", 1), tenant("b", "k", 1)], "same key"),
             (
-                vec![Tenant {
+                vec![KeyEntry {
                     key_sha256: "abc".into(),
                     ..tenant("a", "k", 1)
                 }],
@@ -229,22 +174,10 @@ mod tests {
     }
 
     #[test]
-    fn tokens_come_from_headers_and_subprotocols() {
-        assert_eq!(bearer("Bearer abc"), Some("abc"));
-        assert_eq!(bearer("bearer  abc "), Some("abc"));
-        assert_eq!(bearer("Basic abc"), None);
-        assert_eq!(
-            bearer_subprotocol("hmdposer.v1, hmdposer.bearer.xyz"),
-            Some("xyz")
-        );
-        assert_eq!(bearer_subprotocol("hmdposer.v1"), None);
-    }
-
-    #[test]
     fn a_new_key_matches_its_entry() {
         let (key, entry) = new_key("room", 8).unwrap();
         let keys = ApiKeys::new(vec![entry]).unwrap();
-        assert_eq!(keys.tenant(Some(&key)).unwrap().name, "room");
+        assert_eq!(keys.tenant(&key).unwrap().name, "room");
         assert!(key.starts_with("hmdp_") && key.len() == 5 + 64);
     }
 }
