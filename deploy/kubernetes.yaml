@@ -16,7 +16,7 @@ spec:
       labels: {app: hmdposer}
       annotations:
         prometheus.io/scrape: "true"
-        prometheus.io/port: "8080"
+        prometheus.io/port: "9090"
         prometheus.io/path: /metrics
     spec:
       # Above preStop + --drain-timeout-s: SIGTERM sends every session a draining notice,
@@ -33,7 +33,10 @@ spec:
               sleep: {seconds: 3}
           env:
             # Tenants and their quotas (docs/api.md); without them the server binds loopback only.
+            # The Secret's file is reread when the kubelet updates it.
             - {name: HMDPOSER_API_KEYS, value: /etc/hmdposer/keys.json}
+            # Metrics and probes on a port the Service does not expose.
+            - {name: HMDPOSER_ADMIN_ADDR, value: "0.0.0.0:9090"}
             # Below the default model's lowest measured knee on 2 cores (docs/performance.md).
             - {name: HMDPOSER_MAX_SESSIONS, value: "192"}
             # One model worker per core the pod may use.
@@ -43,18 +46,19 @@ spec:
           ports:
             - {name: grpc, containerPort: 50051}
             - {name: http, containerPort: 8080}
+            - {name: admin, containerPort: 9090}
           resources:
             requests: {cpu: "2", memory: 512Mi}
             limits: {cpu: "2", memory: 1Gi}
           # Ready only after every model worker optimised its plans and stepped the model.
           readinessProbe:
-            httpGet: {path: /readyz, port: http}
+            httpGet: {path: /readyz, port: admin}
             periodSeconds: 2
           livenessProbe:
-            httpGet: {path: /healthz, port: http}
+            httpGet: {path: /healthz, port: admin}
             periodSeconds: 10
           startupProbe:
-            httpGet: {path: /healthz, port: http}
+            httpGet: {path: /healthz, port: admin}
             failureThreshold: 30
             periodSeconds: 2
       volumes:

@@ -169,3 +169,43 @@ async fn a_tenant_is_held_to_its_quota() {
     ));
     server.stop().await;
 }
+
+/// With an admin port, `/metrics` leaves the public HTTP port; the probes answer on both, and
+/// the admin port serves no sessions.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_admin_port_takes_metrics_off_the_public_one() {
+    use hmdposer::service::{run_on, Listeners};
+    use tokio::net::TcpListener;
+    let bind = || async { TcpListener::bind("127.0.0.1:0").await.unwrap() };
+    let listeners = Listeners {
+        grpc: bind().await,
+        http: bind().await,
+        admin: Some(bind().await),
+    };
+    let http = listeners.http.local_addr().unwrap();
+    let admin = listeners.admin.as_ref().unwrap().local_addr().unwrap();
+    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(run_on(config(limits()), listeners, async {
+        let _ = stopped.await;
+    }));
+    let mut ready = false;
+    for _ in 0..500 {
+        if let Ok((200, _)) = http_get(admin, "/readyz").await {
+            ready = true;
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    assert!(ready, "the admin port never became ready");
+    let (status, body) = http_get(admin, "/metrics").await.unwrap();
+    assert!(
+        status == 200 && body.contains("hmdposer_sessions_live"),
+        "{status}"
+    );
+    assert_eq!(http_get(http, "/metrics").await.unwrap().0, 404);
+    assert_eq!(http_get(http, "/readyz").await.unwrap().0, 200);
+    assert_eq!(http_get(admin, "/v1/track").await.unwrap().0, 404);
+    assert_eq!(http_get(admin, "/v1/model").await.unwrap().0, 404);
+    let _ = stop.send(());
+    server.await.unwrap().unwrap();
+}

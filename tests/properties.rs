@@ -9,10 +9,11 @@ use hmdposer::body::BodyModel;
 use hmdposer::client::demo::demo_frames;
 use hmdposer::frame::Frame;
 use hmdposer::model::Model;
-use hmdposer::protocol::{Encoding, Payload};
+use hmdposer::protocol::{client_message_to_proto, Encoding, Inbound, Payload};
 use hmdposer::replay::{replay_frames, FrameReplay};
 use hmdposer::session::PoseOut;
 use proptest::prelude::*;
+use prost::Message;
 
 use crate::server_support::*;
 
@@ -143,6 +144,30 @@ proptest! {
     /// panic.
     #[test]
     fn protobuf_decoding_never_panics(bytes in prop::collection::vec(any::<u8>(), 0..512)) {
+        let _ = Encoding::Protobuf.decode_client(Payload::Binary(&bytes));
+    }
+
+    /// Valid messages (a start, a frame) with bytes overwritten, inserted and cut: deep in the
+    /// decoder, where random bytes rarely reach.
+    #[test]
+    fn mutated_protobuf_messages_never_panic(
+        which in 0..2usize,
+        edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0..3u8), 1..8),
+    ) {
+        let message = match which {
+            0 => Inbound::Start(start_params()),
+            _ => Inbound::Frame(Box::new(demo_frames(0.1, 90.0)[3].clone())),
+        };
+        let mut bytes = client_message_to_proto(message).encode_to_vec();
+        for (at, byte, kind) in edits {
+            let i = at.index(bytes.len().max(1));
+            match kind {
+                0 if !bytes.is_empty() => bytes[i] = byte,
+                1 => bytes.insert(i.min(bytes.len()), byte),
+                _ if !bytes.is_empty() => { bytes.remove(i); }
+                _ => {}
+            }
+        }
         let _ = Encoding::Protobuf.decode_client(Payload::Binary(&bytes));
     }
 

@@ -11,6 +11,7 @@ use hmdposer::client::transport::{self, http_get, Target};
 use hmdposer::protocol::tls;
 use hmdposer::protocol::{Encoding, Inbound};
 use hmdposer::service::config::TlsConfig;
+use hmdposer::service::reload::Watched;
 use hmdposer::service::tls::{Alpn, Tls, TlsFiles};
 use rcgen::{
     BasicConstraints, CertificateParams, DnType, ExtendedKeyUsagePurpose, IsCa, Issuer, KeyPair,
@@ -278,15 +279,16 @@ async fn handshake(tls: &Tls, ca: &Path) -> Result<(), String> {
     client
 }
 
-/// A rotation (cert-manager rewriting a mounted Secret) is picked up by `reload`, which
-/// the server runs on SIGHUP and when the files' mtimes change; a half-written set is refused
-/// and the previous certificate stays in force.
+/// A rotation (cert-manager rewriting a mounted Secret) is picked up by a reload, which the
+/// server runs on SIGHUP (`force`) and when the files' mtimes change; a half-written set is
+/// refused and the previous certificate stays in force.
 #[tokio::test]
 async fn a_rotated_certificate_is_served_after_a_reload() {
     let old = Pki::new("rotate-old");
     let files = old.server_files(None);
-    let tls = Tls::load(files.clone(), Alpn::Http).unwrap();
-    assert!(!tls.reload(false).unwrap(), "nothing changed");
+    let tls = Arc::new(Tls::load(files.clone(), Alpn::Http).unwrap());
+    let watched = Watched::new(Arc::clone(&tls) as _);
+    assert!(!watched.check(false).unwrap(), "nothing changed");
     handshake(&tls, &old.ca()).await.unwrap();
 
     let new = Pki::new("rotate-new");
@@ -297,7 +299,7 @@ async fn a_rotated_certificate_is_served_after_a_reload() {
     );
     std::fs::copy(&cert, &files.cert).unwrap();
     std::fs::copy(&key, &files.key).unwrap();
-    assert!(tls.reload(true).unwrap());
+    assert!(watched.check(true).unwrap());
     handshake(&tls, &new.ca()).await.unwrap();
     assert!(
         handshake(&tls, &old.ca()).await.is_err(),
@@ -305,7 +307,7 @@ async fn a_rotated_certificate_is_served_after_a_reload() {
     );
 
     std::fs::write(&files.key, "-----BEGIN PRIVATE KEY-----\ntruncated").unwrap();
-    assert!(tls.reload(true).is_err());
+    assert!(watched.check(true).is_err());
     handshake(&tls, &new.ca()).await.unwrap();
 }
 

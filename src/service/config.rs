@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use crate::cli::ModelArgs;
 use crate::service::auth::jwt::JwtKeys;
-use crate::service::auth::{ApiKeys, Authenticator, JwtConfig, JwtVerifier};
+use crate::service::auth::{Authenticator, CredentialFiles, JwtConfig};
 use crate::service::rate;
 
 /// `hmdposer serve`: the streaming pose service (gRPC + WebSocket + metrics).
@@ -22,6 +22,11 @@ pub struct ServeArgs {
     /// Default: 0.0.0.0:8080 with --api-keys or --allow-unauthenticated, else 127.0.0.1:8080.
     #[arg(long, env = "HMDPOSER_HTTP_ADDR")]
     pub http_addr: Option<SocketAddr>,
+
+    /// Serve /metrics (and /healthz, /readyz) on this address, plaintext and without
+    /// credentials, instead of on the HTTP port; bind it to the operator's network.
+    #[arg(long, env = "HMDPOSER_ADMIN_ADDR")]
+    pub admin_addr: Option<SocketAddr>,
 
     /// API keys of the tenants allowed in (JSON: {"tenants": [{"name", "key_sha256",
     /// "max_sessions"}]}; `hmdposer api-key` makes entries). Without it nobody authenticates,
@@ -408,23 +413,21 @@ impl ServeArgs {
 impl ServeArgs {
     /// Reads the API key file and the JWT keys; None when neither is given.
     fn authenticator(&self) -> Result<Option<Authenticator>, ConfigError> {
-        let keys = self.api_keys.as_deref().map(ApiKeys::load).transpose()?;
         let jwt_keys = match (&self.jwt_key, &self.jwt_secret) {
             (Some(path), _) => Some(JwtKeys::Public(path.clone())),
             (None, Some(path)) => Some(JwtKeys::Secret(path.clone())),
             (None, None) => None,
         };
-        let jwt = jwt_keys
-            .map(|keys| {
-                JwtVerifier::load(&JwtConfig {
-                    keys,
-                    audience: self.jwt_audience.clone(),
-                    issuer: self.jwt_issuer.clone(),
-                    default_max_sessions: self.jwt_max_sessions,
-                })
-            })
-            .transpose()?;
-        Ok(Authenticator::new(keys, jwt))
+        let files = CredentialFiles {
+            api_keys: self.api_keys.clone(),
+            jwt: jwt_keys.map(|keys| JwtConfig {
+                keys,
+                audience: self.jwt_audience.clone(),
+                issuer: self.jwt_issuer.clone(),
+                default_max_sessions: self.jwt_max_sessions,
+            }),
+        };
+        Ok(Authenticator::load(files)?)
     }
 }
 

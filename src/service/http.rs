@@ -1,6 +1,6 @@
-//! The HTTP front end (axum): WebSocket sessions at `/v1/track`, Prometheus `/metrics`,
-//! `/healthz` (the process serves), `/readyz` (every model worker has stepped the model and the
-//! server is not draining) and `/v1/model`.
+//! The HTTP front end (axum): WebSocket sessions at `/v1/track`, Prometheus `/metrics` (or on
+//! the admin port), `/healthz` (the process serves), `/readyz` (every model worker has stepped
+//! the model and the server is not draining) and `/v1/model`.
 
 use std::future::Future;
 use std::sync::Arc;
@@ -78,54 +78,50 @@ pub struct HttpLimits {
     pub max_connections_per_ip: usize,
 }
 
-/// The HTTP server on `connections` until `shutdown` completes, then until its connections
+/// `app` on `connections` until `shutdown` completes, then until its connections
 /// have closed (the caller bounds that). Its own loop rather than `axum::serve`, which sets no
 /// header-read time-out, no per-address limit and no TLS.
-pub fn server(
-    state: AppState,
-    cors: CorsLayer,
-    connections: ReceiverStream<std::io::Result<Conn>>,
+pub async fn server(
+    app: Router,
+    mut connections: ReceiverStream<std::io::Result<Conn>>,
     limits: HttpLimits,
     shutdown: impl Future<Output = ()> + Send + 'static,
-) -> impl Future<Output = std::io::Result<()>> + Send {
-    let app = app(state, cors);
-    async move {
-        let graceful = GracefulShutdown::new();
-        let mut shutdown = std::pin::pin!(shutdown);
-        let mut connections = connections;
-        loop {
-            let conn = tokio::select! {
-                next = connections.next() => match next {
-                    Some(Ok(conn)) => conn,
-                    Some(Err(_)) => continue,
-                    None => break,
-                },
-                _ = &mut shutdown => break,
-            };
-            let service = TowerToHyperService::new(
-                app.clone()
-                    .map_request(|request: Request<Incoming>| request.map(Body::new)),
-            );
-            let mut builder = Builder::new(TokioExecutor::new());
-            builder
-                .http1()
-                .timer(TokioTimer::new())
-                .header_read_timeout(limits.header_read_timeout);
-            let connection = builder
-                .serve_connection_with_upgrades(TokioIo::new(conn), service)
-                .into_owned();
-            let connection = graceful.watch(connection);
-            tokio::spawn(connection);
-        }
-        // Closes the listening socket.
-        drop(connections);
-        graceful.shutdown().await;
-        Ok(())
+) -> std::io::Result<()> {
+    let graceful = GracefulShutdown::new();
+    let mut shutdown = std::pin::pin!(shutdown);
+    loop {
+        let conn = tokio::select! {
+            next = connections.next() => match next {
+                Some(Ok(conn)) => conn,
+                Some(Err(_)) => continue,
+                None => break,
+            },
+            _ = &mut shutdown => break,
+        };
+        let service = TowerToHyperService::new(
+            app.clone()
+                .map_request(|request: Request<Incoming>| request.map(Body::new)),
+        );
+        let mut builder = Builder::new(TokioExecutor::new());
+        builder
+            .http1()
+            .timer(TokioTimer::new())
+            .header_read_timeout(limits.header_read_timeout);
+        let connection = builder
+            .serve_connection_with_upgrades(TokioIo::new(conn), service)
+            .into_owned();
+        tokio::spawn(graceful.watch(connection));
     }
+    // Closes the listening socket.
+    drop(connections);
+    graceful.shutdown().await;
+    Ok(())
 }
 
-pub fn app(state: AppState, cors: CorsLayer) -> Router {
-    Router::new()
+/// The HTTP port's routes: sessions, the model, the probes, and `/metrics` unless an admin
+/// port serves it (`admin_app`).
+pub fn app(state: AppState, cors: CorsLayer, serve_metrics: bool) -> Router {
+    let mut router = Router::new()
         .route(
             "/v1/track",
             get(ws::track).with_state(ws::WsState {
@@ -135,10 +131,21 @@ pub fn app(state: AppState, cors: CorsLayer) -> Router {
             }),
         )
         .route("/v1/model", get(model))
+        .route("/healthz", get(healthz))
+        .route("/readyz", get(readyz));
+    if serve_metrics {
+        router = router.route("/metrics", get(metrics));
+    }
+    router.layer(cors).with_state(state)
+}
+
+/// The admin port's routes (`--admin-addr`): metrics and the probes, for the operator's
+/// network only.
+pub fn admin_app(state: AppState) -> Router {
+    Router::new()
         .route("/metrics", get(metrics))
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
-        .layer(cors)
         .with_state(state)
 }
 

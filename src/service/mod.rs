@@ -15,6 +15,7 @@ pub mod listener;
 pub mod metrics;
 pub mod rate;
 pub mod relay;
+pub mod reload;
 pub mod session_id;
 pub mod store;
 pub mod tls;
@@ -160,7 +161,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), ServeError> {
     let (grpc_addr, http_addr) = args.addresses()?;
     match &config.auth {
         Some(auth) => info!(
-            methods = %auth.methods(),
+            methods = %auth.names(),
             key_tenants = auth.key_tenants(),
             "clients authenticate"
         ),
@@ -181,9 +182,15 @@ pub async fn serve(args: ServeArgs) -> Result<(), ServeError> {
              (--allow-unauthenticated)"
         ),
     }
-    let grpc = bind(grpc_addr).await?;
-    let http = bind(http_addr).await?;
-    run(config, grpc, http, shutdown_signal()).await
+    let listeners = Listeners {
+        grpc: bind(grpc_addr).await?,
+        http: bind(http_addr).await?,
+        admin: match args.admin_addr {
+            Some(addr) => Some(bind(addr).await?),
+            None => None,
+        },
+    };
+    run_on(config, listeners, shutdown_signal()).await
 }
 
 async fn shutdown_signal() {
@@ -209,6 +216,29 @@ pub async fn run(
     http: TcpListener,
     shutdown: impl Future<Output = ()> + Send,
 ) -> Result<(), ServeError> {
+    let listeners = Listeners {
+        grpc,
+        http,
+        admin: None,
+    };
+    run_on(config, listeners, shutdown).await
+}
+
+/// The sockets a server runs on.
+pub struct Listeners {
+    pub grpc: TcpListener,
+    pub http: TcpListener,
+    /// `--admin-addr`: `/metrics` and the probes move here.
+    pub admin: Option<TcpListener>,
+}
+
+/// `run` with an admin port.
+pub async fn run_on(
+    config: Config,
+    listeners: Listeners,
+    shutdown: impl Future<Output = ()> + Send,
+) -> Result<(), ServeError> {
+    let Listeners { grpc, http, admin } = listeners;
     let cors = http::cors(&config.cors_origins)?;
     // Before the model loads: a wrong path should fail at once.
     let tls = match &config.tls {
@@ -228,7 +258,7 @@ pub async fn run(
         .tls
         .as_ref()
         .is_some_and(|t| t.files.client_ca.is_some());
-    let methods = config.auth.as_ref().map(|a| a.methods());
+    let methods = config.auth.as_ref().map(|a| a.names());
     model_info.auth = match (methods, mtls) {
         (Some(methods), true) => format!("{methods}+mtls"),
         (Some(methods), false) => methods,
@@ -287,11 +317,18 @@ pub async fn run(
             tls.as_ref().map(|t| &t.1),
         ),
     );
-    let _reload = tls.as_ref().map(|(grpc, http)| {
-        AbortOnDrop(tokio::spawn(tls::watch(vec![
-            Arc::clone(grpc),
-            Arc::clone(http),
-        ])))
+    let mut reloadable: Vec<Arc<dyn reload::Reload>> = Vec::new();
+    if let Some((grpc, http)) = &tls {
+        reloadable.extend([Arc::clone(grpc) as _, Arc::clone(http) as _]);
+    }
+    if let Some(auth) = &config.auth {
+        reloadable.push(Arc::clone(auth) as _);
+    }
+    // Only with something to reload does SIGHUP mean "reload" rather than its default.
+    reloadable.retain(|item| !item.paths().is_empty());
+    let _reload = (!reloadable.is_empty()).then(|| {
+        let watched = reloadable.into_iter().map(reload::Watched::new).collect();
+        AbortOnDrop(tokio::spawn(reload::watch(watched)))
     });
     let grpc_server = grpc::server(
         grpc::TrackerService::new(
@@ -305,27 +342,47 @@ pub async fn run(
         &config.grpc,
         stop_signal(stopped.clone()),
     )?;
-    let http_server = http::server(
-        http::AppState {
-            store: store.clone(),
-            metrics,
-            readiness: Arc::clone(&readiness),
-            model_info,
-            auth: config.auth.clone(),
-            ws: ws::WsConfig {
-                ping: config.ws_ping,
-                start_timeout: config.start_timeout,
-                send_timeout: config.ws_send_timeout,
-                origins: ws::OriginPolicy::from_list(&config.cors_origins),
-            },
+    let state = http::AppState {
+        store: store.clone(),
+        metrics: Arc::clone(&metrics),
+        readiness: Arc::clone(&readiness),
+        model_info,
+        auth: config.auth.clone(),
+        ws: ws::WsConfig {
+            ping: config.ws_ping,
+            start_timeout: config.start_timeout,
+            send_timeout: config.ws_send_timeout,
+            origins: ws::OriginPolicy::from_list(&config.cors_origins),
         },
-        cors,
+    };
+    let admin_server = match admin {
+        Some(listener) => {
+            let addr = listener.local_addr()?;
+            info!(%addr, "admin endpoints (/metrics, /healthz, /readyz)");
+            // The operator's network: plaintext, no credentials, same per-address bound.
+            let connections = listener::incoming(
+                listener,
+                admission("admin", config.http.max_connections_per_ip, None),
+            );
+            let app = http::admin_app(state.clone());
+            Some(http::server(
+                app,
+                connections,
+                config.http.clone(),
+                stop_signal(stopped.clone()),
+            ))
+        }
+        None => None,
+    };
+    let http_server = http::server(
+        http::app(state, cors, admin_server.is_none()),
         http,
         config.http.clone(),
         stop_signal(stopped),
     );
     let mut grpc_task = tokio::spawn(grpc_server);
     let mut http_task = tokio::spawn(http_server);
+    let admin_task = admin_server.map(tokio::spawn);
     info!(%grpc_addr, %http_addr, tls = tls.is_some(), "serving");
 
     tokio::select! {
@@ -343,6 +400,9 @@ pub async fn run(
             readiness.set_draining();
             grpc_task.abort();
             http_task.abort();
+            if let Some(task) = admin_task {
+                task.abort();
+            }
             return Err(ServeError::StoreDied(why));
         }
     }
@@ -360,10 +420,16 @@ pub async fn run(
     drop(store);
     // Streams still open at the deadline would hold the servers forever.
     let patience = deadline.max(tokio::time::Instant::now() + LAST_WORDS);
+    let admin_finished = async {
+        if let Some(task) = admin_task {
+            finish(task, patience).await;
+        }
+    };
     tokio::join!(
         finish(grpc_task, patience),
         finish(http_task, patience),
-        finish(store_task, patience)
+        finish(store_task, patience),
+        admin_finished
     );
     Ok(())
 }

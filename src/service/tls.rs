@@ -1,9 +1,8 @@
 //! TLS for both ports (rustls, ring): the certificate chain and key from PEM files, optional
-//! client certificates (mTLS), reloaded without a restart when the files change or on SIGHUP.
+//! client certificates (mTLS), reloaded without a restart (`reload`).
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
-use std::time::{Duration, SystemTime};
 
 use rustls::pki_types::pem::PemObject;
 use rustls::pki_types::{CertificateDer, PrivateKeyDer};
@@ -12,6 +11,7 @@ use rustls::{RootCertStore, ServerConfig};
 use tokio_rustls::TlsAcceptor;
 
 use crate::protocol::tls::{self, provider};
+use crate::service::reload::Reload;
 
 /// The files TLS is served from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -58,102 +58,44 @@ impl Alpn {
 pub struct Tls {
     files: TlsFiles,
     alpn: Alpn,
-    current: RwLock<Loaded>,
+    current: RwLock<Arc<ServerConfig>>,
 }
-
-struct Loaded {
-    config: Arc<ServerConfig>,
-    stamp: Stamp,
-}
-
-/// The files' modification times, to notice a rotation (cert-manager, a mounted Secret).
-type Stamp = Vec<Option<SystemTime>>;
 
 impl Tls {
     /// Loads `files` for a port speaking `alpn`; any problem is an error at start-up.
     pub fn load(files: TlsFiles, alpn: Alpn) -> Result<Self, TlsError> {
-        let stamp = stamp(&files);
         let config = Arc::new(server_config(&files, alpn)?);
         Ok(Tls {
             files,
             alpn,
-            current: RwLock::new(Loaded { config, stamp }),
+            current: RwLock::new(config),
         })
     }
 
     /// An acceptor with the configuration loaded last.
     pub fn acceptor(&self) -> TlsAcceptor {
         let current = self.current.read().unwrap_or_else(|e| e.into_inner());
-        TlsAcceptor::from(Arc::clone(&current.config))
-    }
-
-    /// Rereads the files. A bad new set (a half-written rotation) is an error and the previous
-    /// configuration stays in force. `force` rereads even if no file's mtime changed.
-    pub fn reload(&self, force: bool) -> Result<bool, TlsError> {
-        let stamp = stamp(&self.files);
-        {
-            let current = self.current.read().unwrap_or_else(|e| e.into_inner());
-            if !force && current.stamp == stamp {
-                return Ok(false);
-            }
-        }
-        let config = Arc::new(server_config(&self.files, self.alpn)?);
-        *self.current.write().unwrap_or_else(|e| e.into_inner()) = Loaded { config, stamp };
-        Ok(true)
+        TlsAcceptor::from(Arc::clone(&current))
     }
 }
 
-/// How often the files are checked for a rotation.
-pub const RELOAD_CHECK: Duration = Duration::from_secs(30);
-
-/// Reloads `ports` on SIGHUP and when their files change, until the process ends.
-pub async fn watch(ports: Vec<Arc<Tls>>) {
-    #[cfg(unix)]
-    let mut hangup = match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::hangup()) {
-        Ok(signal) => Some(signal),
-        Err(error) => {
-            tracing::warn!(%error, "no SIGHUP handler: TLS files reload on change only");
-            None
-        }
-    };
-    let mut tick = tokio::time::interval(RELOAD_CHECK);
-    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
-    loop {
-        #[cfg(unix)]
-        let force = tokio::select! {
-            _ = tick.tick() => false,
-            Some(()) = async { match hangup.as_mut() {
-                Some(signal) => signal.recv().await,
-                None => std::future::pending().await,
-            } } => true,
-        };
-        #[cfg(not(unix))]
-        let force = {
-            tick.tick().await;
-            false
-        };
-        for port in &ports {
-            match port.reload(force) {
-                Ok(true) => tracing::info!(
-                    cert = %port.files.cert.display(),
-                    alpn = ?port.alpn,
-                    "TLS reloaded"
-                ),
-                Ok(false) => {}
-                Err(error) => {
-                    tracing::error!(%error, "TLS reload failed; the previous certificate stays")
-                }
-            }
-        }
+impl Reload for Tls {
+    fn name(&self) -> String {
+        format!("TLS {:?} ({})", self.alpn, self.files.cert.display())
     }
-}
 
-fn stamp(files: &TlsFiles) -> Stamp {
-    std::iter::once(&files.cert)
-        .chain(std::iter::once(&files.key))
-        .chain(files.client_ca.as_ref())
-        .map(|path| std::fs::metadata(path).and_then(|m| m.modified()).ok())
-        .collect()
+    fn paths(&self) -> Vec<&Path> {
+        std::iter::once(self.files.cert.as_path())
+            .chain(std::iter::once(self.files.key.as_path()))
+            .chain(self.files.client_ca.as_deref())
+            .collect()
+    }
+
+    fn load_again(&self) -> Result<(), String> {
+        let config = server_config(&self.files, self.alpn).map_err(|e| e.to_string())?;
+        *self.current.write().unwrap_or_else(|e| e.into_inner()) = Arc::new(config);
+        Ok(())
+    }
 }
 
 fn read_error(path: &Path, error: impl std::fmt::Display) -> TlsError {

@@ -29,6 +29,15 @@ pub struct JwtConfig {
     pub default_max_sessions: usize,
 }
 
+impl JwtConfig {
+    /// The file the keys are read from.
+    pub fn path(&self) -> &Path {
+        match &self.keys {
+            JwtKeys::Secret(path) | JwtKeys::Public(path) => path,
+        }
+    }
+}
+
 /// Where the verification keys are.
 #[derive(Debug, Clone)]
 pub enum JwtKeys {
