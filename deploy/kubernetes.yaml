@@ -1,7 +1,10 @@
-# One hmdposer node per pod. Sessions are stateful (each holds its LSTM state), so a client
-# stays on the pod that accepted it: route gRPC streams / WebSockets with session affinity or
-# let the client reconnect elsewhere and start over. Scale on hmdposer_sessions_live and
-# hmdposer_queued_ticks (docs/api.md#metrics), not on CPU alone.
+# One hmdposer node per pod. Sessions are stateful (each holds its LSTM state) and long-lived,
+# so place each session, not each TCP connection: kube-proxy balances connections, which puts
+# every user of one backend's HTTP/2 connection on one pod, and ClientIP affinity pins every
+# NATed client to one pod for hours. Put an L7 balancer that speaks HTTP/2 in front of the
+# headless Service below (deploy/haproxy.cfg, or Envoy/an ingress with per-request gRPC
+# balancing); it skips pods whose /readyz says starting, draining or full. Scale on
+# hmdposer_sessions_live and hmdposer_queued_ticks (docs/api.md#metrics), not on CPU alone.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -47,9 +50,15 @@ spec:
             - {name: grpc, containerPort: 50051}
             - {name: http, containerPort: 8080}
             - {name: admin, containerPort: 9090}
+          # A CPU request and no CPU limit: CFS throttling stalls a 60 Hz service mid-tick.
           resources:
             requests: {cpu: "2", memory: 512Mi}
-            limits: {cpu: "2", memory: 1Gi}
+            limits: {memory: 1Gi}
+          securityContext:
+            runAsNonRoot: true
+            readOnlyRootFilesystem: true
+            allowPrivilegeEscalation: false
+            capabilities: {drop: [ALL]}
           # Ready only after every model worker optimised its plans and stepped the model.
           readinessProbe:
             httpGet: {path: /readyz, port: admin}
@@ -66,13 +75,25 @@ spec:
         - name: api-keys
           secret: {secretName: hmdposer-api-keys}
 ---
+# Headless: DNS returns every ready pod, for the L7 balancer (or a client-side balancer) to
+# place sessions on; no kube-proxy connection balancing and no affinity.
 apiVersion: v1
 kind: Service
 metadata:
   name: hmdposer
 spec:
+  clusterIP: None
   selector: {app: hmdposer}
-  sessionAffinity: ClientIP
   ports:
     - {name: grpc, port: 50051, targetPort: grpc, appProtocol: grpc}
     - {name: http, port: 8080, targetPort: http}
+---
+# At most one replica down at a time for voluntary disruptions (node drains, upgrades).
+apiVersion: policy/v1
+kind: PodDisruptionBudget
+metadata:
+  name: hmdposer
+spec:
+  maxUnavailable: 1
+  selector:
+    matchLabels: {app: hmdposer}

@@ -9,6 +9,7 @@ mod model_support;
 mod server_support;
 
 mod auth;
+mod balancer;
 mod client_errors;
 mod device_profiles;
 mod docs_drift;

@@ -32,7 +32,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
         model_info,
         body: Arc::new(body),
         metrics: Arc::clone(&metrics),
-        readiness: Arc::new(Readiness::new(1)),
+        readiness: Arc::new(Readiness::new(1, hmdposer::service::SessionWater::NEVER)),
     })
     .expect("store starts");
     (handle, metrics)

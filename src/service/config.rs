@@ -86,6 +86,16 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_MAX_SESSIONS", default_value_t = 256)]
     pub max_sessions: usize,
 
+    /// /readyz and gRPC health report not ready once this fraction of --max-sessions is open,
+    /// so that balancers send new connections elsewhere; ready again at --ready-low-water.
+    #[arg(long, env = "HMDPOSER_READY_HIGH_WATER", default_value_t = 0.9)]
+    pub ready_high_water: f64,
+
+    /// The fraction of --max-sessions at which a full server reports ready again. Default: 0.1
+    /// below --ready-high-water.
+    #[arg(long, env = "HMDPOSER_READY_LOW_WATER")]
+    pub ready_low_water: Option<f64>,
+
     /// Most sessions stepped in one model call.
     #[arg(long, env = "HMDPOSER_MAX_BATCH", default_value_t = 64)]
     pub max_batch: usize,
@@ -208,6 +218,8 @@ pub struct Config {
     pub drain_timeout: Duration,
     /// Longest a connection may take to send `start`.
     pub start_timeout: Duration,
+    /// Open sessions at which the server stops (and resumes) reporting ready.
+    pub session_water: crate::service::SessionWater,
     /// Longest one WebSocket write may take.
     pub ws_send_timeout: Duration,
     pub http: crate::service::http::HttpLimits,
@@ -358,7 +370,34 @@ impl ServeArgs {
             rate_burst_s: positive("rate-burst-s", self.rate_burst_s)?,
             fault_injection: None,
         };
+        let fraction = |flag, value: f64| {
+            if (0.0..=1.0).contains(&value) {
+                Ok(value)
+            } else {
+                Err(ConfigError::Invalid {
+                    flag,
+                    message: format!("must be a fraction in [0, 1], got {value}"),
+                })
+            }
+        };
+        let high = fraction("ready-high-water", self.ready_high_water)?;
+        let low = fraction(
+            "ready-low-water",
+            self.ready_low_water.unwrap_or((high - 0.1).max(0.0)),
+        )?;
+        if low > high {
+            return Err(ConfigError::Invalid {
+                flag: "ready-low-water",
+                message: format!("must not exceed --ready-high-water ({high}), got {low}"),
+            });
+        }
+        let of_max = |f: f64| ((f * limits.max_sessions as f64).ceil() as usize).max(1);
+        let session_water = crate::service::SessionWater {
+            high: of_max(high),
+            low: of_max(low).min(of_max(high) - 1),
+        };
         Ok(Config {
+            session_water,
             model: self.model.clone(),
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
@@ -472,6 +511,23 @@ mod tests {
         ];
         let (grpc, _) = args(&mtls).addresses().unwrap();
         assert!(grpc.ip().is_unspecified());
+    }
+
+    #[test]
+    fn readiness_marks_are_fractions_of_the_session_limit() {
+        let water = args(&[]).to_config().unwrap().session_water;
+        assert_eq!((water.high, water.low), (231, 205));
+        let water = args(&["--max-sessions", "4", "--ready-high-water", "0.5"])
+            .to_config()
+            .unwrap()
+            .session_water;
+        assert_eq!((water.high, water.low), (2, 1));
+        for bad in [
+            &["--ready-low-water", "0.95"][..],
+            &["--ready-high-water", "1.5"][..],
+        ] {
+            assert!(args(bad).to_config().is_err(), "{bad:?}");
+        }
     }
 
     #[test]

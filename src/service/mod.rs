@@ -34,24 +34,61 @@ use crate::model::{ModelAndBody, OpenError};
 use crate::protocol::ModelInfo;
 pub use config::{Config, LogFormat, ServeArgs};
 
-/// Whether the server should get traffic: every model worker completed a real model step and
-/// the server is not draining. Feeds `/readyz` and the gRPC health service.
+/// Whether the server should get traffic: every model worker completed a real model step, the
+/// server is not draining, and it is not full (between the high-water mark and the low one, so
+/// that a balancer's view does not flap). Feeds `/readyz` and the gRPC health service.
 #[derive(Debug)]
 pub struct Readiness {
     workers: usize,
     workers_ready: AtomicUsize,
     draining: AtomicBool,
+    water: SessionWater,
+    sessions: AtomicUsize,
+    full: AtomicBool,
     changed: watch::Sender<bool>,
 }
 
+/// Open sessions at which the server reports not ready (`high`), and again ready (`low`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SessionWater {
+    pub high: usize,
+    pub low: usize,
+}
+
+impl SessionWater {
+    /// Never full: readiness follows the workers and draining only.
+    pub const NEVER: SessionWater = SessionWater {
+        high: usize::MAX,
+        low: usize::MAX,
+    };
+}
+
 impl Readiness {
-    /// For a server of `workers` model workers.
-    pub fn new(workers: usize) -> Self {
+    /// For a server of `workers` model workers, full at `water`.
+    pub fn new(workers: usize, water: SessionWater) -> Self {
         Readiness {
             workers: workers.max(1),
             workers_ready: AtomicUsize::new(0),
             draining: AtomicBool::new(false),
+            water,
+            sessions: AtomicUsize::new(0),
+            full: AtomicBool::new(false),
             changed: watch::Sender::new(false),
+        }
+    }
+
+    /// The store's count of open sessions changed.
+    pub(crate) fn sessions_changed(&self, open: usize) {
+        self.sessions.store(open, Ordering::Release);
+        let full = self.full.load(Ordering::Acquire);
+        let now_full = if full {
+            open > self.water.low
+        } else {
+            open >= self.water.high
+        };
+        if now_full != full {
+            self.full.store(now_full, Ordering::Release);
+            self.changed.send_replace(self.is_ready());
         }
     }
 
@@ -71,6 +108,13 @@ impl Readiness {
             Some(format!(
                 "{ready} of {} model workers have completed a step",
                 self.workers
+            ))
+        } else if self.full.load(Ordering::Acquire) {
+            Some(format!(
+                "full: {} sessions open, high-water mark {}; ready again at {}",
+                self.sessions.load(Ordering::Acquire),
+                self.water.high,
+                self.water.low
             ))
         } else {
             None
@@ -275,7 +319,7 @@ pub async fn run_on(
         "model loaded"
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
-    let readiness = Arc::new(Readiness::new(config.limits.workers));
+    let readiness = Arc::new(Readiness::new(config.limits.workers, config.session_water));
     let (store, mut store_task) = store::spawn(store::StoreParts {
         limits: config.limits.clone(),
         model: Arc::new(model),
@@ -459,4 +503,32 @@ async fn load(config: &Config) -> Result<ModelAndBody, ServeError> {
         .await
         .map_err(|e| std::io::Error::other(format!("model loading panicked: {e}")))?;
     Ok(opened?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Not ready from the high-water mark until back at the low one, without flapping between.
+    #[test]
+    fn readiness_has_hysteresis_between_the_marks() {
+        let readiness = Readiness::new(1, SessionWater { high: 4, low: 2 });
+        readiness.worker_ready();
+        let ready_at = |open: &[usize]| {
+            open.iter()
+                .map(|&n| {
+                    readiness.sessions_changed(n);
+                    readiness.is_ready()
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            ready_at(&[1, 3, 4, 3, 2, 3, 4, 5]),
+            [true, true, false, false, true, true, false, false]
+        );
+        assert!(readiness
+            .not_ready_reason()
+            .unwrap()
+            .contains("high-water mark 4"));
+    }
 }

@@ -64,6 +64,8 @@ pub fn config(limits: Limits) -> Config {
         cors_origins: vec![],
         drain_timeout: Duration::from_secs(2),
         start_timeout: Duration::from_secs(10),
+        // Readiness by workers and draining only; tests/balancer.rs sets marks.
+        session_water: hmdposer::service::SessionWater::NEVER,
         ws_send_timeout: Duration::from_secs(10),
         http: hmdposer::service::http::HttpLimits {
             header_read_timeout: Duration::from_secs(10),

@@ -333,6 +333,7 @@ impl Store {
         self.parts.metrics.sessions_live.inc();
         self.parts.metrics.sessions_opened.inc();
         self.sessions.insert(id, live);
+        self.parts.readiness.sessions_changed(self.sessions.len());
         self.send_or_retire(id, accepted);
         if reply.send(Ok(id)).is_err() {
             self.retire(id, Retire::Gone);
@@ -680,6 +681,7 @@ impl Store {
         let Some(live) = self.sessions.remove(&id) else {
             return;
         };
+        self.parts.readiness.sessions_changed(self.sessions.len());
         self.queued_ticks -= live.ready_at.len();
         if let Some(tenant) = &live.tenant {
             if let Some(open) = self.tenant_sessions.get_mut(&tenant.name) {

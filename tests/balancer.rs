@@ -1,0 +1,194 @@
+//! deploy/haproxy.cfg in front of three servers, on loopback: sessions are placed one by one,
+//! not per TCP connection (six gRPC streams of one client connection land on all three
+//! replicas, as do WebSockets), a replica at its high-water mark gets no new sessions until it
+//! is back under its low-water mark, and it keeps the ones it has meanwhile.
+//!
+//! Needs Debian's haproxy (`.ci/run` installs it); without it the test says so and passes,
+//! unless HMDPOSER_REQUIRE_HAPROXY is set, as CI sets it.
+
+use std::net::SocketAddr;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+use hmdposer::client::transport::{self, http_get, Connection, Received};
+use hmdposer::protocol::{self, proto as pb, Encoding, Inbound, JsonServerMessage};
+use hmdposer::service::SessionWater;
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+
+use crate::server_support::*;
+
+/// The balancer process, stopped when dropped.
+struct Haproxy(Child);
+
+impl Drop for Haproxy {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn haproxy_installed() -> bool {
+    let found = Command::new("haproxy")
+        .arg("-v")
+        .stdout(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !found && std::env::var_os("HMDPOSER_REQUIRE_HAPROXY").is_some() {
+        panic!("haproxy is not installed and HMDPOSER_REQUIRE_HAPROXY is set");
+    }
+    found
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+fn start_haproxy(replicas: &[&TestServer]) -> (Haproxy, SocketAddr, SocketAddr) {
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("deploy/haproxy.cfg");
+    let grpc: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let http: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let mut command = Command::new("haproxy");
+    command
+        .arg("-db")
+        .arg("-f")
+        .arg(&config)
+        .env("LB_GRPC", grpc.to_string())
+        .env("LB_HTTP", http.to_string())
+        .stdout(Stdio::null());
+    for (i, server) in replicas.iter().enumerate() {
+        let n = i + 1;
+        command
+            .env(format!("R{n}_HOST"), "127.0.0.1")
+            .env(format!("R{n}_GRPC"), server.grpc.port().to_string())
+            .env(format!("R{n}_HTTP"), server.http.port().to_string());
+    }
+    (
+        Haproxy(command.spawn().expect("haproxy starts")),
+        grpc,
+        http,
+    )
+}
+
+async fn live(server: &TestServer) -> f64 {
+    metric_value(&server.metrics().await, "hmdposer_sessions_live").unwrap_or(-1.0)
+}
+
+/// One open `Track` stream: its sender and its answers, held to keep the session.
+type Stream = (
+    mpsc::Sender<pb::ClientMessage>,
+    tonic::Streaming<pb::ServerMessage>,
+);
+
+async fn track(
+    client: &mut pb::pose_tracker_client::PoseTrackerClient<tonic::transport::Channel>,
+) -> Stream {
+    let (send, outgoing) = mpsc::channel(8);
+    let start = protocol::client_message_to_proto(Inbound::Start(start_params()));
+    send.send(start).await.unwrap();
+    let mut incoming = client
+        .track(ReceiverStream::new(outgoing))
+        .await
+        .expect("the balancer forwards the stream")
+        .into_inner();
+    let first = incoming.message().await.unwrap().expect("an answer");
+    assert!(
+        matches!(
+            first.message,
+            Some(pb::server_message::Message::Accepted(_))
+        ),
+        "{first:?}"
+    );
+    (send, incoming)
+}
+
+async fn ws_session(lb_http: SocketAddr) -> Connection {
+    let url = format!("ws://{lb_http}/v1/track");
+    let mut connection = transport::connect(&url, Encoding::Json, Inbound::Start(start_params()))
+        .await
+        .expect("the balancer forwards the upgrade");
+    let first = connection.receive.recv().await;
+    assert!(
+        matches!(
+            first,
+            Some(Received::Message(JsonServerMessage::Accepted(_)))
+        ),
+        "{first:?}"
+    );
+    connection
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sessions_are_placed_one_by_one_and_full_replicas_are_skipped() {
+    if !haproxy_installed() {
+        eprintln!("skipped: haproxy is not installed (apt install haproxy)");
+        return;
+    }
+    let mut full_at_two = config(limits());
+    full_at_two.session_water = SessionWater { high: 2, low: 1 };
+    let r1 = TestServer::start_config(full_at_two).await;
+    let r2 = TestServer::start(limits()).await;
+    let r3 = TestServer::start(limits()).await;
+    let (_haproxy, lb_grpc, lb_http) = start_haproxy(&[&r1, &r2, &r3]);
+    let mut up = false;
+    for _ in 0..250 {
+        if let Ok((200, _)) = http_get(lb_http, "/readyz").await {
+            up = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(up, "haproxy never answered");
+
+    // Six streams on one client connection: two per replica, not six on one.
+    let channel = tonic::transport::Endpoint::from_shared(format!("http://{lb_grpc}"))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let mut client = pb::pose_tracker_client::PoseTrackerClient::new(channel);
+    let mut streams = Vec::new();
+    for _ in 0..6 {
+        streams.push(track(&mut client).await);
+    }
+    let counts = [live(&r1).await, live(&r2).await, live(&r3).await];
+    assert_eq!(
+        counts,
+        [2.0, 2.0, 2.0],
+        "one connection's streams spread over the replicas"
+    );
+
+    // r1 is at its high-water mark: not ready, so new sessions go to the others.
+    let (status, reason) = http_get(r1.http, "/readyz").await.unwrap();
+    assert_eq!(status, 503, "{reason}");
+    assert!(reason.contains("full"), "{reason}");
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let mut sockets = Vec::new();
+    for _ in 0..4 {
+        sockets.push(ws_session(lb_http).await);
+    }
+    assert_eq!(live(&r1).await, 2.0, "a full replica got a new session");
+    assert_eq!(live(&r2).await + live(&r3).await, 8.0);
+
+    // Back under its low-water mark, r1 is ready and gets sessions again.
+    streams.clear();
+    r1.wait_metric("hmdposer_sessions_live", 0.0).await;
+    assert_eq!(http_get(r1.http, "/readyz").await.unwrap().0, 200);
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    sockets.push(ws_session(lb_http).await);
+    assert_eq!(
+        live(&r1).await,
+        1.0,
+        "the emptiest replica gets the next session"
+    );
+
+    drop(sockets);
+    for server in [r1, r2, r3] {
+        server.stop().await;
+    }
+}
