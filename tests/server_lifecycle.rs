@@ -193,3 +193,47 @@ async fn shutdown_drains_sessions_with_a_notice() {
     assert!(poses >= 13, "{poses} poses before the drain");
     stopping.await.unwrap();
 }
+
+/// A client refused because the server is full tries again with back-off and gets in once a
+/// slot frees; a refusal that retrying cannot fix (a bad start) is not retried.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_full_server_is_retried_and_a_bad_start_is_not() {
+    use hmdposer::client::open::open;
+    use hmdposer::client::transport::Target;
+    use hmdposer::service::config::Limits;
+    let server = TestServer::start(Limits {
+        max_sessions: 1,
+        ..limits()
+    })
+    .await;
+    for url in [server.grpc_url(), server.ws_url()] {
+        let target = Target::new(url.clone());
+        let held = open_ws_json(&server).await;
+        server.wait_metric("hmdposer_sessions_live", 1.0).await;
+        let freed = tokio::spawn(async move {
+            tokio::time::sleep(Duration::from_millis(400)).await;
+            drop(held);
+        });
+        let mut retried = 0;
+        let start = Inbound::Start(start_params());
+        let opened = open(&target, Encoding::Json, start, 8, |_, _| retried += 1).await;
+        assert!(opened.is_ok(), "{url}: {:?}", opened.err());
+        assert!(
+            retried >= 1,
+            "{url}: the first attempt should have been refused"
+        );
+        freed.await.unwrap();
+        drop(opened);
+        server.wait_metric("hmdposer_sessions_live", 0.0).await;
+
+        let mut bad = start_params();
+        bad.expected_input_rate_hz = -1.0;
+        let mut retried = 0;
+        let refused = open(&target, Encoding::Json, Inbound::Start(bad), 8, |_, _| {
+            retried += 1
+        })
+        .await;
+        assert!(refused.is_err() && retried == 0, "{url}: {retried} retries");
+    }
+    server.stop().await;
+}

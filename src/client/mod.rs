@@ -2,6 +2,7 @@
 //! motion to a server in real time over gRPC or WebSocket, and prints or saves the poses.
 
 pub mod demo;
+pub mod open;
 pub mod relay;
 pub mod transport;
 
@@ -101,6 +102,11 @@ pub struct ClientArgs {
     /// PEM private key of --client-cert.
     #[arg(long, env = "HMDPOSER_CLIENT_KEY", requires = "client_cert")]
     pub client_key: Option<PathBuf>,
+
+    /// Further attempts to open the session when the server is full, shutting down or not
+    /// reachable (behind a balancer the next attempt lands elsewhere), with back-off from 0.1 s.
+    #[arg(long, default_value_t = 5)]
+    pub retries: u32,
 }
 
 impl ClientArgs {
@@ -128,8 +134,8 @@ pub enum ClientError {
     },
     #[error(transparent)]
     Transport(#[from] transport::TransportError),
-    #[error("the server closed the session before it was accepted: {0}")]
-    NotAccepted(String),
+    #[error(transparent)]
+    Open(#[from] open::OpenError),
 }
 
 fn arg_error(flag: &'static str, message: impl Into<String>) -> ClientError {
@@ -216,22 +222,24 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
         source,
     };
 
-    let mut connection =
-        transport::connect_to(&args.target(), encoding, Inbound::Start(start)).await?;
-    match connection.receive.recv().await {
-        Some(Received::Message(JsonServerMessage::Accepted(accepted))) => eprintln!(
-            "session {} accepted (model {} from {}, body {})",
-            accepted.session_id,
-            accepted.model.architecture,
-            accepted.model.provenance,
-            accepted.model.body.file
-        ),
-        Some(Received::Message(other)) => {
-            return Err(ClientError::NotAccepted(format!("{other:?}")));
-        }
-        Some(Received::Closed(how)) => return Err(ClientError::NotAccepted(how)),
-        None => return Err(ClientError::NotAccepted("connection lost".into())),
-    }
+    let report_retry = |error: &open::OpenError, wait: Duration| {
+        eprintln!("{error}; trying again in {} ms", wait.as_millis());
+    };
+    let (mut connection, accepted) = open::open(
+        &args.target(),
+        encoding,
+        Inbound::Start(start),
+        args.retries,
+        report_retry,
+    )
+    .await?;
+    eprintln!(
+        "session {} accepted (model {} from {}, body {})",
+        accepted.session_id,
+        accepted.model.architecture,
+        accepted.model.provenance,
+        accepted.model.body.file
+    );
 
     let frames_sent = frames.len();
     let sender = connection.send.clone();

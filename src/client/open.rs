@@ -1,0 +1,98 @@
+//! Opening a session: connect, send `start`, wait for `accepted`, and retry with back-off where
+//! the server said "not here, not now" (full, or shutting down) or could not be reached, so that
+//! a balancer places the next attempt on another replica.
+
+use std::time::Duration;
+
+use crate::protocol::{Encoding, Inbound, JsonAccepted, JsonServerMessage};
+
+use super::transport::{self, Connection, Received, Target, TransportError};
+
+/// The first wait between attempts; each further one doubles, up to `MAX_BACKOFF`.
+const FIRST_BACKOFF: Duration = Duration::from_millis(100);
+const MAX_BACKOFF: Duration = Duration::from_secs(5);
+
+#[derive(Debug, thiserror::Error)]
+pub enum OpenError {
+    #[error(transparent)]
+    Transport(#[from] TransportError),
+    /// The server answered `start` with something other than `accepted`.
+    #[error("the server did not accept the session: {0}")]
+    Refused(String),
+}
+
+impl OpenError {
+    /// Whether another attempt, perhaps on another replica, may succeed.
+    fn is_transient(&self) -> bool {
+        match self {
+            OpenError::Transport(TransportError::Refused(status)) => matches!(
+                status.code(),
+                tonic::Code::ResourceExhausted | tonic::Code::Unavailable
+            ),
+            // Not reachable: a replica restarting behind the balancer.
+            OpenError::Transport(TransportError::Grpc(_) | TransportError::WebSocket(_)) => true,
+            OpenError::Transport(_) => false,
+            // WebSocket: the `resource_exhausted` error, or close 1013 (try again later) /
+            // 1001 (going away).
+            OpenError::Refused(why) => {
+                why.contains("resource_exhausted")
+                    || why.starts_with("closed 1013")
+                    || why.starts_with("closed 1001")
+            }
+        }
+    }
+}
+
+/// Opens a session on `target`, making up to `retries` further attempts after a transient
+/// refusal; `on_retry` hears each one (the error and the wait) for the caller to report.
+pub async fn open(
+    target: &Target,
+    encoding: Encoding,
+    start: Inbound,
+    retries: u32,
+    mut on_retry: impl FnMut(&OpenError, Duration),
+) -> Result<(Connection, JsonAccepted), OpenError> {
+    let mut backoff = FIRST_BACKOFF;
+    let mut attempt = 0;
+    loop {
+        match open_once(target, encoding, start.clone()).await {
+            Ok(opened) => return Ok(opened),
+            Err(error) if attempt < retries && error.is_transient() => {
+                // Jitter, so that the clients of a drained replica do not return in lockstep.
+                let wait = backoff.mul_f64(0.5 + jitter());
+                on_retry(&error, wait);
+                tokio::time::sleep(wait).await;
+                backoff = (backoff * 2).min(MAX_BACKOFF);
+                attempt += 1;
+            }
+            Err(error) => return Err(error),
+        }
+    }
+}
+
+async fn open_once(
+    target: &Target,
+    encoding: Encoding,
+    start: Inbound,
+) -> Result<(Connection, JsonAccepted), OpenError> {
+    let mut connection = transport::connect_to(target, encoding, start).await?;
+    match connection.receive.recv().await {
+        Some(Received::Message(JsonServerMessage::Accepted(accepted))) => {
+            Ok((connection, accepted))
+        }
+        Some(Received::Message(JsonServerMessage::Error(error))) => Err(OpenError::Refused(
+            format!("{}: {}", error.code, error.message),
+        )),
+        Some(Received::Message(other)) => Err(OpenError::Refused(format!("{other:?}"))),
+        Some(Received::Closed(how)) => Err(OpenError::Refused(how)),
+        None => Err(OpenError::Refused("connection lost".into())),
+    }
+}
+
+/// A number in [0, 1) from the clock: enough to spread retries, no RNG dependency.
+fn jitter() -> f64 {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    f64::from(nanos % 1000) / 1000.0
+}
