@@ -170,8 +170,8 @@ async fn a_tenant_is_held_to_its_quota() {
     server.stop().await;
 }
 
-/// With an admin port, `/metrics` leaves the public HTTP port; the probes answer on both, and
-/// the admin port serves no sessions.
+/// With an admin port, `/metrics` leaves the public HTTP port; the probes answer on both, the
+/// admin port serves no sessions, and `POST /admin/drain` stops admitting them.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_admin_port_takes_metrics_off_the_public_one() {
     use hmdposer::service::{run_on, Listeners};
@@ -206,6 +206,50 @@ async fn an_admin_port_takes_metrics_off_the_public_one() {
     assert_eq!(http_get(http, "/readyz").await.unwrap().0, 200);
     assert_eq!(http_get(admin, "/v1/track").await.unwrap().0, 404);
     assert_eq!(http_get(admin, "/v1/model").await.unwrap().0, 404);
+
+    // POST /admin/drain: not ready, no new sessions (refused as shutting down), open ones on.
+    let url = format!("ws://{http}/v1/track");
+    let mut held = transport::connect(&url, Encoding::Json, Inbound::Start(start_params()))
+        .await
+        .unwrap();
+    assert!(matches!(
+        held.receive.recv().await,
+        Some(Received::Message(JsonServerMessage::Accepted(_)))
+    ));
+    assert_eq!(http_request(admin, "POST", "/admin/drain").await, 200);
+    assert_eq!(http_get(admin, "/readyz").await.unwrap().0, 503);
+    let refused = hmdposer::client::open::open(
+        &transport::Target::new(url.clone()),
+        Encoding::Json,
+        Inbound::Start(start_params()),
+        0,
+        |_, _| {},
+    )
+    .await;
+    let refused = format!("{:?}", refused.err());
+    assert!(refused.contains("shutting down"), "{refused}");
+    held.send
+        .send(Inbound::Frame(Box::new(frames_90hz(1)[0].clone())))
+        .await
+        .unwrap();
+    assert_eq!(http_request(admin, "DELETE", "/admin/drain").await, 200);
+    assert_eq!(http_get(admin, "/readyz").await.unwrap().0, 200);
+    drop(held);
     let _ = stop.send(());
     server.await.unwrap().unwrap();
+}
+
+/// A bodiless request's status.
+async fn http_request(addr: std::net::SocketAddr, method: &str, path: &str) -> u16 {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut stream = tokio::net::TcpStream::connect(addr).await.unwrap();
+    let request = format!("{method} {path} HTTP/1.0\r\nHost: {addr}\r\nContent-Length: 0\r\n\r\n");
+    stream.write_all(request.as_bytes()).await.unwrap();
+    let mut response = String::new();
+    stream.read_to_string(&mut response).await.unwrap();
+    response
+        .split_whitespace()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0)
 }

@@ -18,7 +18,7 @@ use tower::ServiceExt;
 use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderValue, Method, StatusCode};
 use axum::response::IntoResponse;
-use axum::routing::get;
+use axum::routing::{get, post};
 use axum::{Json, Router};
 use tower_http::cors::{AllowOrigin, CorsLayer};
 
@@ -146,7 +146,24 @@ pub fn admin_app(state: AppState) -> Router {
         .route("/metrics", get(metrics))
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
+        .route("/admin/drain", post(cordon).delete(uncordon))
         .with_state(state)
+}
+
+/// `POST /admin/drain`: admit no new sessions (they are refused as shutting down, so clients
+/// retry elsewhere) and report not ready; open sessions go on until their clients end them.
+async fn cordon(State(app): State<AppState>) -> impl IntoResponse {
+    app.readiness.set_cordoned(true);
+    tracing::warn!("cordoned by POST /admin/drain: admitting no new sessions");
+    let open = app.metrics.sessions_live.get();
+    format!("draining: no new sessions; {open} open\n")
+}
+
+/// `DELETE /admin/drain`: admit sessions again.
+async fn uncordon(State(app): State<AppState>) -> impl IntoResponse {
+    app.readiness.set_cordoned(false);
+    tracing::info!("uncordoned by DELETE /admin/drain");
+    "admitting sessions\n"
 }
 
 async fn metrics(State(app): State<AppState>) -> impl IntoResponse {

@@ -45,6 +45,8 @@ pub struct Readiness {
     water: SessionWater,
     sessions: AtomicUsize,
     full: AtomicBool,
+    /// `POST /admin/drain`: no new sessions, open ones go on.
+    cordoned: AtomicBool,
     changed: watch::Sender<bool>,
 }
 
@@ -73,6 +75,7 @@ impl Readiness {
             water,
             sessions: AtomicUsize::new(0),
             full: AtomicBool::new(false),
+            cordoned: AtomicBool::new(false),
             changed: watch::Sender::new(false),
         }
     }
@@ -104,6 +107,8 @@ impl Readiness {
         let ready = self.workers_ready.load(Ordering::Acquire);
         if self.draining.load(Ordering::Acquire) {
             Some("draining".to_owned())
+        } else if self.is_cordoned() {
+            Some("cordoned (POST /admin/drain): no new sessions".to_owned())
         } else if ready < self.workers {
             Some(format!(
                 "{ready} of {} model workers have completed a step",
@@ -128,6 +133,17 @@ impl Readiness {
 
     pub fn is_ready(&self) -> bool {
         self.not_ready_reason().is_none()
+    }
+
+    /// Stops (or resumes) admitting sessions without ending the open ones: an operator
+    /// emptying a replica before maintenance, its clients moving as their sessions end.
+    pub fn set_cordoned(&self, cordoned: bool) {
+        self.cordoned.store(cordoned, Ordering::Release);
+        self.changed.send_replace(self.is_ready());
+    }
+
+    pub fn is_cordoned(&self) -> bool {
+        self.cordoned.load(Ordering::Acquire)
     }
 
     pub fn is_draining(&self) -> bool {

@@ -237,7 +237,7 @@ impl Store {
     fn refusal(&self, tenant: Option<&Tenant>) -> Option<ServiceError> {
         let limits = &self.parts.limits;
         let tenant_open = |t: &Tenant| self.tenant_sessions.get(&t.name).copied().unwrap_or(0);
-        if self.draining.is_some() {
+        if self.draining.is_some() || self.parts.readiness.is_cordoned() {
             Some(ServiceError::ShuttingDown)
         } else if let Some(t) = tenant.filter(|t| tenant_open(t) >= t.max_sessions) {
             Some(ServiceError::QuotaExceeded(format!(
