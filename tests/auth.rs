@@ -247,9 +247,5 @@ async fn http_request(addr: std::net::SocketAddr, method: &str, path: &str) -> u
     stream.write_all(request.as_bytes()).await.unwrap();
     let mut response = String::new();
     stream.read_to_string(&mut response).await.unwrap();
-    response
-        .split_whitespace()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0)
+    transport::status_and_body(&response).0
 }

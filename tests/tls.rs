@@ -141,17 +141,9 @@ async fn https_get(
     let mut response = Vec::new();
     // A TLS peer that closes without close_notify ends the read with an error after the body.
     let _ = stream.read_to_end(&mut response).await;
-    let response = String::from_utf8_lossy(&response).into_owned();
-    let status = response
-        .split_whitespace()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0);
-    let body = response
-        .split_once("\r\n\r\n")
-        .map(|(_, b)| b.to_owned())
-        .unwrap_or_default();
-    Ok((status, body))
+    Ok(transport::status_and_body(&String::from_utf8_lossy(
+        &response,
+    )))
 }
 
 async fn wait_ready_tls(server: &TestServer, ca: &Path, identity: Option<&(PathBuf, PathBuf)>) {

@@ -351,6 +351,11 @@ pub async fn http_get(addr: std::net::SocketAddr, path: &str) -> std::io::Result
     stream.write_all(request.as_bytes()).await?;
     let mut response = String::new();
     stream.read_to_string(&mut response).await?;
+    Ok(status_and_body(&response))
+}
+
+/// The status code (0 if there is none) and body of a whole HTTP/1 response.
+pub fn status_and_body(response: &str) -> (u16, String) {
     let status = response
         .split_whitespace()
         .nth(1)
@@ -360,5 +365,5 @@ pub async fn http_get(addr: std::net::SocketAddr, path: &str) -> std::io::Result
         .split_once("\r\n\r\n")
         .map(|(_, b)| b.to_owned())
         .unwrap_or_default();
-    Ok((status, body))
+    (status, body)
 }

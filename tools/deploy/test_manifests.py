@@ -1,0 +1,105 @@
+"""Checks of deploy/kubernetes.yaml without a cluster: every object against the Kubernetes API
+schema (kubernetes-validate from PyPI, which ships the schemas; strict: no unknown fields),
+the objects hang together (selectors, port names), every HMDPOSER_* variable is one
+`hmdposer serve` documents, the grace period outlasts preStop plus the drain, and the
+placement rules of issue #15 hold (no ClientIP affinity, no CPU limit, a locked-down
+container).
+
+Run: python3 -m pytest -q tools/deploy"""
+
+import pathlib
+import re
+
+import kubernetes_validate
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def documents():
+    with open(ROOT / "deploy/kubernetes.yaml") as f:
+        return [d for d in yaml.safe_load_all(f) if d]
+
+
+def by_kind(kind):
+    found = [d for d in documents() if d["kind"] == kind]
+    assert found, f"no {kind} in deploy/kubernetes.yaml"
+    return found
+
+
+def deployment():
+    (found,) = by_kind("Deployment")
+    return found
+
+
+def container():
+    (found,) = deployment()["spec"]["template"]["spec"]["containers"]
+    return found
+
+
+def documented_env_vars():
+    """Every HMDPOSER_* variable in docs/api.md's configuration table."""
+    text = (ROOT / "docs/api.md").read_text()
+    return set(re.findall(r"`(HMDPOSER_[A-Z0-9_]+)`", text))
+
+
+# The Kubernetes version the manifests are checked against.
+KUBERNETES = "1.37.0"
+
+
+def test_every_object_matches_the_kubernetes_schema():
+    for doc in documents():
+        assert doc["metadata"]["name"], doc
+        kubernetes_validate.validate(doc, KUBERNETES, strict=True)
+
+
+def test_selectors_match_the_pods():
+    labels = deployment()["spec"]["template"]["metadata"]["labels"]
+    assert deployment()["spec"]["selector"]["matchLabels"].items() <= labels.items()
+    for service in by_kind("Service"):
+        assert service["spec"]["selector"].items() <= labels.items()
+    for budget in by_kind("PodDisruptionBudget"):
+        assert budget["spec"]["selector"]["matchLabels"].items() <= labels.items()
+
+
+def test_probes_and_services_name_declared_ports():
+    ports = {p["name"] for p in container()["ports"]}
+    for probe in ("readinessProbe", "livenessProbe", "startupProbe"):
+        assert container()[probe]["httpGet"]["port"] in ports, probe
+    for service in by_kind("Service"):
+        for port in service["spec"]["ports"]:
+            assert port["targetPort"] in ports, port
+    annotations = deployment()["spec"]["template"]["metadata"]["annotations"]
+    scraped = int(annotations["prometheus.io/port"])
+    assert scraped in {p["containerPort"] for p in container()["ports"]}
+
+
+def test_every_variable_is_a_documented_flag():
+    documented = documented_env_vars()
+    assert len(documented) > 20, "docs/api.md's table was not found"
+    for env in container()["env"]:
+        assert env["name"] in documented, env["name"]
+
+
+def test_the_grace_period_outlasts_prestop_and_the_drain():
+    spec = deployment()["spec"]["template"]["spec"]
+    args = container()["args"]
+    drain = float(args[args.index("--drain-timeout-s") + 1])
+    pre_stop = container()["lifecycle"]["preStop"]["sleep"]["seconds"]
+    assert spec["terminationGracePeriodSeconds"] > pre_stop + drain
+
+
+def test_sessions_are_placed_by_an_l7_balancer_not_pinned():
+    for service in by_kind("Service"):
+        assert service["spec"].get("sessionAffinity", "None") == "None"
+        assert service["spec"].get("clusterIP") == "None", "headless, for the balancer"
+
+
+def test_no_cpu_limit_and_a_locked_down_container():
+    resources = container()["resources"]
+    assert "cpu" in resources["requests"]
+    assert "cpu" not in resources.get("limits", {}), "CFS throttling stalls ticks"
+    security = container()["securityContext"]
+    assert security["runAsNonRoot"] and security["readOnlyRootFilesystem"]
+    assert security["allowPrivilegeEscalation"] is False
+    assert security["capabilities"]["drop"] == ["ALL"]
