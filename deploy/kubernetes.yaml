@@ -97,3 +97,27 @@ spec:
   maxUnavailable: 1
   selector:
     matchLabels: {app: hmdposer}
+---
+# Scale on open sessions per pod (hmdposer_sessions_live, served to the HPA by the Prometheus
+# Adapter rule in deploy/monitoring.yaml), not on CPU: a pod fills by sessions before its CPU
+# average says so. The target sits below the readiness high-water mark (90% of 192 = 173), so
+# new pods arrive before the balancer runs out of ready ones.
+apiVersion: autoscaling/v2
+kind: HorizontalPodAutoscaler
+metadata:
+  name: hmdposer
+spec:
+  scaleTargetRef: {apiVersion: apps/v1, kind: Deployment, name: hmdposer}
+  minReplicas: 2
+  maxReplicas: 20
+  metrics:
+    - type: Pods
+      pods:
+        metric: {name: hmdposer_sessions_live}
+        target: {type: AverageValue, averageValue: "150"}
+  behavior:
+    # Scaling in ends the sessions of the pod removed (their clients reconnect elsewhere and
+    # start over): slowly, one pod at a time.
+    scaleDown:
+      stabilizationWindowSeconds: 600
+      policies: [{type: Pods, value: 1, periodSeconds: 300}]

@@ -16,9 +16,14 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-def documents():
-    with open(ROOT / "deploy/kubernetes.yaml") as f:
+def documents(name="kubernetes.yaml"):
+    with open(ROOT / "deploy" / name) as f:
         return [d for d in yaml.safe_load_all(f) if d]
+
+
+def monitoring(kind):
+    (found,) = [d for d in documents("monitoring.yaml") if d["kind"] == kind]
+    return found
 
 
 def by_kind(kind):
@@ -48,9 +53,35 @@ KUBERNETES = "1.37.0"
 
 
 def test_every_object_matches_the_kubernetes_schema():
-    for doc in documents():
+    for doc in documents() + [monitoring("ConfigMap")]:
         assert doc["metadata"]["name"], doc
         kubernetes_validate.validate(doc, KUBERNETES, strict=True)
+
+
+def served_metrics():
+    """The metric names the server registers (src/service/metrics.rs)."""
+    text = (ROOT / "src/service/metrics.rs").read_text()
+    return set(re.findall(r'"(hmdposer_[a-z_]+)"', text))
+
+
+def test_the_autoscaler_and_the_monitors_name_what_exists():
+    (hpa,) = by_kind("HorizontalPodAutoscaler")
+    assert hpa["spec"]["scaleTargetRef"]["name"] == deployment()["metadata"]["name"]
+    (metric,) = hpa["spec"]["metrics"]
+    name = metric["pods"]["metric"]["name"]
+    assert name in served_metrics(), name
+    env = {e["name"]: e.get("value") for e in container()["env"]}
+    high_water = 0.9 * int(env["HMDPOSER_MAX_SESSIONS"])
+    target = float(metric["pods"]["target"]["averageValue"])
+    assert target < high_water, "pods would go unready before the autoscaler adds one"
+    rules = yaml.safe_load(monitoring("ConfigMap")["data"]["config.yaml"])["rules"]
+    assert any(rule["name"]["as"] == name for rule in rules), "no adapter rule for the HPA"
+    ports = {p["name"] for p in container()["ports"]}
+    pod_monitor = monitoring("PodMonitor")
+    labels = deployment()["spec"]["template"]["metadata"]["labels"]
+    assert pod_monitor["spec"]["selector"]["matchLabels"].items() <= labels.items()
+    for endpoint in pod_monitor["spec"]["podMetricsEndpoints"]:
+        assert endpoint["port"] in ports, endpoint
 
 
 def test_selectors_match_the_pods():
