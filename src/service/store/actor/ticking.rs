@@ -1,0 +1,192 @@
+//! The store's model side: batches planned across the ready sessions go to idle workers, and
+//! their results come back as poses delivered in tick order (or as errors to their sessions).
+
+use super::*;
+
+impl Store {
+    /// Sends the ready batches while a worker is idle.
+    pub(super) fn dispatch(&mut self) {
+        let now = Instant::now();
+        // Draining sessions flush at once instead of waiting for batch partners. Whether a
+        // round is due is decided once: a burst shared across workers leaves the queue below
+        // `max_batch` after the first share, and the rest must not wait for the deadline.
+        let due = self.draining.is_some() || self.ready.is_due(now, &self.policy);
+        if !due {
+            return;
+        }
+        while let Some(&worker) = self.idle_workers.last() {
+            let sessions = &self.sessions;
+            let Some(plan) = self
+                .ready
+                .next_batch(&self.policy, self.idle_workers.len(), |id| {
+                    sessions.get(&id).map(Live::pending)
+                })
+            else {
+                break;
+            };
+            let mut items = Vec::with_capacity(plan.sessions.len());
+            for id in &plan.sessions {
+                let live = self
+                    .sessions
+                    .get_mut(id)
+                    .expect("planned sessions are live");
+                let session = &mut live.session;
+                let mut features = Vec::with_capacity(plan.frames * FEATURE_LEN);
+                let metas = session.take_ticks(plan.frames, &mut features);
+                let ready_at: Vec<Instant> = live.ready_at.drain(..metas.len()).collect();
+                for at in &ready_at {
+                    let wait = now.duration_since(*at).as_secs_f64();
+                    self.parts.metrics.queue_wait_seconds.observe(wait);
+                }
+                self.queued_ticks -= metas.len();
+                live.queued = false;
+                live.in_flight = true;
+                items.push(JobItem {
+                    session: *id,
+                    features,
+                    state: session.take_state(),
+                    metas,
+                    ready_at,
+                });
+            }
+            let metrics = &self.parts.metrics;
+            metrics.queued_ticks.set(self.queued_ticks as i64);
+            metrics.batch_sessions.observe(items.len() as f64);
+            metrics.batch_frames.observe(plan.frames as f64);
+            let panic = self.parts.limits.fault_injection.as_ref().is_some_and(|f| {
+                items.iter().any(|item| {
+                    self.sessions
+                        .get(&item.session)
+                        .is_some_and(|live| live.params.client_session_id == f.panic_for_client)
+                })
+            });
+            let job = Job {
+                frames: plan.frames,
+                items,
+                dispatched: now,
+                panic,
+            };
+            self.idle_workers.pop();
+            let pool = self
+                .pool
+                .as_ref()
+                .expect("the pool lives as long as the loop");
+            if let Err(job) = pool.submit(worker, job) {
+                warn!(worker, "model worker stopped; its batch fails");
+                self.failed_workers += 1;
+                self.parts.readiness.worker_lost();
+                self.fail_job(job, "model worker stopped".into());
+            } else if let Some(busy) = self.busy_since.get_mut(worker) {
+                *busy = Some(now);
+            }
+        }
+    }
+
+    pub(super) fn on_event(&mut self, event: Event) {
+        match event {
+            Event::WorkerReady(worker) => {
+                info!(worker, "model worker ready");
+                self.idle_workers.push(worker);
+                self.parts.metrics.workers_ready.inc();
+                self.parts.readiness.worker_ready();
+            }
+            Event::WorkerFailed(worker, message) => {
+                warn!(worker, %message, "model worker failed its warm-up step");
+                self.failed_workers += 1;
+            }
+            Event::JobDone(done) => self.on_job_done(*done),
+        }
+    }
+
+    fn on_job_done(&mut self, done: JobDone) {
+        self.idle_workers.push(done.worker);
+        if let Some(busy) = self.busy_since.get_mut(done.worker) {
+            *busy = None;
+        }
+        let metrics = Arc::clone(&self.parts.metrics);
+        metrics
+            .inference_seconds
+            .observe(done.inference.as_secs_f64());
+        if let Some(cpu) = done.inference_cpu {
+            metrics.model_cpu_seconds.inc_by(cpu.as_secs_f64());
+        }
+        if done.panicked {
+            metrics.worker_panics.inc();
+        }
+        let outputs = match done.outputs {
+            Ok(outputs) => outputs,
+            Err(message) => {
+                warn!(worker = done.worker, %message, "model call failed; its sessions close");
+                return self.fail_job(done.job, message);
+            }
+        };
+        let inference_us = done.inference.as_micros() as u64;
+        for (item, output) in done.job.items.into_iter().zip(outputs) {
+            metrics.model_ticks.inc_by(item.metas.len() as u64);
+            self.deliver(item, output, done.job.dispatched, inference_us);
+        }
+    }
+
+    fn fail_job(&mut self, job: Job, message: String) {
+        for item in job.items {
+            self.retire(
+                item.session,
+                Retire::Error(ServiceError::Internal(message.clone())),
+            );
+        }
+    }
+
+    /// Applies one session's model output (kinematics) and sends its poses in tick order.
+    fn deliver(
+        &mut self,
+        item: JobItem,
+        output: StepOutput,
+        dispatched: Instant,
+        inference_us: u64,
+    ) {
+        let id = item.session;
+        // A session retired while its batch ran is simply not found.
+        let Some(live) = self.sessions.get_mut(&id) else {
+            return;
+        };
+        live.in_flight = false;
+        let applied = live
+            .session
+            .put_state(item.state)
+            .and_then(|()| live.session.apply(&item.metas, &output, &self.parts.body));
+        let poses = match applied {
+            Ok(poses) => poses,
+            Err(error) => {
+                let error = ServiceError::Internal(error.to_string());
+                return self.retire(id, Retire::Error(error));
+            }
+        };
+        let now = Instant::now();
+        for (pose, ready_at) in poses.into_iter().zip(item.ready_at) {
+            let total = now.duration_since(ready_at);
+            let timings = Timings {
+                queue_us: dispatched.duration_since(ready_at).as_micros() as u64,
+                inference_us,
+                total_us: total.as_micros() as u64,
+            };
+            let message = Outbound::Pose(Box::new(PoseMessage {
+                pose,
+                parts: live.params.output,
+                timings,
+            }));
+            if let Err(retire) = live.send(message) {
+                return self.retire(id, retire);
+            }
+            live.ticks_sent += 1;
+            self.parts
+                .metrics
+                .latency_seconds
+                .observe(total.as_secs_f64());
+        }
+        if let Some(&oldest) = live.ready_at.front() {
+            live.queued = true;
+            self.ready.push(id, oldest);
+        }
+        self.finish_if_done(id);
+    }
+}
