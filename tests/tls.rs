@@ -258,7 +258,7 @@ async fn a_silent_handshake_is_dropped() {
 /// certificate served.
 async fn handshake(tls: &Tls, ca: &Path) -> Result<(), String> {
     let (client_io, server_io) = tokio::io::duplex(64 * 1024);
-    let acceptor = tls.acceptor();
+    let acceptor = tls.acceptor(Alpn::Http);
     let server = tokio::spawn(async move { acceptor.accept(server_io).await.map(|_| ()) });
     let connector = tokio_rustls::TlsConnector::from(Arc::new(client_config(ca, None)));
     let name = ServerName::try_from("localhost").unwrap();
@@ -278,7 +278,7 @@ async fn handshake(tls: &Tls, ca: &Path) -> Result<(), String> {
 async fn a_rotated_certificate_is_served_after_a_reload() {
     let old = Pki::new("rotate-old");
     let files = old.server_files(None);
-    let tls = Arc::new(Tls::load(files.clone(), Alpn::Http).unwrap());
+    let tls = Arc::new(Tls::load(files.clone()).unwrap());
     let watched = Watched::new(Arc::clone(&tls) as _);
     assert!(!watched.check(false).unwrap(), "nothing changed");
     handshake(&tls, &old.ca()).await.unwrap();

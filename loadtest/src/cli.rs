@@ -61,22 +61,9 @@ pub struct TargetArgs {
     #[arg(long)]
     pub allow_remote: bool,
 
-    /// --url server's API key (sent as `authorization: Bearer`).
-    #[arg(long, env = "HMDPOSER_API_KEY", hide_env_values = true)]
-    pub api_key: Option<String>,
-
-    /// grpcs:// and wss:// --url only: trust the CA certificates in this PEM file instead of
-    /// the system's.
-    #[arg(long)]
-    pub ca_cert: Option<PathBuf>,
-
-    /// PEM certificate chain to present to a server that requires client certificates.
-    #[arg(long, requires = "client_key")]
-    pub client_cert: Option<PathBuf>,
-
-    /// PEM private key of --client-cert.
-    #[arg(long, requires = "client_cert")]
-    pub client_key: Option<PathBuf>,
+    /// The --url server's credentials and trusted CAs.
+    #[command(flatten)]
+    pub credentials: hmdposer::client::CredentialArgs,
 
     /// The --url server's HTTP address (host:port, e.g. 127.0.0.1:8080), to report its CPU
     /// split from /metrics: model calls against the rest of the process. An in-process server's
@@ -323,12 +310,7 @@ impl TargetArgs {
                     check_loopback(&format!("http://{addr}"), self.allow_remote)?;
                 }
                 Ok(Target {
-                    target: transport::Target {
-                        url: url.clone(),
-                        api_key: self.api_key.clone(),
-                        ca_cert: self.ca_cert.clone(),
-                        client_identity: self.client_cert.clone().zip(self.client_key.clone()),
-                    },
+                    target: self.credentials.target(url),
                     encoding,
                     metrics: self.metrics_addr.map(|http| MetricsSource {
                         http,

@@ -5,6 +5,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
+use hmdposer::client::open::{self, OpenError};
 use hmdposer::client::relay::Relay;
 use hmdposer::client::transport::{self, Connection, Received, Target};
 use hmdposer::convention::Convention;
@@ -87,14 +88,10 @@ pub async fn connect(plan: &SessionPlan, relay: Option<&Relay>) -> Result<Connec
             None => transport::connect_to(&plan.target, plan.encoding, start).await,
         };
         let mut connection = opened.map_err(|e| e.to_string())?;
-        match connection.receive.recv().await {
-            Some(Received::Message(JsonServerMessage::Accepted(_))) => Ok(connection),
-            Some(Received::Message(JsonServerMessage::Error(e))) => {
-                Err(format!("{}: {}", e.code, e.message))
-            }
-            Some(Received::Message(other)) => Err(format!("unexpected first message {other:?}")),
-            Some(Received::Closed(how)) => Err(how),
-            None => Err("connection lost".to_owned()),
+        match open::accepted(&mut connection).await {
+            Ok(_) => Ok(connection),
+            Err(OpenError::Refused(why)) => Err(why),
+            Err(other) => Err(other.to_string()),
         }
     };
     tokio::time::timeout(CONNECT_TIMEOUT, opening)

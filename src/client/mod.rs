@@ -86,7 +86,20 @@ pub struct ClientArgs {
     #[arg(long, value_enum, default_value_t = ControllerPose::Grip)]
     pub controller_pose: ControllerPose,
 
-    /// API key for a server that authenticates (sent as `authorization: Bearer`).
+    #[command(flatten)]
+    pub credentials: CredentialArgs,
+
+    /// Further attempts to open the session when the server is full, shutting down or not
+    /// reachable (behind a balancer the next attempt lands elsewhere), with back-off from 0.1 s.
+    #[arg(long, default_value_t = 5)]
+    pub retries: u32,
+}
+
+/// How a client proves itself to a server and which server certificates it trusts: shared by
+/// `hmdposer client` and the load test.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct CredentialArgs {
+    /// API key or JWT for a server that authenticates (sent as `authorization: Bearer`).
     #[arg(long, env = "HMDPOSER_API_KEY", hide_env_values = true)]
     pub api_key: Option<String>,
 
@@ -102,17 +115,13 @@ pub struct ClientArgs {
     /// PEM private key of --client-cert.
     #[arg(long, env = "HMDPOSER_CLIENT_KEY", requires = "client_cert")]
     pub client_key: Option<PathBuf>,
-
-    /// Further attempts to open the session when the server is full, shutting down or not
-    /// reachable (behind a balancer the next attempt lands elsewhere), with back-off from 0.1 s.
-    #[arg(long, default_value_t = 5)]
-    pub retries: u32,
 }
 
-impl ClientArgs {
-    fn target(&self) -> transport::Target {
+impl CredentialArgs {
+    /// `url` with these credentials.
+    pub fn target(&self, url: &str) -> transport::Target {
         transport::Target {
-            url: self.url.clone(),
+            url: url.to_owned(),
             api_key: self.api_key.clone(),
             ca_cert: self.ca_cert.clone(),
             client_identity: self.client_cert.clone().zip(self.client_key.clone()),
@@ -226,7 +235,7 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
         eprintln!("{error}; trying again in {} ms", wait.as_millis());
     };
     let (mut connection, accepted) = open::open(
-        &args.target(),
+        &args.credentials.target(&args.url),
         encoding,
         Inbound::Start(start),
         args.retries,

@@ -76,14 +76,21 @@ async fn open_once(
     start: Inbound,
 ) -> Result<(Connection, JsonAccepted), OpenError> {
     let mut connection = transport::connect_to(target, encoding, start).await?;
+    let accepted = accepted(&mut connection).await?;
+    Ok((connection, accepted))
+}
+
+/// Waits for the answer to `start` on a just-opened connection (a stream of its own or a relay
+/// channel): `accepted`, or why not.
+pub async fn accepted(connection: &mut Connection) -> Result<JsonAccepted, OpenError> {
     match connection.receive.recv().await {
-        Some(Received::Message(JsonServerMessage::Accepted(accepted))) => {
-            Ok((connection, accepted))
-        }
+        Some(Received::Message(JsonServerMessage::Accepted(accepted))) => Ok(accepted),
         Some(Received::Message(JsonServerMessage::Error(error))) => Err(OpenError::Refused(
             format!("{}: {}", error.code, error.message),
         )),
-        Some(Received::Message(other)) => Err(OpenError::Refused(format!("{other:?}"))),
+        Some(Received::Message(other)) => Err(OpenError::Refused(format!(
+            "unexpected first message {other:?}"
+        ))),
         Some(Received::Closed(how)) => Err(OpenError::Refused(how)),
         None => Err(OpenError::Refused("connection lost".into())),
     }

@@ -243,39 +243,25 @@ async fn connect_ws(
 
 /// The rustls client configuration of a wss:// connection (tonic builds its own for gRPC).
 fn ws_tls(target: &Target) -> Result<rustls::ClientConfig, TransportError> {
-    use rustls::pki_types::pem::PemObject;
-    use rustls::pki_types::{CertificateDer, PrivateKeyDer};
-    let pem_error = |path: &Path, e: rustls::pki_types::pem::Error| {
-        TransportError::Tls(format!("{}: {e}", path.display()))
-    };
-    let certs = |path: &Path| {
-        CertificateDer::pem_slice_iter(&read(path)?)
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| pem_error(path, e))
-    };
-    let mut roots = rustls::RootCertStore::empty();
-    match &target.ca_cert {
-        Some(path) => {
-            for cert in certs(path)? {
-                roots
-                    .add(cert)
-                    .map_err(|e| TransportError::Tls(e.to_string()))?;
-            }
-        }
+    let roots = match &target.ca_cert {
+        Some(path) => tls::pem_roots(path).map_err(TransportError::Tls)?,
         None => {
+            let mut roots = rustls::RootCertStore::empty();
             // Unreadable system certificates are skipped, as browsers do.
             let _ = roots.add_parsable_certificates(rustls_native_certs::load_native_certs().certs);
+            roots
         }
-    }
+    };
     let builder = rustls::ClientConfig::builder_with_provider(tls::provider())
         .with_safe_default_protocol_versions()
         .map_err(|e| TransportError::Tls(e.to_string()))?
         .with_root_certificates(roots);
     let mut config = match &target.client_identity {
         Some((cert, key)) => {
-            let key = PrivateKeyDer::from_pem_slice(&read(key)?).map_err(|e| pem_error(cert, e))?;
+            let chain = tls::pem_certificates(cert).map_err(TransportError::Tls)?;
+            let key = tls::pem_private_key(key).map_err(TransportError::Tls)?;
             builder
-                .with_client_auth_cert(certs(cert)?, key)
+                .with_client_auth_cert(chain, key)
                 .map_err(|e| TransportError::Tls(e.to_string()))?
         }
         None => builder.with_no_client_auth(),

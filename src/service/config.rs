@@ -237,6 +237,15 @@ pub struct TlsConfig {
     pub handshake_timeout: Duration,
 }
 
+impl Config {
+    /// Whether clients must present certificates (which then counts as authentication).
+    pub fn mutual_tls(&self) -> bool {
+        self.tls
+            .as_ref()
+            .is_some_and(|t| t.files.client_ca.is_some())
+    }
+}
+
 /// Connection-level bounds of the gRPC endpoint.
 #[derive(Debug, Clone)]
 pub struct GrpcLimits {
@@ -310,6 +319,17 @@ fn positive(flag: &'static str, value: f64) -> Result<f64, ConfigError> {
     }
 }
 
+fn fraction(flag: &'static str, value: f64) -> Result<f64, ConfigError> {
+    if (0.0..=1.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ConfigError::Invalid {
+            flag,
+            message: format!("must be a fraction in [0, 1], got {value}"),
+        })
+    }
+}
+
 fn at_least_one(flag: &'static str, value: usize) -> Result<usize, ConfigError> {
     if value >= 1 {
         Ok(value)
@@ -370,32 +390,7 @@ impl ServeArgs {
             rate_burst_s: positive("rate-burst-s", self.rate_burst_s)?,
             fault_injection: None,
         };
-        let fraction = |flag, value: f64| {
-            if (0.0..=1.0).contains(&value) {
-                Ok(value)
-            } else {
-                Err(ConfigError::Invalid {
-                    flag,
-                    message: format!("must be a fraction in [0, 1], got {value}"),
-                })
-            }
-        };
-        let high = fraction("ready-high-water", self.ready_high_water)?;
-        let low = fraction(
-            "ready-low-water",
-            self.ready_low_water.unwrap_or((high - 0.1).max(0.0)),
-        )?;
-        if low > high {
-            return Err(ConfigError::Invalid {
-                flag: "ready-low-water",
-                message: format!("must not exceed --ready-high-water ({high}), got {low}"),
-            });
-        }
-        let of_max = |f: f64| ((f * limits.max_sessions as f64).ceil() as usize).max(1);
-        let session_water = crate::service::SessionWater {
-            high: of_max(high),
-            low: of_max(low).min(of_max(high) - 1),
-        };
+        let session_water = self.session_water(limits.max_sessions)?;
         Ok(Config {
             session_water,
             model: self.model.clone(),
@@ -450,6 +445,29 @@ impl ServeArgs {
 }
 
 impl ServeArgs {
+    /// The readiness marks in sessions, from their fractions of `max_sessions`.
+    fn session_water(
+        &self,
+        max_sessions: usize,
+    ) -> Result<crate::service::SessionWater, ConfigError> {
+        let high = fraction("ready-high-water", self.ready_high_water)?;
+        let low = fraction(
+            "ready-low-water",
+            self.ready_low_water.unwrap_or((high - 0.1).max(0.0)),
+        )?;
+        if low > high {
+            return Err(ConfigError::Invalid {
+                flag: "ready-low-water",
+                message: format!("must not exceed --ready-high-water ({high}), got {low}"),
+            });
+        }
+        let of_max = |f: f64| ((f * max_sessions as f64).ceil() as usize).max(1);
+        Ok(crate::service::SessionWater {
+            high: of_max(high),
+            low: of_max(low).min(of_max(high) - 1),
+        })
+    }
+
     /// Reads the API key file and the JWT keys; None when neither is given.
     fn authenticator(&self) -> Result<Option<Authenticator>, ConfigError> {
         let jwt_keys = match (&self.jwt_key, &self.jwt_secret) {

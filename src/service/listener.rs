@@ -15,7 +15,7 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
 use crate::service::metrics::{ConnectionRefusal, Metrics};
-use crate::service::tls::Tls;
+use crate::service::tls::{Alpn, Tls};
 
 /// How one port admits connections.
 #[derive(Clone)]
@@ -25,7 +25,7 @@ pub struct Admission {
     /// Most open connections from one IP address.
     pub max_per_ip: usize,
     /// With TLS: a client must finish its handshake within `handshake_timeout`.
-    pub tls: Option<Arc<Tls>>,
+    pub tls: Option<(Arc<Tls>, Alpn)>,
     pub handshake_timeout: Duration,
     pub metrics: Arc<Metrics>,
 }
@@ -112,7 +112,8 @@ async fn accept_loop(
         let ready = ready.clone();
         let admission = admission.clone();
         tokio::spawn(async move {
-            let handshake = tls.acceptor().accept(stream);
+            let (tls, alpn) = tls;
+            let handshake = tls.acceptor(alpn).accept(stream);
             let reason = match tokio::time::timeout(admission.handshake_timeout, handshake).await {
                 Ok(Ok(stream)) => {
                     let conn = Conn {

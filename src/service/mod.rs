@@ -225,11 +225,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), ServeError> {
             key_tenants = auth.key_tenants(),
             "clients authenticate"
         ),
-        None if config
-            .tls
-            .as_ref()
-            .is_some_and(|t| t.files.client_ca.is_some()) =>
-        {
+        None if config.mutual_tls() => {
             info!("clients authenticate with certificates (mutual TLS)")
         }
         None if grpc_addr.ip().is_loopback() && http_addr.ip().is_loopback() => {
@@ -302,10 +298,7 @@ pub async fn run_on(
     let cors = http::cors(&config.cors_origins)?;
     // Before the model loads: a wrong path should fail at once.
     let tls = match &config.tls {
-        Some(tls) => Some((
-            Arc::new(tls::Tls::load(tls.files.clone(), tls::Alpn::Grpc)?),
-            Arc::new(tls::Tls::load(tls.files.clone(), tls::Alpn::Http)?),
-        )),
+        Some(tls) => Some(Arc::new(tls::Tls::load(tls.files.clone())?)),
         None => None,
     };
     let ModelAndBody {
@@ -314,12 +307,8 @@ pub async fn run_on(
         body_label,
     } = load(&config).await?;
     let mut model_info = ModelInfo::new(&model, &body, &body_label);
-    let mtls = config
-        .tls
-        .as_ref()
-        .is_some_and(|t| t.files.client_ca.is_some());
     let methods = config.auth.as_ref().map(|a| a.names());
-    model_info.auth = match (methods, mtls) {
+    model_info.auth = match (methods, config.mutual_tls()) {
         (Some(methods), true) => format!("{methods}+mtls"),
         (Some(methods), false) => methods,
         (None, true) => "mtls".to_owned(),
@@ -349,10 +338,10 @@ pub async fn run_on(
     let stop_signal = |mut stopped: watch::Receiver<bool>| async move {
         let _ = stopped.wait_for(|stop| *stop).await;
     };
-    let admission = |port, max_per_ip, tls: Option<&Arc<tls::Tls>>| listener::Admission {
+    let admission = |port, max_per_ip, alpn: Option<tls::Alpn>| listener::Admission {
         port,
         max_per_ip,
-        tls: tls.cloned(),
+        tls: tls.clone().zip(alpn),
         handshake_timeout: config
             .tls
             .as_ref()
@@ -365,7 +354,7 @@ pub async fn run_on(
         admission(
             "grpc",
             config.grpc.max_connections_per_ip,
-            tls.as_ref().map(|t| &t.0),
+            Some(tls::Alpn::Grpc),
         ),
     );
     let http_addr = http.local_addr()?;
@@ -374,12 +363,12 @@ pub async fn run_on(
         admission(
             "http",
             config.http.max_connections_per_ip,
-            tls.as_ref().map(|t| &t.1),
+            Some(tls::Alpn::Http),
         ),
     );
     let mut reloadable: Vec<Arc<dyn reload::Reload>> = Vec::new();
-    if let Some((grpc, http)) = &tls {
-        reloadable.extend([Arc::clone(grpc) as _, Arc::clone(http) as _]);
+    if let Some(tls) = &tls {
+        reloadable.push(Arc::clone(tls) as _);
     }
     if let Some(auth) = &config.auth {
         reloadable.push(Arc::clone(auth) as _);

@@ -4,10 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
-use rustls::pki_types::pem::PemObject;
-use rustls::pki_types::{CertificateDer, PrivateKeyDer};
 use rustls::server::WebPkiClientVerifier;
-use rustls::{RootCertStore, ServerConfig};
+use rustls::ServerConfig;
 use tokio_rustls::TlsAcceptor;
 
 use crate::protocol::tls::{self, provider};
@@ -26,10 +24,9 @@ pub struct TlsFiles {
 
 #[derive(Debug, thiserror::Error)]
 pub enum TlsError {
-    #[error("TLS: reading {path}: {message}")]
-    Read { path: PathBuf, message: String },
-    #[error("TLS: {path} holds no certificate")]
-    NoCertificate { path: PathBuf },
+    /// A certificate, key or CA file that could not be read or parsed.
+    #[error("TLS: {0}")]
+    File(String),
     #[error("TLS: {0}")]
     Rustls(#[from] rustls::Error),
     #[error("TLS: client CA: {0}")]
@@ -53,35 +50,54 @@ impl Alpn {
     }
 }
 
-/// The live TLS configuration of one port. Each new connection takes the current one, so a
-/// reload applies to connections accepted after it; open ones keep theirs.
+/// The live TLS configuration of both ports, read from one set of files. Each new connection
+/// takes the current one, so a reload applies to connections accepted after it; open ones keep
+/// theirs.
 pub struct Tls {
     files: TlsFiles,
-    alpn: Alpn,
-    current: RwLock<Arc<ServerConfig>>,
+    current: RwLock<PerPort>,
+}
+
+/// The same certificate and client policy, with each port's ALPN.
+struct PerPort {
+    grpc: Arc<ServerConfig>,
+    http: Arc<ServerConfig>,
+}
+
+impl PerPort {
+    fn read(files: &TlsFiles) -> Result<PerPort, TlsError> {
+        let with_alpn = |mut config: ServerConfig, alpn: Alpn| {
+            config.alpn_protocols = alpn.protocols();
+            Arc::new(config)
+        };
+        let config = server_config(files)?;
+        Ok(PerPort {
+            grpc: with_alpn(config.clone(), Alpn::Grpc),
+            http: with_alpn(config, Alpn::Http),
+        })
+    }
 }
 
 impl Tls {
-    /// Loads `files` for a port speaking `alpn`; any problem is an error at start-up.
-    pub fn load(files: TlsFiles, alpn: Alpn) -> Result<Self, TlsError> {
-        let config = Arc::new(server_config(&files, alpn)?);
-        Ok(Tls {
-            files,
-            alpn,
-            current: RwLock::new(config),
-        })
+    /// Loads `files`; any problem is an error at start-up.
+    pub fn load(files: TlsFiles) -> Result<Self, TlsError> {
+        let current = RwLock::new(PerPort::read(&files)?);
+        Ok(Tls { files, current })
     }
 
-    /// An acceptor with the configuration loaded last.
-    pub fn acceptor(&self) -> TlsAcceptor {
+    /// An acceptor for the port speaking `alpn`, with the configuration loaded last.
+    pub fn acceptor(&self, alpn: Alpn) -> TlsAcceptor {
         let current = self.current.read().unwrap_or_else(|e| e.into_inner());
-        TlsAcceptor::from(Arc::clone(&current))
+        TlsAcceptor::from(Arc::clone(match alpn {
+            Alpn::Grpc => &current.grpc,
+            Alpn::Http => &current.http,
+        }))
     }
 }
 
 impl Reload for Tls {
     fn name(&self) -> String {
-        format!("TLS {:?} ({})", self.alpn, self.files.cert.display())
+        format!("TLS ({})", self.files.cert.display())
     }
 
     fn paths(&self) -> Vec<&Path> {
@@ -92,45 +108,20 @@ impl Reload for Tls {
     }
 
     fn load_again(&self) -> Result<(), String> {
-        let config = server_config(&self.files, self.alpn).map_err(|e| e.to_string())?;
-        *self.current.write().unwrap_or_else(|e| e.into_inner()) = Arc::new(config);
+        let configs = PerPort::read(&self.files).map_err(|e| e.to_string())?;
+        *self.current.write().unwrap_or_else(|e| e.into_inner()) = configs;
         Ok(())
     }
 }
 
-fn read_error(path: &Path, error: impl std::fmt::Display) -> TlsError {
-    TlsError::Read {
-        path: path.to_owned(),
-        message: error.to_string(),
-    }
-}
-
-fn certificates(path: &Path) -> Result<Vec<CertificateDer<'static>>, TlsError> {
-    let certs = CertificateDer::pem_file_iter(path)
-        .map_err(|e| read_error(path, e))?
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| read_error(path, e))?;
-    if certs.is_empty() {
-        return Err(TlsError::NoCertificate {
-            path: path.to_owned(),
-        });
-    }
-    Ok(certs)
-}
-
-fn server_config(files: &TlsFiles, alpn: Alpn) -> Result<ServerConfig, TlsError> {
-    let chain = certificates(&files.cert)?;
-    let key = PrivateKeyDer::from_pem_file(&files.key).map_err(|e| read_error(&files.key, e))?;
+fn server_config(files: &TlsFiles) -> Result<ServerConfig, TlsError> {
+    let chain = tls::pem_certificates(&files.cert).map_err(TlsError::File)?;
+    let key = tls::pem_private_key(&files.key).map_err(TlsError::File)?;
     let builder =
         ServerConfig::builder_with_provider(provider()).with_safe_default_protocol_versions()?;
     let builder = match &files.client_ca {
         Some(path) => {
-            let mut roots = RootCertStore::empty();
-            for cert in certificates(path)? {
-                roots
-                    .add(cert)
-                    .map_err(|e| TlsError::ClientCa(e.to_string()))?;
-            }
+            let roots = tls::pem_roots(path).map_err(TlsError::ClientCa)?;
             let verifier = WebPkiClientVerifier::builder_with_provider(Arc::new(roots), provider())
                 .build()
                 .map_err(|e| TlsError::ClientCa(e.to_string()))?;
@@ -138,7 +129,5 @@ fn server_config(files: &TlsFiles, alpn: Alpn) -> Result<ServerConfig, TlsError>
         }
         None => builder.with_no_client_auth(),
     };
-    let mut config = builder.with_single_cert(chain, key)?;
-    config.alpn_protocols = alpn.protocols();
-    Ok(config)
+    Ok(builder.with_single_cert(chain, key)?)
 }
