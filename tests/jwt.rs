@@ -163,6 +163,8 @@ async fn bad_tokens_are_refused_with_their_reason() {
             "bad signature",
         ),
         (unsigned, "invalid token"),
+        // Over the 8 KB bound: not parsed at all.
+        (format!("{}.{}.sig", "a".repeat(9000), "b"), "too long"),
     ];
     let mut client =
         pb::pose_tracker_client::PoseTrackerClient::connect(format!("http://{}", server.grpc))
