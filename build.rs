@@ -8,14 +8,17 @@ use std::path::PathBuf;
 use tonic_build::manual::{Builder, Method, Service};
 
 const PROTO: &str = "proto/hmdposer/v1/pose_tracker.proto";
+/// Not part of the service: what resume tokens and the snapshot store carry.
+const SNAPSHOT_PROTO: &str = "proto/hmdposer/v1/session_snapshot.proto";
 const PB: &str = "crate::protocol::proto";
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("cargo:rerun-if-changed={PROTO}");
+    println!("cargo:rerun-if-changed={SNAPSHOT_PROTO}");
     let out_dir = PathBuf::from(std::env::var("OUT_DIR")?);
     let mut compiler = protox::Compiler::new(["proto"])?;
     compiler.include_source_info(true).include_imports(true);
-    compiler.open_files([PROTO])?;
+    compiler.open_files([PROTO, SNAPSHOT_PROTO])?;
     // Server reflection serves this set, so `grpcurl list` works without the .proto file.
     std::fs::write(
         out_dir.join("hmdposer_descriptor.bin"),

@@ -23,7 +23,9 @@ spec:
         prometheus.io/path: /metrics
     spec:
       # Above preStop + --drain-timeout-s: SIGTERM sends every session a draining notice,
-      # flushes complete ticks and closes the streams, all within the drain time-out.
+      # flushes complete ticks, hands each session over with a `migrate` notice (its resume
+      # token) and closes the streams, all within the drain time-out; clients reconnect
+      # through the Service and resume on another replica.
       terminationGracePeriodSeconds: 15
       containers:
         - name: hmdposer
@@ -38,6 +40,9 @@ spec:
             # Tenants and their quotas (docs/api.md); without them the server binds loopback only.
             # The Secret's file is reread when the kubelet updates it.
             - {name: HMDPOSER_API_KEYS, value: /etc/hmdposer/keys.json}
+            # Resume tokens signed with a key every replica holds, so that a session drained or
+            # lost here continues on any of them (docs/api.md, "Resume").
+            - {name: HMDPOSER_SESSION_KEY_FILE, value: /etc/hmdposer-session/key}
             # Metrics and probes on a port the Service does not expose.
             - {name: HMDPOSER_ADMIN_ADDR, value: "0.0.0.0:9090"}
             # Below the default model's lowest measured knee on 2 cores (docs/performance.md).
@@ -46,6 +51,7 @@ spec:
             - {name: HMDPOSER_WORKERS, value: "2"}
           volumeMounts:
             - {name: api-keys, mountPath: /etc/hmdposer, readOnly: true}
+            - {name: session-key, mountPath: /etc/hmdposer-session, readOnly: true}
           ports:
             - {name: grpc, containerPort: 50051}
             - {name: http, containerPort: 8080}
@@ -74,6 +80,10 @@ spec:
         # kubectl create secret generic hmdposer-api-keys --from-file=keys.json
         - name: api-keys
           secret: {secretName: hmdposer-api-keys}
+        # openssl rand -hex 32 > key
+        # kubectl create secret generic hmdposer-session-key --from-file=key
+        - name: session-key
+          secret: {secretName: hmdposer-session-key}
 ---
 # Headless: DNS returns every ready pod, for the L7 balancer (or a client-side balancer) to
 # place sessions on; no kube-proxy connection balancing and no affinity.

@@ -115,6 +115,8 @@ impl History {
 #[derive(Clone, Debug, Default)]
 pub struct FeatureBuilder {
     previous: Option<History>,
+    /// The poses `previous` was made of: a snapshot keeps these, not the derived matrices.
+    previous_poses: Option<DevicePoses>,
 }
 
 impl FeatureBuilder {
@@ -167,12 +169,28 @@ impl FeatureBuilder {
         }
 
         self.previous = Some(now);
+        self.previous_poses = Some(tick.poses);
         out.map(|v| v as f32)
     }
 
     /// Forgets the history; the next tick is treated as a first tick.
     pub fn reset(&mut self) {
         self.previous = None;
+        self.previous_poses = None;
+    }
+
+    /// The previous tick's device poses, the whole history (for a session snapshot).
+    pub fn history(&self) -> Option<DevicePoses> {
+        self.previous_poses
+    }
+
+    /// A builder whose next deltas are taken from `history`, as [`FeatureBuilder::history`]
+    /// returned it (`History::of` is a pure function of the poses).
+    pub fn restored(history: Option<DevicePoses>) -> Self {
+        FeatureBuilder {
+            previous: history.as_ref().map(History::of),
+            previous_poses: history,
+        }
     }
 }
 

@@ -210,6 +210,20 @@ impl MountOffsets {
         self.tracked[tracked_slot(device)]
     }
 
+    /// Every offset exactly as held (tracked, IMU mountings, headings), for a session snapshot;
+    /// [`MountOffsets::from_raw`] restores them without re-normalising a bit.
+    pub fn to_raw(&self) -> ([RigidOffset; 3], [DQuat; 3], [DQuat; 3]) {
+        (self.tracked, self.imu, self.heading)
+    }
+
+    pub fn from_raw(tracked: [RigidOffset; 3], imu: [DQuat; 3], heading: [DQuat; 3]) -> Self {
+        MountOffsets {
+            tracked,
+            imu,
+            heading,
+        }
+    }
+
     pub fn set_tracked(&mut self, device: Device, offset: RigidOffset) {
         self.tracked[tracked_slot(device)] = RigidOffset {
             translation: offset.translation,
@@ -281,6 +295,27 @@ impl ValidFrame {
     }
     pub fn pelvis(&self) -> Option<ImuReading> {
         self.pelvis
+    }
+
+    /// A frame [`validate`] made once, as a session snapshot kept it (`session::state` checks
+    /// that its values are finite): hands, then the leg and pelvis IMUs.
+    pub(crate) fn restored(
+        time_s: f64,
+        seq: Option<u64>,
+        head: WorldPose,
+        [left_hand, right_hand]: [Option<WorldPose>; 2],
+        [left_leg, right_leg, pelvis]: [Option<ImuReading>; 3],
+    ) -> ValidFrame {
+        ValidFrame {
+            time_s,
+            seq,
+            head,
+            left_hand,
+            right_hand,
+            left_leg,
+            right_leg,
+            pelvis,
+        }
     }
 }
 

@@ -10,7 +10,8 @@
 //!   -> convention                converted into the model's z-up world
 //!   -> resample                  device timeline -> exact 60 Hz model ticks
 //!   -> features                  the 135-value HMD-Poser input vector
-//!   -> session                   per-session resampler, feature history, LSTM state
+//!   -> session                   per-session resampler, feature history, LSTM state (and all
+//!                                of it as plain values, `SessionState`, for snapshots)
 //!   -> model                     manifest + native (weights.npz; fp32, or bf16 on AMX) or
 //!                                tract (ONNX) runtime, batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
@@ -22,10 +23,12 @@
 //! of threads, sockets or async runtimes. Above it:
 //!
 //! ```text
-//! protocol   the wire (protobuf + JSON mirror, error and close codes), for server and client
+//! protocol   the wire (protobuf + JSON mirror, error and close codes), for server and client;
+//!            session snapshots sealed into resume tokens (`protocol::snapshot`)
 //! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers,
 //!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md)
-//! client     the other end of the protocol: a command-line client and the relay client
+//! client     the other end of the protocol: a command-line client that follows its session
+//!            across a `migrate`, and the relay client
 //! ```
 //!
 //! `unsafe` is denied crate-wide and allowed only where it is documented: the SIMD and AMX

@@ -86,6 +86,17 @@ pub fn replay_frames(
     frames: &[Frame],
 ) -> Result<FrameReplay, ReplayError> {
     let mut session = Session::new(config, worker.model().state_len());
+    replay_into(worker, body, &mut session, frames)
+}
+
+/// [`replay_frames`] on a session that may already have run (a restored snapshot, say):
+/// it goes on from its state, one model step per tick.
+pub fn replay_into(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    session: &mut Session,
+    frames: &[Frame],
+) -> Result<FrameReplay, ReplayError> {
     let mut out = FrameReplay::default();
     let mut features = Vec::with_capacity(FEATURE_LEN);
     for (frame_index, frame) in frames.iter().enumerate() {

@@ -74,6 +74,18 @@ pub struct Resampler {
     ticks: Vec<Tick>,
 }
 
+/// Everything a [`Resampler`] carries from one frame to the next, as plain values: what a
+/// session snapshot holds (its `max_gap_s` comes from the session's configuration).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ResamplerState {
+    /// The newest sample: its time, `seq` and every device's (completed) pose.
+    pub newest: Option<(f64, Option<u64>, DevicePoses)>,
+    pub grid_origin_s: f64,
+    pub next_on_grid: u64,
+    pub next_index: u64,
+    pub restart_next: bool,
+}
+
 impl std::fmt::Debug for Resampler {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Resampler")
@@ -105,6 +117,35 @@ impl Resampler {
             restart_next: false,
             ticks: Vec::with_capacity(4),
         }
+    }
+
+    pub fn state(&self) -> ResamplerState {
+        ResamplerState {
+            newest: self.newest.map(|s| (s.time_s, s.seq, s.poses)),
+            grid_origin_s: self.grid_origin_s,
+            next_on_grid: self.next_on_grid,
+            next_index: self.next_index,
+            restart_next: self.restart_next,
+        }
+    }
+
+    /// A resampler that goes on exactly where the one `state` was taken from stopped.
+    pub fn restored(max_gap_s: f64, state: &ResamplerState) -> Self {
+        Resampler {
+            newest: state
+                .newest
+                .map(|(time_s, seq, poses)| Sample { time_s, seq, poses }),
+            grid_origin_s: state.grid_origin_s,
+            next_on_grid: state.next_on_grid,
+            next_index: state.next_index,
+            restart_next: state.restart_next,
+            ..Resampler::new(max_gap_s)
+        }
+    }
+
+    /// Index of the next tick this resampler emits.
+    pub fn next_index(&self) -> u64 {
+        self.next_index
     }
 
     /// Time of the newest accepted sample: the `previous_time_s` for [`crate::frame::validate`].

@@ -174,20 +174,8 @@ async fn a_tenant_is_held_to_its_quota() {
 /// admin port serves no sessions, and `POST /admin/drain` stops admitting them.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_admin_port_takes_metrics_off_the_public_one() {
-    use hmdposer::service::{run_on, Listeners};
-    use tokio::net::TcpListener;
-    let bind = || async { TcpListener::bind("127.0.0.1:0").await.unwrap() };
-    let listeners = Listeners {
-        grpc: bind().await,
-        http: bind().await,
-        admin: Some(bind().await),
-    };
-    let http = listeners.http.local_addr().unwrap();
-    let admin = listeners.admin.as_ref().unwrap().local_addr().unwrap();
-    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(run_on(config(limits()), listeners, async {
-        let _ = stopped.await;
-    }));
+    let server = AdminServer::spawn(config(limits())).await;
+    let (http, admin) = (server.http, server.admin);
     let mut ready = false;
     for _ in 0..500 {
         if let Ok((200, _)) = http_get(admin, "/readyz").await {
@@ -234,18 +222,13 @@ async fn an_admin_port_takes_metrics_off_the_public_one() {
         .unwrap();
     assert_eq!(http_request(admin, "DELETE", "/admin/drain").await, 200);
     assert_eq!(http_get(admin, "/readyz").await.unwrap().0, 200);
+    // Handing sessions over needs a key the other replicas share; this server has none.
+    let refused = http_request(admin, "POST", "/admin/drain?migrate=true").await;
+    assert_eq!(
+        refused, 409,
+        "sessions cannot migrate without --session-key-file"
+    );
+    assert_eq!(http_request(admin, "DELETE", "/admin/drain").await, 200);
     drop(held);
-    let _ = stop.send(());
-    server.await.unwrap().unwrap();
-}
-
-/// A bodiless request's status.
-async fn http_request(addr: std::net::SocketAddr, method: &str, path: &str) -> u16 {
-    use tokio::io::{AsyncReadExt, AsyncWriteExt};
-    let mut stream = tokio::net::TcpStream::connect(addr).await.unwrap();
-    let request = format!("{method} {path} HTTP/1.0\r\nHost: {addr}\r\nContent-Length: 0\r\n\r\n");
-    stream.write_all(request.as_bytes()).await.unwrap();
-    let mut response = String::new();
-    stream.read_to_string(&mut response).await.unwrap();
-    transport::status_and_body(&response).0
+    server.stop().await;
 }

@@ -15,8 +15,8 @@ use hmdposer::model::Runtime;
 use hmdposer::names::Named;
 use hmdposer::protocol::proto as pb;
 use hmdposer::protocol::{
-    close_code, error_code_name, JsonDeviceOffset, JsonDeviceOffsets, JsonOutput, JsonPose,
-    JsonStart, NoticeKind, Timings,
+    close_code, error_code_name, JsonAccepted, JsonDeviceOffset, JsonDeviceOffsets, JsonNotice,
+    JsonOutput, JsonPose, JsonStart, ModelInfo, NoticeKind, Timings,
 };
 use serde_json::Value;
 
@@ -148,6 +148,7 @@ fn schema_objects_have_the_fields_the_server_writes() {
             right_hand: Some(offset),
         }),
         track_imu_headings: true,
+        resume_token: "t".into(),
         ..JsonStart::default()
     };
     let start = serde_json::to_value(&start).unwrap();
@@ -179,6 +180,31 @@ fn schema_objects_have_the_fields_the_server_writes() {
     let pose = serde_json::to_value(&pose).unwrap();
     assert_eq!(keys(&pose), schema_fields(&schema, "PoseUpdate"));
     assert_eq!(keys(&pose["timings"]), schema_fields(&schema, "Timings"));
+    let notice = JsonNotice {
+        kind: NoticeKind::Migrate,
+        message: String::new(),
+        resume_token: Some("t".into()),
+        tick_index: Some(1),
+        expires_unix_ms: Some(2),
+        input_time_s: Some(0.5),
+    };
+    let notice = serde_json::to_value(&notice).unwrap();
+    assert_eq!(keys(&notice), schema_fields(&schema, "Notice"));
+    let model: ModelInfo = serde_json::from_value(
+        serde_json::to_value(hmdposer::protocol::model_info_from_proto(Default::default()))
+            .unwrap(),
+    )
+    .unwrap();
+    let accepted = JsonAccepted {
+        session_id: "1".into(),
+        client_session_id: String::new(),
+        scenario: None,
+        model,
+        resumed: true,
+        tick_index: 3,
+    };
+    let accepted = serde_json::to_value(&accepted).unwrap();
+    assert_eq!(keys(&accepted), schema_fields(&schema, "SessionAccepted"));
 }
 
 #[test]

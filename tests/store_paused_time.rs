@@ -10,6 +10,7 @@ use crate::server_support::*;
 use hmdposer::body::BodyModel;
 use hmdposer::model::Model;
 use hmdposer::protocol::error::ServiceError;
+use hmdposer::protocol::snapshot::{Identity, Sealer, SessionKeys};
 use hmdposer::protocol::{Closing, Inbound, ModelInfo, NoticeKind, Outbound};
 use hmdposer::service::metrics::{Metrics, Reason};
 use hmdposer::service::store::{self, StoreHandle, StoreParts, OUTBOUND_CAPACITY};
@@ -27,6 +28,14 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
     limits.idle_timeout = IDLE;
     limits.max_sessions = max_sessions;
     let (handle, _task) = store::spawn(StoreParts {
+        sealer: Arc::new(Sealer {
+            keys: SessionKeys::random(),
+            identity: Identity {
+                model_sha256: model_info.onnx_sha256.clone(),
+                body_sha256: body.sha256(),
+            },
+            ttl_ms: 60_000,
+        }),
         limits,
         model: Arc::new(model),
         model_info,

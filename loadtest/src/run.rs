@@ -115,6 +115,13 @@ pub struct Aggregate {
     /// In-band server errors, plus sessions that did not close normally.
     pub errors: usize,
     pub unclean_closes: usize,
+    /// Sessions moved to another replica by a `migrate`, moves in all, the longest wait
+    /// between two poses of any session (ms), and sessions whose ticks were not all received
+    /// once and in order.
+    pub migrated_sessions: usize,
+    pub migrations: usize,
+    pub max_pose_gap_ms: f64,
+    pub discontinuous_sessions: usize,
     /// Pose-weighted means of the server's own timings.
     pub server_timings: ServerTimings,
 }
@@ -247,6 +254,13 @@ pub fn aggregate(outcomes: &[SessionOutcome]) -> Aggregate {
         poses,
         errors: streamed.iter().map(|o| o.report.errors).sum::<usize>() + unclean_closes,
         unclean_closes,
+        migrated_sessions: streamed.iter().filter(|o| o.report.migrations > 0).count(),
+        migrations: streamed.iter().map(|o| o.report.migrations).sum(),
+        max_pose_gap_ms: streamed
+            .iter()
+            .filter_map(|o| o.report.max_pose_gap_ms)
+            .fold(0.0, f64::max),
+        discontinuous_sessions: streamed.iter().filter(|o| !o.report.continuous).count(),
         server_timings: ServerTimings {
             queue_us: mean(sums[0], poses),
             inference_us: mean(sums[1], poses),
@@ -333,6 +347,11 @@ pub fn print_run(report: &RunReport, out: &mut impl Write) -> std::io::Result<()
         out,
         "     late {} (> {:.0} ms), missing ticks {}, errors {} ({} unclean closes)",
         a.late_ticks, report.budget_ms, a.missing_ticks, a.errors, a.unclean_closes
+    )?;
+    writeln!(
+        out,
+        "     migrations {} ({} sessions), longest pose gap {:.1} ms, {} sessions not continuous",
+        a.migrations, a.migrated_sessions, a.max_pose_gap_ms, a.discontinuous_sessions
     )?;
     let t = &a.server_timings;
     writeln!(

@@ -7,7 +7,8 @@ use std::time::Duration;
 
 use hmdposer::client::open::{self, OpenError};
 use hmdposer::client::relay::Relay;
-use hmdposer::client::transport::{self, Connection, Received, Target};
+use hmdposer::client::resume;
+use hmdposer::client::transport::{Connection, Received, Target};
 use hmdposer::convention::Convention;
 use hmdposer::frame::Frame;
 use hmdposer::protocol::Encoding;
@@ -65,6 +66,7 @@ impl SessionPlan {
             // The demo motion is rendered at the joints.
             devices: Default::default(),
             track_imu_headings: false,
+            resume_token: None,
         }
     }
 
@@ -78,15 +80,25 @@ impl SessionPlan {
     }
 }
 
-/// Opens the session on a stream of its own, or on a channel of `relay`, and waits for
-/// `accepted`; Err says why the server refused or failed.
+/// Opens the session on a stream of its own (which follows the session to another replica on
+/// a `migrate` notice), or on a channel of `relay`, and waits for `accepted`; Err says why the
+/// server refused or failed.
 pub async fn connect(plan: &SessionPlan, relay: Option<&Relay>) -> Result<Connection, String> {
-    let start = Inbound::Start(plan.start_params());
     let opening = async {
-        let opened = match relay {
-            Some(relay) => relay.open(start).await,
-            None => transport::connect_to(&plan.target, plan.encoding, start).await,
+        let Some(relay) = relay else {
+            let opened = resume::open(
+                &plan.target,
+                plan.encoding,
+                plan.start_params(),
+                0,
+                |_, _| {},
+            );
+            return opened.await.map(|(c, _)| c).map_err(|e| match e {
+                OpenError::Refused(why) => why,
+                other => other.to_string(),
+            });
         };
+        let opened = relay.open(Inbound::Start(plan.start_params())).await;
         let mut connection = opened.map_err(|e| e.to_string())?;
         match open::accepted(&mut connection).await {
             Ok(_) => Ok(connection),
@@ -135,6 +147,12 @@ pub struct SessionReport {
     pub errors: usize,
     pub error_samples: Vec<String>,
     pub notices: Vec<String>,
+    /// Times the session moved to another replica (`migrate`, then `accepted` with `resumed`).
+    pub migrations: usize,
+    /// Longest wait between two poses, ms (a migration's gap shows here).
+    pub max_pose_gap_ms: Option<f64>,
+    /// Every tick arrived exactly once and in order across the session's migrations.
+    pub continuous: bool,
     /// How the stream ended.
     pub closed: String,
     /// Whether it ended normally (gRPC OK, WebSocket 1000) after the session's `end`.
@@ -224,7 +242,9 @@ pub async fn drive(plan: SessionPlan, connection: Connection, epoch: Instant) ->
             Received::Message(JsonServerMessage::Notice(n)) => {
                 report.notices.push(format!("{:?}: {}", n.kind, n.message))
             }
-            Received::Message(JsonServerMessage::Accepted(_)) => {}
+            Received::Message(JsonServerMessage::Accepted(a)) => {
+                report.migrations += usize::from(a.resumed)
+            }
             Received::Closed(how) => break how,
         }
     };
@@ -251,6 +271,7 @@ struct Tally {
     poses: usize,
     first_ns: u64,
     last_ns: u64,
+    max_gap_ns: u64,
     latencies_us: Vec<u64>,
     late: usize,
     unattributed: usize,
@@ -268,6 +289,7 @@ impl Tally {
             poses: 0,
             first_ns: 0,
             last_ns: 0,
+            max_gap_ns: 0,
             latencies_us: Vec::with_capacity(expected as usize),
             late: 0,
             unattributed: 0,
@@ -278,6 +300,8 @@ impl Tally {
     fn pose(&mut self, pose: &JsonPose, at_ns: u64, sent: &[AtomicU64]) {
         if self.poses == 0 {
             self.first_ns = at_ns;
+        } else {
+            self.max_gap_ns = self.max_gap_ns.max(at_ns.saturating_sub(self.last_ns));
         }
         self.poses += 1;
         self.last_ns = at_ns;
@@ -322,6 +346,9 @@ impl Tally {
         report.missing_ticks = self.received.iter().filter(|seen| !**seen).count() as u64;
         report.tick_gaps = self.tick_gaps;
         report.out_of_order = self.out_of_order;
+        report.max_pose_gap_ms = (self.poses > 1).then_some(self.max_gap_ns as f64 * 1e-6);
+        report.continuous =
+            report.missing_ticks == 0 && report.tick_gaps == 0 && report.out_of_order == 0;
         report.rate_hz = achieved_rate_hz(
             self.poses,
             self.first_ns as f64 * 1e-9,

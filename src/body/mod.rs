@@ -208,6 +208,21 @@ impl BodyModel {
     }
 
     /// Where the body came from, as recorded in an open body file.
+    /// sha256 (hex) of what the kinematics uses (template joints and joint shape directions,
+    /// as little-endian f64): equal exactly when two body models pose every joint alike.
+    pub fn sha256(&self) -> String {
+        use sha2::Digest as _;
+        let mut hash = sha2::Sha256::new();
+        for (joint, dirs) in self.joints_template.iter().zip(&self.joint_shapedirs) {
+            for v in std::iter::once(joint).chain(dirs) {
+                for x in v.to_array() {
+                    hash.update(x.to_le_bytes());
+                }
+            }
+        }
+        hex::encode(hash.finalize())
+    }
+
     pub fn provenance(&self) -> Option<&str> {
         self.provenance.as_deref()
     }

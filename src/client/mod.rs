@@ -4,6 +4,7 @@
 pub mod demo;
 pub mod open;
 pub mod relay;
+pub mod resume;
 pub mod transport;
 
 use std::io::Write;
@@ -174,6 +175,7 @@ impl ClientArgs {
             devices: DeviceSetup::new(self.device_profile, self.controller_pose, None)
                 .map_err(|e| arg_error("device-profile", e.to_string()))?,
             track_imu_headings: false,
+            resume_token: None,
         })
     }
 
@@ -234,10 +236,11 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
     let report_retry = |error: &open::OpenError, wait: Duration| {
         eprintln!("{error}; trying again in {} ms", wait.as_millis());
     };
-    let (mut connection, accepted) = open::open(
+    // Follows the session to another replica when this one drains (`migrate`).
+    let (mut connection, accepted) = resume::open(
         &args.credentials.target(&args.url),
         encoding,
-        Inbound::Start(start),
+        start,
         args.retries,
         report_retry,
     )
@@ -289,7 +292,12 @@ pub async fn run(args: ClientArgs) -> Result<Summary, ClientError> {
             Received::Message(JsonServerMessage::Notice(n)) => {
                 eprintln!("server notice {:?}: {}", n.kind, n.message)
             }
-            Received::Message(JsonServerMessage::Accepted(_)) => {}
+            Received::Message(JsonServerMessage::Accepted(a)) => {
+                eprintln!(
+                    "session resumed as {} at tick {}",
+                    a.session_id, a.tick_index
+                )
+            }
             Received::Closed(how) => {
                 summary.closed = how;
                 break;

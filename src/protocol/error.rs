@@ -58,6 +58,9 @@ pub enum ServiceError {
     /// No `start` arrived within the start time-out; the connection is closed.
     #[error("no start within {0:.1} s")]
     StartTimeout(f64),
+    /// A `resume_token` was refused; no session (nothing of the token was loaded).
+    #[error("resume refused: {0}")]
+    ResumeRefused(super::snapshot::ResumeError),
     /// Something failed inside the server; the session is closed.
     #[error("internal error: {0}")]
     Internal(String),
@@ -113,6 +116,7 @@ impl ServiceError {
             ServiceError::InvalidFrame { field, .. }
             | ServiceError::InvalidMessage { field, .. }
             | ServiceError::InvalidStart { field, .. } => field.as_deref(),
+            ServiceError::ResumeRefused(_) => Some("start.resume_token"),
             _ => None,
         }
     }
@@ -131,6 +135,7 @@ impl ServiceError {
             ServiceError::RateLimited(_) => pb::ErrorCode::RateLimited,
             ServiceError::StartTimeout(_) => pb::ErrorCode::Timeout,
             ServiceError::QuotaExceeded(_) => pb::ErrorCode::PermissionDenied,
+            ServiceError::ResumeRefused(_) => pb::ErrorCode::ResumeRefused,
             ServiceError::Internal(_) => pb::ErrorCode::Internal,
         }
     }
@@ -150,6 +155,7 @@ impl ServiceError {
             ServiceError::RateLimited(_) => "rate_limited",
             ServiceError::StartTimeout(_) => "start_timeout",
             ServiceError::QuotaExceeded(_) => "tenant_quota",
+            ServiceError::ResumeRefused(e) => e.reason(),
             ServiceError::Internal(_) => "internal",
         }
     }
@@ -169,6 +175,7 @@ impl ServiceError {
             | ServiceError::SlowConsumer(_) => tonic::Status::resource_exhausted(message),
             ServiceError::StartTimeout(_) => tonic::Status::deadline_exceeded(message),
             ServiceError::QuotaExceeded(_) => tonic::Status::permission_denied(message),
+            ServiceError::ResumeRefused(_) => tonic::Status::failed_precondition(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
         }
@@ -182,6 +189,7 @@ impl ServiceError {
             | ServiceError::InvalidStart { .. }
             | ServiceError::StartTimeout(_)
             | ServiceError::QuotaExceeded(_)
+            | ServiceError::ResumeRefused(_)
             | ServiceError::SlowConsumer(_) => close_code::POLICY,
             ServiceError::Backlogged(_)
             | ServiceError::Overloaded(_)
@@ -216,6 +224,9 @@ impl From<SessionError> for ServiceError {
             SessionError::OutputShape { .. }
             | SessionError::Pose(_)
             | SessionError::StateShape { .. } => ServiceError::Internal(message),
+            SessionError::Snapshot(_) => {
+                ServiceError::ResumeRefused(super::snapshot::ResumeError::Unusable(message))
+            }
         }
     }
 }

@@ -15,6 +15,7 @@ pub enum JsonClientMessage {
     Frame(Box<Frame>),
     Calibrate(JsonCalibrate),
     End {},
+    Checkpoint {},
 }
 
 /// `{"standing": {}}`, `{"t_pose": {}}` or `{"offsets": {"left_leg_imu": [x, y, z, w], ...}}`.
@@ -90,6 +91,9 @@ pub struct JsonStart {
     /// Follow slow yaw drift of the IMUs against the headset.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub track_imu_headings: bool,
+    /// A `migrate` or `checkpoint` notice's token: continue that session.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub resume_token: String,
 }
 
 /// `{"head": {"position": [x, y, z], "orientation": [x, y, z, w]}, "left_hand": ..., ...}`.
@@ -184,6 +188,7 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             client_session_id: s.client_session_id,
             devices: DeviceSetup::default(),
             track_imu_headings: s.track_imu_headings,
+            resume_token: (!s.resume_token.is_empty()).then_some(s.resume_token),
         },
         s.fixed_betas,
         DeviceFields {
@@ -217,6 +222,7 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
             .as_ref()
             .map(JsonDeviceOffsets::from_offsets),
         track_imu_headings: p.track_imu_headings,
+        resume_token: p.resume_token.clone().unwrap_or_default(),
     })
 }
 
@@ -229,6 +235,7 @@ pub fn inbound_from_json(text: &str) -> Result<Inbound, ServiceError> {
         JsonClientMessage::Frame(f) => Ok(Inbound::Frame(f)),
         JsonClientMessage::Calibrate(c) => Ok(Inbound::Calibrate(calibration_from_json(c))),
         JsonClientMessage::End {} => Ok(Inbound::End),
+        JsonClientMessage::Checkpoint {} => Ok(Inbound::Checkpoint),
     }
 }
 
@@ -239,6 +246,7 @@ pub fn client_message_to_json(message: Inbound) -> JsonClientMessage {
         Inbound::Frame(frame) => JsonClientMessage::Frame(frame),
         Inbound::Calibrate(c) => JsonClientMessage::Calibrate(calibration_to_json(&c)),
         Inbound::End => JsonClientMessage::End {},
+        Inbound::Checkpoint => JsonClientMessage::Checkpoint {},
     }
 }
 
@@ -259,6 +267,10 @@ pub struct JsonAccepted {
     /// Absent until inferred from the first frame.
     pub scenario: Option<Scenario>,
     pub model: ModelInfo,
+    #[serde(default)]
+    pub resumed: bool,
+    #[serde(default)]
+    pub tick_index: u64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -293,6 +305,17 @@ pub struct JsonError {
 pub struct JsonNotice {
     pub kind: NoticeKind,
     pub message: String,
+    /// `migrate` and `checkpoint`: the session's resume token, the first tick it resumes at,
+    /// and the token's expiry (ms since the Unix epoch).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resume_token: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tick_index: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expires_unix_ms: Option<u64>,
+    /// `migrate` and `checkpoint`: the newest frame's `time_s` the token's session accepted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input_time_s: Option<f64>,
 }
 
 pub fn pose_to_json(p: &PoseMessage) -> JsonPose {
@@ -328,12 +351,26 @@ pub fn outbound_to_json(o: &Outbound) -> Option<JsonServerMessage> {
             client_session_id: a.client_session_id.clone(),
             scenario: a.scenario,
             model: (*a.model).clone(),
+            resumed: a.resumed,
+            tick_index: a.tick_index,
         }),
         Outbound::Pose(p) => JsonServerMessage::Pose(pose_to_json(p)),
         Outbound::Error(e) => JsonServerMessage::Error(error_to_json(e)),
         Outbound::Notice(kind, message) => JsonServerMessage::Notice(JsonNotice {
             kind: *kind,
             message: message.clone(),
+            resume_token: None,
+            tick_index: None,
+            expires_unix_ms: None,
+            input_time_s: None,
+        }),
+        Outbound::Resume(point) => JsonServerMessage::Notice(JsonNotice {
+            kind: point.kind,
+            message: point.message.clone(),
+            resume_token: Some(point.token.token.clone()),
+            tick_index: Some(point.token.tick_index),
+            expires_unix_ms: Some(point.token.expires_unix_ms),
+            input_time_s: point.token.input_time_s,
         }),
         Outbound::Close(_) => return None,
     })
@@ -460,6 +497,7 @@ mod tests {
             )
             .unwrap(),
             track_imu_headings: true,
+            resume_token: Some("dG9rZW4".into()),
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

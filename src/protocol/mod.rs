@@ -1,7 +1,8 @@
 //! The wire protocol, shared by the server and the client: the protobuf messages (gRPC and
 //! binary WebSocket frames) and their JSON mirror (text WebSocket frames), decoded into one
 //! `Inbound` and encoded from one `Outbound`, the error codes and close codes, and the model
-//! description clients see, and what both ends of TLS agree on. Neither the session core nor the front ends see a wire format.
+//! description clients see, what both ends of TLS agree on, and the signed session snapshots
+//! that resume tokens carry. Neither the session core nor the front ends see a wire format.
 
 mod encoding;
 pub mod error;
@@ -9,6 +10,7 @@ mod json;
 pub mod lenient;
 pub mod proto;
 mod protobuf;
+pub mod snapshot;
 pub mod tls;
 
 pub use encoding::{Encoded, Encoding, Payload};
@@ -57,6 +59,9 @@ pub struct StartParams {
     pub client_session_id: String,
     pub devices: DeviceSetup,
     pub track_imu_headings: bool,
+    /// Continue the session this token was taken from (`snapshot`) instead of starting one;
+    /// the fields above are then the snapshot's.
+    pub resume_token: Option<String>,
 }
 
 impl StartParams {
@@ -83,12 +88,17 @@ impl StartParams {
 }
 
 /// A decoded client message.
+// `Start` comes once per session and is moved, not stored; boxing it would touch every caller
+// for nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Inbound {
     Start(StartParams),
     Frame(Box<Frame>),
     Calibrate(Calibration),
     End,
+    /// Asks for a `checkpoint` notice with a resume token.
+    Checkpoint,
 }
 
 /// Everything the session layer sends a client, in order.
@@ -99,6 +109,8 @@ pub enum Outbound {
     /// A rejected message; the session continues.
     Error(ServiceError),
     Notice(NoticeKind, String),
+    /// A `migrate` or `checkpoint` notice: a notice with the session's resume token.
+    Resume(Box<ResumePoint>),
     /// The last message: the session is over.
     Close(Closing),
 }
@@ -109,6 +121,18 @@ pub struct Accepted {
     pub client_session_id: String,
     pub scenario: Option<Scenario>,
     pub model: Arc<ModelInfo>,
+    pub resumed: bool,
+    /// The first tick this session sends.
+    pub tick_index: u64,
+}
+
+/// A resume token as a notice hands it out.
+#[derive(Debug, Clone)]
+pub struct ResumePoint {
+    /// `Migrate` or `Checkpoint`.
+    pub kind: NoticeKind,
+    pub message: String,
+    pub token: snapshot::ResumeToken,
 }
 
 #[derive(Debug, Clone)]
@@ -135,6 +159,10 @@ crate::named_enum! {
         Calibrated = "calibrated",
         /// The scenario was inferred from the session's first frame; the message is its name.
         Scenario = "scenario",
+        /// The server is draining: resume the session elsewhere with the notice's token.
+        Migrate = "migrate",
+        /// The answer to `checkpoint`: a token that resumes the session as it stood.
+        Checkpoint = "checkpoint",
     }
 }
 

@@ -8,7 +8,7 @@ use glam::DQuat;
 use super::proto as pb;
 use crate::frame::{ImuSample, TrackedPose};
 
-fn scenario_from_proto(value: i32) -> Result<Option<Scenario>, ServiceError> {
+pub(super) fn scenario_from_proto(value: i32) -> Result<Option<Scenario>, ServiceError> {
     match pb::Scenario::try_from(value) {
         Ok(pb::Scenario::Unspecified) => Ok(None),
         Ok(pb::Scenario::Hmd) => Ok(Some(Scenario::Hmd)),
@@ -102,6 +102,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     client_session_id: start.client_session_id,
                     devices: DeviceSetup::default(),
                     track_imu_headings: start.track_imu_headings,
+                    resume_token: (!start.resume_token.is_empty()).then_some(start.resume_token),
                 },
                 start.fixed_betas,
                 DeviceFields {
@@ -119,6 +120,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
         Some(pb::client_message::Message::Calibrate(c)) => {
             calibration_from_proto(c).map(Inbound::Calibrate)
         }
+        Some(pb::client_message::Message::Checkpoint(_)) => Ok(Inbound::Checkpoint),
     }
 }
 
@@ -320,6 +322,7 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
         controller_pose: p.devices.controller_pose.name().to_owned(),
         device_offsets: p.devices.custom.as_ref().map(device_offsets_to_proto),
         track_imu_headings: p.track_imu_headings,
+        resume_token: p.resume_token.clone().unwrap_or_default(),
     }
 }
 
@@ -405,12 +408,23 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
             client_session_id: a.client_session_id.clone(),
             scenario: scenario_to_proto(a.scenario) as i32,
             model: Some(model_info_to_proto(&a.model)),
+            resumed: a.resumed,
+            tick_index: a.tick_index,
         }),
         Outbound::Pose(p) => Message::Pose(pose_to_proto(p)),
         Outbound::Error(e) => Message::Error(error_to_proto(e)),
         Outbound::Notice(kind, message) => Message::Notice(pb::Notice {
             kind: pb::NoticeKind::from(*kind) as i32,
             message: message.clone(),
+            ..pb::Notice::default()
+        }),
+        Outbound::Resume(point) => Message::Notice(pb::Notice {
+            kind: pb::NoticeKind::from(point.kind) as i32,
+            message: point.message.clone(),
+            resume_token: point.token.token.clone(),
+            tick_index: point.token.tick_index,
+            expires_unix_ms: point.token.expires_unix_ms,
+            input_time_s: point.token.input_time_s,
         }),
         Outbound::Close(_) => return None,
     };
@@ -426,6 +440,8 @@ impl From<NoticeKind> for pb::NoticeKind {
             NoticeKind::IdleTimeout => pb::NoticeKind::IdleTimeout,
             NoticeKind::Calibrated => pb::NoticeKind::Calibrated,
             NoticeKind::Scenario => pb::NoticeKind::Scenario,
+            NoticeKind::Migrate => pb::NoticeKind::Migrate,
+            NoticeKind::Checkpoint => pb::NoticeKind::Checkpoint,
         }
     }
 }
@@ -440,6 +456,8 @@ impl TryFrom<pb::NoticeKind> for NoticeKind {
             pb::NoticeKind::IdleTimeout => Ok(NoticeKind::IdleTimeout),
             pb::NoticeKind::Calibrated => Ok(NoticeKind::Calibrated),
             pb::NoticeKind::Scenario => Ok(NoticeKind::Scenario),
+            pb::NoticeKind::Migrate => Ok(NoticeKind::Migrate),
+            pb::NoticeKind::Checkpoint => Ok(NoticeKind::Checkpoint),
         }
     }
 }
@@ -453,6 +471,7 @@ pub fn client_message_to_proto(message: Inbound) -> pb::ClientMessage {
             Inbound::Frame(frame) => M::Frame(frame_to_proto(&frame)),
             Inbound::Calibrate(c) => M::Calibrate(calibration_to_proto(&c)),
             Inbound::End => M::End(pb::End {}),
+            Inbound::Checkpoint => M::Checkpoint(pb::Checkpoint {}),
         }),
     }
 }
@@ -467,6 +486,8 @@ pub fn server_message_to_json(message: pb::ServerMessage) -> Option<JsonServerMe
             client_session_id: a.client_session_id,
             scenario: scenario_from_proto(a.scenario).ok().flatten(),
             model: model_info_from_proto(a.model.unwrap_or_default()),
+            resumed: a.resumed,
+            tick_index: a.tick_index,
         }),
         M::Pose(p) => JsonServerMessage::Pose(pose_json_from_proto(p)),
         M::Error(e) => JsonServerMessage::Error(JsonError {
@@ -481,6 +502,12 @@ pub fn server_message_to_json(message: pb::ServerMessage) -> Option<JsonServerMe
                 .and_then(|k| NoticeKind::try_from(k).ok())
                 .unwrap_or(NoticeKind::Draining),
             message: n.message,
+            resume_token: (!n.resume_token.is_empty()).then_some(n.resume_token),
+            tick_index: (n.kind == pb::NoticeKind::Migrate as i32
+                || n.kind == pb::NoticeKind::Checkpoint as i32)
+                .then_some(n.tick_index),
+            expires_unix_ms: (n.expires_unix_ms > 0).then_some(n.expires_unix_ms),
+            input_time_s: n.input_time_s,
         }),
     })
 }

@@ -190,6 +190,17 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_DRAIN_TIMEOUT_S", default_value_t = 5.0)]
     pub drain_timeout_s: f64,
 
+    /// Keys that sign resume tokens, one per line (at least 32 bytes; the first signs, all
+    /// verify), shared by every replica: a session drained or lost here resumes on any of them,
+    /// and a draining server hands each session a `migrate` notice. Without it, a random key of
+    /// this process: `checkpoint` tokens resume here only, and draining sends no `migrate`.
+    #[arg(long, env = "HMDPOSER_SESSION_KEY_FILE")]
+    pub session_key_file: Option<PathBuf>,
+
+    /// How long a resume token stays valid, in seconds.
+    #[arg(long, env = "HMDPOSER_RESUME_TTL_S", default_value_t = 300.0)]
+    pub resume_ttl_s: f64,
+
     /// Log line format.
     #[arg(long, env = "HMDPOSER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,
@@ -216,6 +227,9 @@ pub struct Config {
     pub ws_ping: Duration,
     pub cors_origins: Vec<String>,
     pub drain_timeout: Duration,
+    /// `--session-key-file` (read by `run`); None: a random key of this process.
+    pub session_key_file: Option<PathBuf>,
+    pub resume_ttl: Duration,
     /// Longest a connection may take to send `start`.
     pub start_timeout: Duration,
     /// Open sessions at which the server stops (and resumes) reporting ready.
@@ -398,6 +412,8 @@ impl ServeArgs {
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
+            session_key_file: self.session_key_file.clone(),
+            resume_ttl: duration("resume-ttl-s", self.resume_ttl_s, 1.0)?,
             start_timeout: duration("start-timeout-s", self.start_timeout_s, 0.01)?,
             ws_send_timeout: duration("ws-send-timeout-s", self.ws_send_timeout_s, 0.01)?,
             http: crate::service::http::HttpLimits {

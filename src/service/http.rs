@@ -15,7 +15,7 @@ use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
 use tower::ServiceExt;
 
-use axum::extract::State;
+use axum::extract::{Query, State};
 use axum::http::{header, HeaderMap, HeaderValue, Method, StatusCode};
 use axum::response::IntoResponse;
 use axum::routing::{get, post};
@@ -150,13 +150,38 @@ pub fn admin_app(state: AppState) -> Router {
         .with_state(state)
 }
 
+/// `?migrate=true` on `POST /admin/drain`.
+#[derive(Debug, Default, serde::Deserialize)]
+struct DrainQuery {
+    #[serde(default)]
+    migrate: bool,
+}
+
 /// `POST /admin/drain`: admit no new sessions (they are refused as shutting down, so clients
-/// retry elsewhere) and report not ready; open sessions go on until their clients end them.
-async fn cordon(State(app): State<AppState>) -> impl IntoResponse {
+/// retry elsewhere) and report not ready; open sessions go on until their clients end them,
+/// or, with `?migrate=true`, are handed over to the other replicas at once (`migrate`).
+async fn cordon(
+    State(app): State<AppState>,
+    Query(query): Query<DrainQuery>,
+) -> axum::response::Response {
     app.readiness.set_cordoned(true);
     tracing::warn!("cordoned by POST /admin/drain: admitting no new sessions");
-    let open = app.metrics.sessions_live.get();
-    format!("draining: no new sessions; {open} open\n")
+    if !query.migrate {
+        let open = app.metrics.sessions_live.get();
+        return format!("draining: no new sessions; {open} open\n").into_response();
+    }
+    match app.store.hand_over().await {
+        Some(open) => {
+            tracing::warn!(sessions = open, "handing every session over (migrate)");
+            format!("draining: no new sessions; {open} open sessions handed over\n").into_response()
+        }
+        None => (
+            StatusCode::CONFLICT,
+            "cordoned, but sessions cannot migrate: other replicas cannot read this server's \
+             resume tokens without a shared --session-key-file\n",
+        )
+            .into_response(),
+    }
 }
 
 /// `DELETE /admin/drain`: admit sessions again.

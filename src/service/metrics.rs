@@ -44,6 +44,11 @@ pub struct Metrics {
     registry: Registry,
     pub sessions_live: Gauge,
     pub sessions_opened: Counter,
+    /// Sessions opened from a resume token (also counted as opened).
+    pub sessions_resumed: Counter,
+    /// Resume tokens sealed (`checkpoint` answers and `migrate` notices) and their sizes.
+    pub resume_tokens: Counter,
+    pub resume_token_bytes: Histogram,
     pub sessions_refused: Family<Reason, Counter>,
     pub sessions_closed: Family<Reason, Counter>,
     pub frames_received: Counter,
@@ -111,6 +116,9 @@ impl Metrics {
             registry: Registry::default(),
             sessions_live: Gauge::default(),
             sessions_opened: Counter::default(),
+            sessions_resumed: Counter::default(),
+            resume_tokens: Counter::default(),
+            resume_token_bytes: Histogram::new(exponential_buckets(1024.0, 2.0, 10)),
             connections_refused: Family::default(),
             worker_panics: Counter::default(),
             sessions_refused: Family::default(),
@@ -147,6 +155,21 @@ impl Metrics {
             "Connections closed before they were served: too many from one address, or a failed or \
              slow TLS handshake",
             m.connections_refused.clone(),
+        );
+        registry.register(
+            "hmdposer_sessions_resumed",
+            "Sessions opened from a resume token (also counted in sessions_opened)",
+            m.sessions_resumed.clone(),
+        );
+        registry.register(
+            "hmdposer_resume_tokens",
+            "Resume tokens sealed (checkpoint answers and migrate notices)",
+            m.resume_tokens.clone(),
+        );
+        registry.register(
+            "hmdposer_resume_token_bytes",
+            "Size of the resume tokens sealed, in bytes of token text",
+            m.resume_token_bytes.clone(),
         );
         registry.register(
             "hmdposer_worker_panics",

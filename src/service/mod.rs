@@ -31,6 +31,7 @@ use tokio::sync::watch;
 use tracing::{info, warn};
 
 use crate::model::{ModelAndBody, OpenError};
+use crate::protocol::snapshot::{Identity, Sealer, SessionKeys};
 use crate::protocol::ModelInfo;
 pub use config::{Config, LogFormat, ServeArgs};
 
@@ -181,6 +182,8 @@ pub enum ServeError {
     Open(#[from] OpenError),
     #[error(transparent)]
     Tls(#[from] tls::TlsError),
+    #[error("--session-key-file {path}: {message}")]
+    SessionKey { path: String, message: String },
     #[error("binding {addr}: {source}")]
     Bind {
         addr: std::net::SocketAddr,
@@ -280,6 +283,33 @@ pub async fn run(
     run_on(config, listeners, shutdown).await
 }
 
+/// What signs and checks this server's resume tokens.
+fn sealer(
+    config: &Config,
+    model_info: &ModelInfo,
+    body: &crate::body::BodyModel,
+) -> Result<Sealer, ServeError> {
+    let keys = match &config.session_key_file {
+        None => SessionKeys::random(),
+        Some(path) => {
+            let failed = |message: String| ServeError::SessionKey {
+                path: path.display().to_string(),
+                message,
+            };
+            let contents = std::fs::read(path).map_err(|e| failed(e.to_string()))?;
+            SessionKeys::from_file_contents(&contents).map_err(|e| failed(e.to_string()))?
+        }
+    };
+    Ok(Sealer {
+        keys,
+        identity: Identity {
+            model_sha256: model_info.onnx_sha256.clone(),
+            body_sha256: body.sha256(),
+        },
+        ttl_ms: config.resume_ttl.as_millis() as u64,
+    })
+}
+
 /// The sockets a server runs on.
 pub struct Listeners {
     pub grpc: TcpListener,
@@ -325,7 +355,9 @@ pub async fn run_on(
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new(config.limits.workers, config.session_water));
+    let sealer = sealer(&config, &model_info, &body)?;
     let (store, mut store_task) = store::spawn(store::StoreParts {
+        sealer: Arc::new(sealer),
         limits: config.limits.clone(),
         model: Arc::new(model),
         model_info: Arc::clone(&model_info),

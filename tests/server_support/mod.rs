@@ -63,6 +63,8 @@ pub fn config(limits: Limits) -> Config {
         ws_ping: Duration::from_secs(10),
         cors_origins: vec![],
         drain_timeout: Duration::from_secs(2),
+        session_key_file: None,
+        resume_ttl: Duration::from_secs(60),
         start_timeout: Duration::from_secs(10),
         // Readiness by workers and draining only; tests/balancer.rs sets marks.
         session_water: hmdposer::service::SessionWater::NEVER,
@@ -218,6 +220,7 @@ pub fn start_params() -> StartParams {
         client_session_id: "test".into(),
         devices: Default::default(),
         track_imu_headings: false,
+        resume_token: None,
     }
 }
 
@@ -351,5 +354,53 @@ pub fn assert_matches_replay(server: &[JsonPose], replay: &[PoseOut]) {
             "betas",
             r.tick,
         );
+    }
+}
+
+/// A bodiless request's status.
+pub async fn http_request(addr: std::net::SocketAddr, method: &str, path: &str) -> u16 {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut stream = tokio::net::TcpStream::connect(addr).await.unwrap();
+    let request = format!("{method} {path} HTTP/1.0\r\nHost: {addr}\r\nContent-Length: 0\r\n\r\n");
+    stream.write_all(request.as_bytes()).await.unwrap();
+    let mut response = String::new();
+    stream.read_to_string(&mut response).await.unwrap();
+    transport::status_and_body(&response).0
+}
+
+/// A server with an admin port (`--admin-addr`), not yet ready; `stop` shuts it down.
+pub struct AdminServer {
+    pub http: SocketAddr,
+    pub admin: SocketAddr,
+    stop: oneshot::Sender<()>,
+    task: tokio::task::JoinHandle<Result<(), hmdposer::service::ServeError>>,
+}
+
+impl AdminServer {
+    pub async fn spawn(config: Config) -> AdminServer {
+        use hmdposer::service::{run_on, Listeners};
+        let bind = || async { TcpListener::bind("127.0.0.1:0").await.unwrap() };
+        let listeners = Listeners {
+            grpc: bind().await,
+            http: bind().await,
+            admin: Some(bind().await),
+        };
+        let http = listeners.http.local_addr().unwrap();
+        let admin = listeners.admin.as_ref().unwrap().local_addr().unwrap();
+        let (stop, stopped) = oneshot::channel::<()>();
+        let task = tokio::spawn(run_on(config, listeners, async {
+            let _ = stopped.await;
+        }));
+        AdminServer {
+            http,
+            admin,
+            stop,
+            task,
+        }
+    }
+
+    pub async fn stop(self) {
+        let _ = self.stop.send(());
+        self.task.await.unwrap().unwrap();
     }
 }

@@ -120,6 +120,21 @@ def test_the_grace_period_outlasts_prestop_and_the_drain():
     assert spec["terminationGracePeriodSeconds"] > pre_stop + drain
 
 
+def test_every_mounted_volume_is_declared_and_every_file_variable_mounted():
+    spec = deployment()["spec"]["template"]["spec"]
+    volumes = {v["name"] for v in spec["volumes"]}
+    mounts = container()["volumeMounts"]
+    assert {m["name"] for m in mounts} <= volumes
+    for env in container()["env"]:
+        if env["value"].startswith("/"):
+            assert any(env["value"].startswith(m["mountPath"] + "/") for m in mounts), env
+
+
+def test_replicas_share_a_session_key_so_drained_sessions_migrate():
+    names = {env["name"] for env in container()["env"]}
+    assert "HMDPOSER_SESSION_KEY_FILE" in names
+
+
 def test_sessions_are_placed_by_an_l7_balancer_not_pinned():
     for service in by_kind("Service"):
         assert service["spec"].get("sessionAffinity", "None") == "None"

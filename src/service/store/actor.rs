@@ -32,6 +32,8 @@ use super::{
 
 // Model calls: planning batches, handing them to the workers, delivering their poses.
 mod ticking;
+// Resume tokens: sessions restored from them, and sealed into them.
+mod resume;
 
 /// Starts the worker threads and the store task.
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
@@ -99,6 +101,11 @@ struct Live {
     /// episode, or a flood of frames would become a flood of errors.
     rate_limited: bool,
     tenant: Option<Arc<Tenant>>,
+    /// A `checkpoint` arrived while a model call held the state: answer when it returns.
+    checkpoint_wanted: bool,
+    /// Ending to move to another replica (a drain or a hand-over): closes as draining, with a
+    /// `migrate` notice first where another replica can resume it.
+    handing_over: bool,
 }
 
 impl Live {
@@ -212,6 +219,7 @@ impl Store {
                 received,
             } => self.on_frame(id, &frame, received),
             Command::Calibrate { id, calibration } => self.on_calibrate(id, &calibration),
+            Command::Checkpoint { id } => self.on_checkpoint(id),
             Command::Reject { id, error } => self.reject_frame(id, error),
             Command::End { id, error } => {
                 if let Some(live) = self.sessions.get_mut(&id) {
@@ -222,6 +230,9 @@ impl Store {
             }
             Command::Disconnected { id } => self.retire(id, Retire::Gone),
             Command::Drain { done } => self.drain(done),
+            Command::HandOver { reply } => {
+                let _ = reply.send(self.hand_over());
+            }
             Command::Health { reply } => {
                 let now = Instant::now();
                 let stuck_workers = (0..self.busy_since.len())
@@ -273,21 +284,28 @@ impl Store {
         tenant: Option<Arc<Tenant>>,
         reply: oneshot::Sender<Result<SessionId, ServiceError>>,
     ) {
-        if let Some(refusal) = self.refusal(tenant.as_deref()) {
-            self.parts
-                .metrics
-                .sessions_refused
-                .get_or_create(&Reason::of(refusal.reason()))
-                .inc();
-            let _ = reply.send(Err(refusal));
-            return;
-        }
+        let admitted = match self.refusal(tenant.as_deref()) {
+            Some(refusal) => Err(refusal),
+            None => self.admit(params, tenant.as_deref()),
+        };
+        let resume::Admitted {
+            params,
+            session,
+            resumed_from,
+        } = match admitted {
+            Ok(admitted) => admitted,
+            Err(refusal) => {
+                self.parts
+                    .metrics
+                    .sessions_refused
+                    .get_or_create(&Reason::of(refusal.reason()))
+                    .inc();
+                let _ = reply.send(Err(refusal));
+                return;
+            }
+        };
         let id = SessionId(self.next_id);
         self.next_id += 1;
-        let session = Session::new(
-            params.session_config(self.parts.limits.max_session_backlog),
-            self.state_len,
-        );
         let tenant_name = tenant.as_ref().map_or("", |t| t.name.as_str());
         let span = tracing::info_span!(
             "session",
@@ -303,10 +321,12 @@ impl Store {
         let accepted = Outbound::Accepted(Accepted {
             session_id: id.to_string(),
             client_session_id: params.client_session_id.clone(),
-            scenario: params.scenario,
+            scenario: session.scenario(),
             model: Arc::clone(&self.parts.model_info),
+            resumed: resumed_from.is_some(),
+            tick_index: session.next_tick(),
         });
-        let live = Live {
+        let mut live = Live {
             params,
             session,
             out,
@@ -331,9 +351,23 @@ impl Store {
             ),
             rate_limited: false,
             tenant,
+            checkpoint_wanted: false,
+            handing_over: false,
         };
-        live.span
-            .in_scope(|| info!(scenario = ?live.params.scenario, "session opened"));
+        live.span.in_scope(|| match &resumed_from {
+            None => info!(scenario = ?live.params.scenario, "session opened"),
+            Some(origin) => info!(%origin, tick = live.session.next_tick(), "session resumed"),
+        });
+        let backlog = live.restored_backlog();
+        if backlog > 0 {
+            live.ready_at.extend(std::iter::repeat_n(now, backlog));
+            live.queued = true;
+            self.ready.push(id, now);
+            self.queued_ticks += backlog;
+        }
+        if resumed_from.is_some() {
+            self.parts.metrics.sessions_resumed.inc();
+        }
         self.parts.metrics.sessions_live.inc();
         self.parts.metrics.sessions_opened.inc();
         self.sessions.insert(id, live);
@@ -427,18 +461,31 @@ impl Store {
     fn drain(&mut self, done: oneshot::Sender<()>) {
         self.draining.get_or_insert_with(Vec::new).push(done);
         self.parts.readiness.set_draining();
+        self.end_all("server shutting down: flushing complete ticks, then closing");
+    }
+
+    /// Every session flushes and closes as draining (with `migrate` where it can resume
+    /// elsewhere).
+    fn end_all(&mut self, why: &str) {
         let ids: Vec<SessionId> = self.sessions.keys().copied().collect();
         for id in ids {
-            let notice = Outbound::Notice(
-                NoticeKind::Draining,
-                "server shutting down: flushing complete ticks, then closing".into(),
-            );
-            self.send_or_retire(id, notice);
+            self.send_or_retire(id, Outbound::Notice(NoticeKind::Draining, why.to_owned()));
             if let Some(live) = self.sessions.get_mut(&id) {
                 live.ending = true;
+                live.handing_over = true;
                 self.finish_if_done(id);
             }
         }
+    }
+
+    /// `POST /admin/drain?migrate=true` (the caller has cordoned the server).
+    fn hand_over(&mut self) -> Option<usize> {
+        if !self.migrates() {
+            return None;
+        }
+        let open = self.sessions.len();
+        self.end_all("server handing its sessions over: flushing complete ticks, then migrate");
+        Some(open)
     }
 
     fn finish_drain(&mut self) {
@@ -484,11 +531,15 @@ impl Store {
             return;
         };
         if live.ending && !live.in_flight && live.pending() == 0 {
-            let why = match (&live.end_error, self.draining.is_some()) {
+            let why = match (&live.end_error, live.handing_over) {
                 (Some(error), _) => Retire::Error(error.clone()),
                 (None, true) => Retire::Draining,
                 (None, false) => Retire::Finished,
             };
+            if matches!(why, Retire::Draining) && self.migrates() {
+                // Every pose owed is sent and no call holds the state: hand it over.
+                self.send_resume_point(id, NoticeKind::Migrate);
+            }
             self.retire(id, why);
         }
     }

@@ -15,6 +15,7 @@ use crate::calibration::Calibration;
 use crate::frame::Frame;
 use crate::model::Model;
 use crate::protocol::error::ServiceError;
+use crate::protocol::snapshot::Sealer;
 use crate::protocol::{Inbound, ModelInfo, StartParams};
 use crate::service::auth::Tenant;
 use crate::service::config::Limits;
@@ -47,6 +48,8 @@ pub enum Command {
         id: SessionId,
         calibration: Calibration,
     },
+    /// The client wants a resume token (a `checkpoint` notice).
+    Checkpoint { id: SessionId },
     /// A client message the front end could not use; reported to the client in order.
     Reject { id: SessionId, error: ServiceError },
     /// The client finished: flush complete ticks, then close (with `error`, when the client's
@@ -59,6 +62,11 @@ pub enum Command {
     Disconnected { id: SessionId },
     /// Shutting down: notify every session, flush, close; `done` fires when none is left.
     Drain { done: oneshot::Sender<()> },
+    /// Hand every open session over (flush, `migrate`, close) without shutting down; the
+    /// reply is how many there were, or None when tokens cannot resume elsewhere.
+    HandOver {
+        reply: oneshot::Sender<Option<usize>>,
+    },
     /// Liveness: the store answers while its loop turns, with what it knows of the workers.
     Health { reply: oneshot::Sender<Health> },
 }
@@ -118,6 +126,7 @@ impl StoreHandle {
             },
             Ok(Inbound::End) => Command::End { id, error: None },
             Ok(Inbound::Calibrate(calibration)) => Command::Calibrate { id, calibration },
+            Ok(Inbound::Checkpoint) => Command::Checkpoint { id },
             Ok(Inbound::Start(_)) => Command::Reject {
                 id,
                 error: ServiceError::invalid_message("the session is already started"),
@@ -160,6 +169,13 @@ impl StoreHandle {
         tokio::time::timeout(patience, answer).await.ok()?.ok()
     }
 
+    /// Moves every open session to another replica (`Command::HandOver`).
+    pub async fn hand_over(&self) -> Option<usize> {
+        let (reply, answer) = oneshot::channel();
+        self.control.send(Command::HandOver { reply }).ok()?;
+        answer.await.ok().flatten()
+    }
+
     /// Drains every session; returns when none is left (or the store has stopped).
     pub async fn drain(&self) {
         let (done, finished) = oneshot::channel();
@@ -182,6 +198,8 @@ impl Drop for SessionGuard {
 
 /// Everything the store needs to run.
 pub struct StoreParts {
+    /// Seals snapshots into resume tokens and opens them.
+    pub sealer: Arc<Sealer>,
     pub limits: Limits,
     pub model: Arc<Model>,
     pub model_info: Arc<ModelInfo>,

@@ -187,6 +187,9 @@ impl Store {
             live.queued = true;
             self.ready.push(id, oldest);
         }
+        if std::mem::take(&mut live.checkpoint_wanted) {
+            self.send_resume_point(id, NoticeKind::Checkpoint);
+        }
         self.finish_if_done(id);
     }
 }

@@ -16,6 +16,16 @@ use crate::model::{LstmState, StepOutput};
 use crate::pose::{Pose, PoseError};
 use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
 
+mod state;
+pub use state::SessionState;
+/// The flat forms of poses, IMU readings and device poses that a snapshot stores.
+pub mod flat {
+    pub use super::state::{
+        device_poses, device_poses_from, imu_reading, imu_reading_from, world_pose,
+        world_pose_from, DEVICE_POSES_VALUES, POSE_VALUES,
+    };
+}
+
 use crate::body::NUM_BETAS as BETAS_LEN;
 use crate::kinematics::POSE6D_LEN;
 
@@ -128,6 +138,8 @@ pub enum SessionError {
     Pose(#[from] PoseError),
     #[error(transparent)]
     Calibration(#[from] CalibrationError),
+    #[error("snapshot: {0} holds a value that is not finite or does not fit the session")]
+    Snapshot(&'static str),
     #[error("LSTM state has {actual} values per tensor, the model needs {expected}")]
     StateShape { expected: usize, actual: usize },
 }
@@ -227,6 +239,13 @@ impl Session {
 
     pub fn accepted_frames(&self) -> u64 {
         self.accepted_frames
+    }
+
+    /// Index of the next pose this session produces, when no model call holds its ticks.
+    pub fn next_tick(&self) -> u64 {
+        self.queue
+            .front()
+            .map_or(self.resampler.next_index(), |q| q.meta.index)
     }
 
     pub fn pending_ticks(&self) -> usize {

@@ -1,0 +1,183 @@
+//! A session stream that survives its server draining: on a `migrate` notice the stream is
+//! reopened at the same address (the balancer picks another replica) with the notice's resume
+//! token, the frames the old server had not accepted are sent again, and the caller keeps one
+//! pair of channels throughout.
+
+use std::collections::VecDeque;
+use std::time::Duration;
+
+use tokio::sync::mpsc;
+
+use crate::frame::Frame;
+use crate::protocol::{Encoding, Inbound, JsonNotice, JsonServerMessage, NoticeKind, StartParams};
+
+use super::open::{self, OpenError};
+use super::transport::{Connection, Received, Target, CHANNEL};
+
+/// Frames kept for sending again after a migration: ~34 s at 120 Hz, far more than a drain's
+/// flush takes.
+const RESEND_WINDOW: usize = 4096;
+
+/// Opens a session like [`open::open`]; the connection returned follows the session across
+/// `migrate` notices. The caller sees the notice, then the new `accepted` (with `resumed`
+/// set), and the poses continue in tick order.
+pub async fn open(
+    target: &Target,
+    encoding: Encoding,
+    start: StartParams,
+    retries: u32,
+    on_retry: impl FnMut(&OpenError, Duration),
+) -> Result<(Connection, crate::protocol::JsonAccepted), OpenError> {
+    let (connection, accepted) = open::open(
+        target,
+        encoding,
+        Inbound::Start(start.clone()),
+        retries,
+        on_retry,
+    )
+    .await?;
+    let (send, from_caller) = mpsc::channel(CHANNEL);
+    let (to_caller, receive) = mpsc::channel(CHANNEL);
+    let follower = Follower {
+        target: target.clone(),
+        encoding,
+        start,
+        retries,
+        recent: VecDeque::new(),
+        ended: false,
+        draining_errors: None,
+        migrate: None,
+        to_caller,
+    };
+    tokio::spawn(follower.run(connection, from_caller));
+    Ok((Connection { send, receive }, accepted))
+}
+
+struct Follower {
+    target: Target,
+    encoding: Encoding,
+    start: StartParams,
+    retries: u32,
+    /// Frames sent, newest last: those after a token's `input_time_s` are sent again.
+    recent: VecDeque<Frame>,
+    /// The caller sent `end`: the resumed session is ended too.
+    ended: bool,
+    /// Errors heard after a `draining` notice: frames the draining server refused, which the
+    /// resumed session receives again; reported only when no migration follows.
+    draining_errors: Option<Vec<Received>>,
+    /// The latest `migrate` notice's token and input time.
+    migrate: Option<JsonNotice>,
+    to_caller: mpsc::Sender<Received>,
+}
+
+impl Follower {
+    async fn run(mut self, mut connection: Connection, mut from_caller: mpsc::Receiver<Inbound>) {
+        let mut caller_open = true;
+        loop {
+            tokio::select! {
+                message = from_caller.recv(), if caller_open => match message {
+                    Some(message) => self.forward(&connection, message).await,
+                    None => caller_open = false,
+                },
+                received = connection.receive.recv() => {
+                    let received = received.unwrap_or(Received::Closed("connection lost".into()));
+                    match self.hear(received).await {
+                        Heard::Continue => {}
+                        Heard::Closed(how) => match self.resume(&how).await {
+                            Some(next) => connection = next,
+                            None => return,
+                        },
+                    }
+                }
+            }
+        }
+    }
+
+    async fn forward(&mut self, connection: &Connection, message: Inbound) {
+        match &message {
+            Inbound::Frame(frame) => {
+                if self.recent.len() == RESEND_WINDOW {
+                    self.recent.pop_front();
+                }
+                self.recent.push_back((**frame).clone());
+            }
+            Inbound::End => self.ended = true,
+            _ => {}
+        }
+        // A closed connection is about to report how; the frame is in `recent` for a resume.
+        let _ = connection.send.send(message).await;
+    }
+
+    async fn hear(&mut self, received: Received) -> Heard {
+        match &received {
+            Received::Closed(how) => return Heard::Closed(how.clone()),
+            Received::Message(JsonServerMessage::Notice(notice)) => match notice.kind {
+                NoticeKind::Draining => self.draining_errors = Some(Vec::new()),
+                NoticeKind::Migrate if notice.resume_token.is_some() => {
+                    self.migrate = Some(notice.clone())
+                }
+                _ => {}
+            },
+            Received::Message(JsonServerMessage::Error(_)) => {
+                if let Some(held) = &mut self.draining_errors {
+                    held.push(received);
+                    return Heard::Continue;
+                }
+            }
+            Received::Message(_) => {}
+        }
+        let _ = self.to_caller.send(received).await;
+        Heard::Continue
+    }
+
+    /// After the stream closed `how`: the resumed connection when a `migrate` came first.
+    async fn resume(&mut self, how: &str) -> Option<Connection> {
+        let held = self.draining_errors.take().unwrap_or_default();
+        let Some(notice) = self.migrate.take() else {
+            for error in held {
+                let _ = self.to_caller.send(error).await;
+            }
+            let _ = self.to_caller.send(Received::Closed(how.to_owned())).await;
+            return None;
+        };
+        let start = StartParams {
+            resume_token: notice.resume_token,
+            ..self.start.clone()
+        };
+        let opened = open::open(
+            &self.target,
+            self.encoding,
+            Inbound::Start(start),
+            self.retries,
+            |_, _| {},
+        )
+        .await;
+        let (connection, accepted) = match opened {
+            Ok(opened) => opened,
+            Err(error) => {
+                let closed = format!("{how}; resuming on another replica failed: {error}");
+                let _ = self.to_caller.send(Received::Closed(closed)).await;
+                return None;
+            }
+        };
+        let _ = (self.to_caller)
+            .send(Received::Message(JsonServerMessage::Accepted(accepted)))
+            .await;
+        let after = notice.input_time_s.unwrap_or(f64::NEG_INFINITY);
+        for frame in self.recent.iter().filter(|f| f.time_s > after) {
+            let _ = connection
+                .send
+                .send(Inbound::Frame(Box::new(frame.clone())))
+                .await;
+        }
+        if self.ended {
+            let _ = connection.send.send(Inbound::End).await;
+        }
+        Some(connection)
+    }
+}
+
+enum Heard {
+    Continue,
+    Closed(String),
+}

@@ -1,0 +1,126 @@
+//! Sessions that outlive their connection: opening a session from a resume token, and sealing
+//! one into a token (`checkpoint` answers, `migrate` notices on a drain).
+
+use std::time::{SystemTime, UNIX_EPOCH};
+
+use tracing::info;
+
+use super::{Live, Store};
+use crate::protocol::error::ServiceError;
+use crate::protocol::snapshot::Origin;
+use crate::protocol::{NoticeKind, Outbound, ResumePoint, StartParams};
+use crate::service::auth::Tenant;
+use crate::service::store::SessionId;
+use crate::session::Session;
+
+/// Milliseconds since the Unix epoch: token expiry is wall-clock time, shared across replicas.
+fn now_unix_ms() -> u64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64)
+}
+
+/// A session ready to be admitted: new, or restored from a resume token.
+pub(super) struct Admitted {
+    pub params: StartParams,
+    pub session: Session,
+    /// The session's id on the replica it was taken from, when resumed.
+    pub resumed_from: Option<String>,
+}
+
+impl Store {
+    /// The session `params` asks for: a new one, or the one its resume token carries (which
+    /// must verify, be unexpired, be `tenant`'s and be for this model and body model).
+    pub(super) fn admit(
+        &self,
+        params: StartParams,
+        tenant: Option<&Tenant>,
+    ) -> Result<Admitted, ServiceError> {
+        let backlog = self.parts.limits.max_session_backlog;
+        let Some(token) = &params.resume_token else {
+            return Ok(Admitted {
+                session: Session::new(params.session_config(backlog), self.state_len),
+                params,
+                resumed_from: None,
+            });
+        };
+        let tenant = tenant.map_or("", |t| t.name.as_str());
+        let restored = self
+            .parts
+            .sealer
+            .open(token, tenant, now_unix_ms())
+            .map_err(ServiceError::ResumeRefused)?;
+        let config = restored.params.session_config(backlog);
+        let session = Session::restore(config, self.state_len, restored.state)?;
+        Ok(Admitted {
+            params: restored.params,
+            session,
+            resumed_from: Some(restored.origin_session_id),
+        })
+    }
+
+    /// Sends session `id` a notice with its resume token, as it stands now; the caller makes
+    /// sure no model call holds its state.
+    pub(super) fn send_resume_point(&mut self, id: SessionId, kind: NoticeKind) {
+        let Some(live) = self.sessions.get(&id) else {
+            return;
+        };
+        let Some(state) = live.session.snapshot() else {
+            return;
+        };
+        let session_id = id.to_string();
+        let origin = Origin {
+            session_id: &session_id,
+            tenant: live.tenant.as_ref().map_or("", |t| t.name.as_str()),
+            params: &live.params,
+        };
+        let token = self.parts.sealer.seal(&origin, &state, now_unix_ms());
+        let metrics = &self.parts.metrics;
+        metrics.resume_tokens.inc();
+        metrics.resume_token_bytes.observe(token.token.len() as f64);
+        let message = match kind {
+            NoticeKind::Migrate => "server draining: reconnect to the same address and start \
+                                    with resume_token; the session continues at tick_index"
+                .to_owned(),
+            _ => "resume_token continues this session from tick_index".to_owned(),
+        };
+        live.span.in_scope(|| {
+            info!(
+                kind = kind.name(),
+                tick = token.tick_index,
+                "resume token sealed"
+            )
+        });
+        let point = ResumePoint {
+            kind,
+            message,
+            token,
+        };
+        self.send_or_retire(id, Outbound::Resume(Box::new(point)));
+    }
+
+    /// A `checkpoint`: answered now, or once the model call holding the state returns.
+    pub(super) fn on_checkpoint(&mut self, id: SessionId) {
+        let Some(live) = self.sessions.get_mut(&id) else {
+            return;
+        };
+        if live.in_flight {
+            live.checkpoint_wanted = true;
+        } else {
+            self.send_resume_point(id, NoticeKind::Checkpoint);
+        }
+    }
+
+    /// A draining server hands its sessions over only when another replica can read their
+    /// tokens.
+    pub(super) fn migrates(&self) -> bool {
+        self.parts.sealer.keys.shared()
+    }
+}
+
+impl Live {
+    /// Ticks a restored session brought with it, as if they had just become ready.
+    pub(super) fn restored_backlog(&self) -> usize {
+        self.session.pending_ticks()
+    }
+}

@@ -1,0 +1,330 @@
+//! Resume tokens in the core: a session sealed mid-stream and restored from its token sends
+//! exactly (bit for bit) the poses an uninterrupted session sends, on every runtime; a forged,
+//! altered, expired, foreign-model, foreign-body or other tenant's token is refused, and a
+//! validly signed state holding a NaN is never loaded. Servers: tests/server_resume.rs.
+
+use hmdposer::body::BodyModel;
+use hmdposer::calibration::Calibration;
+use hmdposer::frame::Frame;
+use hmdposer::model::native::Kernel;
+use hmdposer::model::{default_model_dir, Model, Runtime};
+use hmdposer::protocol::snapshot::{
+    Identity, KeyError, Origin, ResumeError, Sealer, SessionKeys, FORMAT,
+};
+use hmdposer::protocol::StartParams;
+use hmdposer::replay::replay_into;
+use hmdposer::session::{PoseOut, Session, SessionState};
+
+use crate::server_support::*;
+
+const KEY: &[u8] = b"0123456789abcdef0123456789abcdef-test-key";
+const NOW_MS: u64 = 1_800_000_000_000;
+const TTL_MS: u64 = 60_000;
+
+fn identity(model: &Model, body: &BodyModel) -> Identity {
+    Identity {
+        model_sha256: model.manifest().onnx_sha256.clone(),
+        body_sha256: body.sha256(),
+    }
+}
+
+fn sealer(identity: Identity) -> Sealer {
+    Sealer {
+        keys: SessionKeys::from_file_contents(KEY).unwrap(),
+        identity,
+        ttl_ms: TTL_MS,
+    }
+}
+
+/// Every runtime this build and CPU can run, with a note for the ones it cannot.
+fn runtimes() -> Vec<Runtime> {
+    let mut runtimes = vec![Runtime::Native];
+    if cfg!(feature = "tract") {
+        runtimes.push(Runtime::Tract);
+    } else {
+        println!("tract not tested: built without the `tract` feature");
+    }
+    match Kernel::amx_bf16() {
+        Ok(_) => runtimes.push(Runtime::NativeBf16),
+        Err(reason) => println!("native-bf16 not tested here: {reason}"),
+    }
+    runtimes
+}
+
+/// The demo motion with a standing calibration after frame 40, as the server would apply it.
+struct Script {
+    params: StartParams,
+    frames: Vec<Frame>,
+    calibrate_after: usize,
+}
+
+impl Script {
+    fn new() -> Self {
+        Script {
+            params: start_params(),
+            frames: frames_90hz(240),
+            calibrate_after: 40,
+        }
+    }
+
+    fn session(&self, model: &Model) -> Session {
+        Session::new(self.params.session_config(600), model.state_len())
+    }
+
+    /// Runs frames `range` on `session` (calibrating where the script says), returning poses.
+    fn run(
+        &self,
+        model: &Model,
+        body: &BodyModel,
+        session: &mut Session,
+        range: std::ops::Range<usize>,
+    ) -> Vec<PoseOut> {
+        let mut worker = model.worker();
+        let mut poses = Vec::new();
+        let cut = self.calibrate_after.clamp(range.start, range.end);
+        for part in [range.start..cut, cut..range.end] {
+            if part.start == self.calibrate_after && part.start > 0 {
+                session.calibrate(&Calibration::Standing, body).unwrap();
+            }
+            let replayed = replay_into(&mut worker, body, session, &self.frames[part]).unwrap();
+            assert!(replayed.rejected.is_empty(), "{:?}", replayed.rejected);
+            poses.extend(replayed.poses);
+        }
+        poses
+    }
+}
+
+fn bits(poses: &[PoseOut]) -> Vec<u32> {
+    let mut out = Vec::new();
+    for p in poses {
+        out.push(p.tick as u32);
+        out.extend(p.pose.local_quats.iter().flatten().map(|v| v.to_bits()));
+        out.extend(p.pose.root_position.iter().map(|v| v.to_bits()));
+        out.extend(p.pose.joints.iter().flatten().map(|v| v.to_bits()));
+        out.extend(p.pose.betas.iter().map(|v| v.to_bits()));
+    }
+    out
+}
+
+#[test]
+fn a_restored_session_continues_bit_for_bit_on_every_runtime() {
+    let script = Script::new();
+    let body = BodyModel::load(body_model()).unwrap();
+    let fixtures = runtimes()
+        .into_iter()
+        .map(|runtime| (Model::load_with(model_dir(), runtime).unwrap(), "fixture"));
+    // The embedded default too: a trained network, and the token size users see.
+    let default = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
+    for (model, name) in fixtures.chain([(default, "default")]) {
+        let runtime = model.runtime();
+        let all = script.frames.len();
+        let mut reference = script.session(&model);
+        let expected = script.run(&model, &body, &mut reference, 0..all);
+
+        // Cut after 97 frames, with the 98th accepted but not stepped: the token carries a
+        // queued tick too, and the calibration made before it.
+        let cut = 97;
+        let mut first = script.session(&model);
+        let mut got = script.run(&model, &body, &mut first, 0..cut);
+        let queued = first.push(&script.frames[cut]).unwrap();
+        assert!(queued > 0, "frame {cut} completes a tick");
+        let state = first.snapshot().expect("no call holds the state");
+        assert_eq!(state.queue.len(), queued);
+        let sealer = sealer(identity(&model, &body));
+        let origin = Origin {
+            session_id: "s-1",
+            tenant: "",
+            params: &script.params,
+        };
+        let token = sealer.seal(&origin, &state, NOW_MS);
+        assert_eq!(token.tick_index, got.last().unwrap().tick + 1);
+        assert_eq!(token.input_time_s, Some(script.frames[cut].time_s));
+        println!(
+            "{name} model, {runtime}: resume token of {} bytes ({} LSTM values, {} queued)",
+            token.token.len(),
+            2 * model.state_len(),
+            state.queue.len()
+        );
+        // Small next to a second of poses: the LSTM state at 4 bytes a value, base64'd, plus
+        // a few KB of everything else.
+        assert!(token.token.len() < 4 * 2 * model.state_len() * 4 / 3 + 6000);
+
+        let restored = sealer.open(&token.token, "", NOW_MS + 1).unwrap();
+        assert_eq!(restored.params, script.params, "start parameters survive");
+        assert_eq!(restored.state, state, "the state survives the wire exactly");
+        assert_eq!(restored.origin_session_id, "s-1");
+        let config = restored.params.session_config(600);
+        let mut resumed = Session::restore(config, model.state_len(), restored.state).unwrap();
+        got.extend(script.run(&model, &body, &mut resumed, cut + 1..all));
+        assert_eq!(got.len(), expected.len(), "{runtime}: one pose per tick");
+        assert_eq!(
+            bits(&got),
+            bits(&expected),
+            "{runtime}: poses differ after resume"
+        );
+        assert_eq!(got, expected);
+    }
+}
+
+/// A sealed token of the script's session after 50 frames.
+fn sealed(sealer: &Sealer, tenant: &str) -> (String, SessionState) {
+    let script = Script::new();
+    let model = Model::load(model_dir()).unwrap();
+    let body = BodyModel::load(body_model()).unwrap();
+    let mut session = script.session(&model);
+    script.run(&model, &body, &mut session, 0..50);
+    let state = session.snapshot().unwrap();
+    let origin = Origin {
+        session_id: "s-7",
+        tenant,
+        params: &script.params,
+    };
+    (sealer.seal(&origin, &state, NOW_MS).token, state)
+}
+
+fn ours() -> Sealer {
+    let model = Model::load(model_dir()).unwrap();
+    let body = BodyModel::load(body_model()).unwrap();
+    sealer(identity(&model, &body))
+}
+
+#[test]
+fn tokens_that_are_not_ours_are_refused() {
+    use base64::Engine as _;
+    let b64 = base64::engine::general_purpose::URL_SAFE_NO_PAD;
+    let sealer = ours();
+    let (token, _) = sealed(&sealer, "acme");
+    assert!(sealer.open(&token, "acme", NOW_MS).is_ok());
+
+    // Any one byte changed, anywhere in the signed message: the signature no longer verifies
+    // (or the envelope no longer decodes).
+    let raw = b64.decode(&token).unwrap();
+    for at in [0, raw.len() / 3, raw.len() / 2, raw.len() - 1] {
+        let mut altered = raw.clone();
+        altered[at] ^= 0x20;
+        let refused = sealer
+            .open(&b64.encode(&altered), "acme", NOW_MS)
+            .unwrap_err();
+        assert!(
+            matches!(refused, ResumeError::Forged | ResumeError::Malformed(_)),
+            "byte {at}: {refused:?}"
+        );
+    }
+    // Signed by a replica with another key.
+    let stranger = Sealer {
+        keys: SessionKeys::random(),
+        ..ours()
+    };
+    let (foreign, _) = sealed(&stranger, "acme");
+    assert_eq!(
+        sealer.open(&foreign, "acme", NOW_MS),
+        Err(ResumeError::Forged)
+    );
+    assert!(matches!(
+        sealer.open("not a token!", "acme", NOW_MS),
+        Err(ResumeError::Malformed(_))
+    ));
+    assert!(matches!(
+        sealer.open(&b64.encode(b"\x0a\x03abc"), "acme", NOW_MS),
+        Err(ResumeError::Forged)
+    ));
+
+    assert_eq!(
+        sealer.open(&token, "acme", NOW_MS + TTL_MS + 5),
+        Err(ResumeError::Expired(5))
+    );
+    assert_eq!(
+        sealer.open(&token, "globex", NOW_MS),
+        Err(ResumeError::OtherTenant)
+    );
+    assert_eq!(
+        sealer.open(&token, "", NOW_MS),
+        Err(ResumeError::OtherTenant)
+    );
+
+    let other_model = Sealer {
+        identity: Identity {
+            model_sha256: "ab".repeat(32),
+            ..sealer.identity.clone()
+        },
+        ..ours()
+    };
+    assert!(matches!(
+        other_model.open(&token, "acme", NOW_MS),
+        Err(ResumeError::OtherModel { .. })
+    ));
+    let other_body = Sealer {
+        identity: Identity {
+            body_sha256: "cd".repeat(32),
+            ..sealer.identity.clone()
+        },
+        ..ours()
+    };
+    assert!(matches!(
+        other_body.open(&token, "acme", NOW_MS),
+        Err(ResumeError::OtherBody { .. })
+    ));
+}
+
+#[test]
+fn a_signed_state_with_a_nan_is_never_loaded() {
+    let sealer = ours();
+    let (_, state) = sealed(&sealer, "");
+    let params = start_params();
+    let model = Model::load(model_dir()).unwrap();
+    let origin = Origin {
+        session_id: "s-9",
+        tenant: "",
+        params: &params,
+    };
+    let poisoned = [
+        |s: &mut SessionState| s.lstm.c[3] = f32::NAN,
+        |s: &mut SessionState| s.betas[0] = f32::INFINITY,
+        |s: &mut SessionState| s.resampler.grid_origin_s = f64::NAN,
+    ];
+    for poison in poisoned {
+        let mut bad = state.clone();
+        poison(&mut bad);
+        // Signed as a replica with a bug would sign it: the signature is fine.
+        let token = sealer.seal(&origin, &bad, NOW_MS).token;
+        let restored = sealer.open(&token, "", NOW_MS).unwrap();
+        let config = restored.params.session_config(600);
+        let refused = Session::restore(config, model.state_len(), restored.state).unwrap_err();
+        assert!(refused.to_string().contains("not finite"), "{refused}");
+    }
+    // A state for a model of another size does not fit.
+    let mut short = state.clone();
+    short.lstm.h.pop();
+    let config = params.session_config(600);
+    assert!(Session::restore(config, model.state_len(), short).is_err());
+}
+
+#[test]
+fn session_keys_are_long_lines_and_rotate() {
+    assert_eq!(
+        SessionKeys::from_file_contents(b"\n  \n").err(),
+        Some(KeyError::Empty)
+    );
+    assert_eq!(
+        SessionKeys::from_file_contents(b"short\n").err(),
+        Some(KeyError::Short { line: 1, bytes: 5 })
+    );
+    // Rotation: the new key signs, the old one still verifies tokens already handed out.
+    let old = ours();
+    let (token, _) = sealed(&old, "");
+    let mut both = KEY.to_vec();
+    both.splice(
+        0..0,
+        b"a-new-key-of-more-than-32-bytes-here\n".iter().copied(),
+    );
+    let rotated = Sealer {
+        keys: SessionKeys::from_file_contents(&both).unwrap(),
+        ..ours()
+    };
+    assert!(rotated.keys.shared());
+    assert!(rotated.open(&token, "", NOW_MS).is_ok());
+    let (new_token, _) = sealed(&rotated, "");
+    assert_eq!(old.open(&new_token, "", NOW_MS), Err(ResumeError::Forged));
+    assert!(!SessionKeys::random().shared());
+    assert_eq!(FORMAT, "hmdposer-session/1");
+}
