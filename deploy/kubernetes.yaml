@@ -43,6 +43,8 @@ spec:
             # Resume tokens signed with a key every replica holds, so that a session drained or
             # lost here continues on any of them (docs/api.md, "Resume").
             - {name: HMDPOSER_SESSION_KEY_FILE, value: /etc/hmdposer-session/key}
+            # With a Redis the pods share, a crashed pod's sessions resume elsewhere too:
+            # - {name: HMDPOSER_SNAPSHOT_STORE, value: "redis://hmdposer-redis:6379/0"}
             # Metrics and probes on a port the Service does not expose.
             - {name: HMDPOSER_ADMIN_ADDR, value: "0.0.0.0:9090"}
             # Below the default model's lowest measured knee on 2 cores (docs/performance.md).

@@ -41,14 +41,6 @@ fn haproxy_installed() -> bool {
     found
 }
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 fn start_haproxy(replicas: &[&TestServer]) -> (Haproxy, SocketAddr, SocketAddr) {
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("deploy/haproxy.cfg");
     let grpc: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();

@@ -149,6 +149,7 @@ fn schema_objects_have_the_fields_the_server_writes() {
         }),
         track_imu_headings: true,
         resume_token: "t".into(),
+        resume_id: "0".repeat(32),
         ..JsonStart::default()
     };
     let start = serde_json::to_value(&start).unwrap();
@@ -202,6 +203,8 @@ fn schema_objects_have_the_fields_the_server_writes() {
         model,
         resumed: true,
         tick_index: 3,
+        resume_id: Some("0".repeat(32)),
+        input_time_s: Some(1.5),
     };
     let accepted = serde_json::to_value(&accepted).unwrap();
     assert_eq!(keys(&accepted), schema_fields(&schema, "SessionAccepted"));

@@ -30,5 +30,6 @@ mod server_resume;
 mod server_ws;
 mod session_replay;
 mod session_resume;
+mod snapshot_store;
 mod store_paused_time;
 mod tls;

@@ -3,8 +3,6 @@
 //! of an uninterrupted session, over gRPC and WebSocket (JSON and protobuf); the command-line
 //! client follows a migration on its own; tokens another server cannot trust are refused.
 
-use std::net::SocketAddr;
-use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -15,49 +13,13 @@ use hmdposer::protocol::{
     Encoding, Inbound, JsonAccepted, JsonNotice, JsonPose, JsonServerMessage, NoticeKind,
     StartParams,
 };
-use tokio::net::{TcpListener, TcpStream};
 
 use crate::server_support::*;
-
-/// A session key file shared by the replicas of one test, removed when dropped.
-struct KeyFile(PathBuf);
-
-impl KeyFile {
-    fn new(name: &str) -> Self {
-        let path = std::env::temp_dir().join(format!(
-            "hmdposer-session-key-{}-{name}",
-            std::process::id()
-        ));
-        std::fs::write(&path, format!("{}\n", "k3y-".repeat(10))).unwrap();
-        KeyFile(path)
-    }
-}
-
-impl Drop for KeyFile {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.0);
-    }
-}
 
 async fn replica(key: Option<&KeyFile>) -> TestServer {
     let mut config = config(limits());
     config.session_key_file = key.map(|k| k.0.clone());
     TestServer::start_config(config).await
-}
-
-/// What two poses must share bit for bit: everything but the server's timings.
-fn content(p: &JsonPose) -> JsonPose {
-    JsonPose {
-        timings: Default::default(),
-        ..p.clone()
-    }
-}
-
-async fn next(connection: &mut Connection) -> Received {
-    tokio::time::timeout(Duration::from_secs(30), connection.receive.recv())
-        .await
-        .expect("server answers")
-        .expect("stream open")
 }
 
 async fn accepted(connection: &mut Connection) -> JsonAccepted {
@@ -266,23 +228,6 @@ async fn without_a_shared_key_tokens_stay_home_and_draining_sends_no_migrate() {
     stopping.await.unwrap();
 }
 
-/// A one-address stand-in for the balancer: each connection goes to the current upstream.
-async fn switchboard(upstream: Arc<Mutex<SocketAddr>>) -> SocketAddr {
-    let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let addr = listener.local_addr().unwrap();
-    tokio::spawn(async move {
-        while let Ok((mut client, _)) = listener.accept().await {
-            let to = *upstream.lock().unwrap();
-            tokio::spawn(async move {
-                if let Ok(mut server) = TcpStream::connect(to).await {
-                    let _ = tokio::io::copy_bidirectional(&mut client, &mut server).await;
-                }
-            });
-        }
-    });
-    addr
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_client_follows_a_migration_to_the_next_replica() {
     let key = KeyFile::new("follow");
@@ -295,7 +240,7 @@ async fn the_client_follows_a_migration_to_the_next_replica() {
         let a = replica(Some(&key)).await;
         let pick = |server: &TestServer| if grpc { server.grpc } else { server.http };
         let upstream = Arc::new(Mutex::new(pick(&a)));
-        let front = switchboard(Arc::clone(&upstream)).await;
+        let front = Switchboard::start(Arc::clone(&upstream)).await.addr;
         let url = match grpc {
             true => format!("grpc://{front}"),
             false => format!("ws://{front}/v1/track"),

@@ -135,6 +135,7 @@ fn a_restored_session_continues_bit_for_bit_on_every_runtime() {
             session_id: "s-1",
             tenant: "",
             params: &script.params,
+            resume_id: None,
         };
         let token = sealer.seal(&origin, &state, NOW_MS);
         assert_eq!(token.tick_index, got.last().unwrap().tick + 1);
@@ -178,6 +179,7 @@ fn sealed(sealer: &Sealer, tenant: &str) -> (String, SessionState) {
         session_id: "s-7",
         tenant,
         params: &script.params,
+        resume_id: None,
     };
     (sealer.seal(&origin, &state, NOW_MS).token, state)
 }
@@ -276,6 +278,7 @@ fn a_signed_state_with_a_nan_is_never_loaded() {
         session_id: "s-9",
         tenant: "",
         params: &params,
+        resume_id: None,
     };
     let poisoned = [
         |s: &mut SessionState| s.lstm.c[3] = f32::NAN,

@@ -36,6 +36,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
             },
             ttl_ms: 60_000,
         }),
+        snapshots: None,
         limits,
         model: Arc::new(model),
         model_info,

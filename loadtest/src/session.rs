@@ -67,6 +67,7 @@ impl SessionPlan {
             devices: Default::default(),
             track_imu_headings: false,
             resume_token: None,
+            resume_id: None,
         }
     }
 

@@ -176,6 +176,7 @@ impl ClientArgs {
                 .map_err(|e| arg_error("device-profile", e.to_string()))?,
             track_imu_headings: false,
             resume_token: None,
+            resume_id: None,
         })
     }
 

@@ -1,7 +1,8 @@
-//! A session stream that survives its server draining: on a `migrate` notice the stream is
+//! A session stream that survives its server: on a `migrate` notice (a drain) the stream is
 //! reopened at the same address (the balancer picks another replica) with the notice's resume
-//! token, the frames the old server had not accepted are sent again, and the caller keeps one
-//! pair of channels throughout.
+//! token; on a lost connection, with the `resume_id` of a server that keeps snapshots. The
+//! frames the new server has not seen are sent again, poses it sends twice are dropped, and the
+//! caller keeps one pair of channels throughout.
 
 use std::collections::VecDeque;
 use std::time::Duration;
@@ -39,6 +40,8 @@ pub async fn open(
     let (send, from_caller) = mpsc::channel(CHANNEL);
     let (to_caller, receive) = mpsc::channel(CHANNEL);
     let follower = Follower {
+        resume_id: accepted.resume_id.clone(),
+        next_tick: accepted.tick_index,
         target: target.clone(),
         encoding,
         start,
@@ -54,6 +57,11 @@ pub async fn open(
 }
 
 struct Follower {
+    /// The session's key in the servers' snapshot store, if they keep one.
+    resume_id: Option<String>,
+    /// The tick the caller hears next: a session resumed from an older snapshot sends some
+    /// ticks again (bit for bit the same), which are not passed on.
+    next_tick: u64,
     target: Target,
     encoding: Encoding,
     start: StartParams,
@@ -124,25 +132,38 @@ impl Follower {
                     return Heard::Continue;
                 }
             }
+            Received::Message(JsonServerMessage::Pose(pose)) => {
+                if pose.tick_index < self.next_tick {
+                    return Heard::Continue;
+                }
+                self.next_tick = pose.tick_index + 1;
+            }
             Received::Message(_) => {}
         }
         let _ = self.to_caller.send(received).await;
         Heard::Continue
     }
 
-    /// After the stream closed `how`: the resumed connection when a `migrate` came first.
+    /// After the stream closed `how`: the resumed connection when a `migrate` came first, or
+    /// when the connection was lost and the servers keep snapshots.
     async fn resume(&mut self, how: &str) -> Option<Connection> {
         let held = self.draining_errors.take().unwrap_or_default();
-        let Some(notice) = self.migrate.take() else {
-            for error in held {
-                let _ = self.to_caller.send(error).await;
+        let start = match (self.migrate.take(), &self.resume_id) {
+            (Some(notice), _) => StartParams {
+                resume_token: notice.resume_token,
+                ..self.start.clone()
+            },
+            (None, Some(id)) if lost(how) => StartParams {
+                resume_id: Some(id.clone()),
+                ..self.start.clone()
+            },
+            _ => {
+                for error in held {
+                    let _ = self.to_caller.send(error).await;
+                }
+                let _ = self.to_caller.send(Received::Closed(how.to_owned())).await;
+                return None;
             }
-            let _ = self.to_caller.send(Received::Closed(how.to_owned())).await;
-            return None;
-        };
-        let start = StartParams {
-            resume_token: notice.resume_token,
-            ..self.start.clone()
         };
         let opened = open::open(
             &self.target,
@@ -160,10 +181,11 @@ impl Follower {
                 return None;
             }
         };
+        let after = accepted.input_time_s.unwrap_or(f64::NEG_INFINITY);
+        self.resume_id = accepted.resume_id.clone().or(self.resume_id.take());
         let _ = (self.to_caller)
             .send(Received::Message(JsonServerMessage::Accepted(accepted)))
             .await;
-        let after = notice.input_time_s.unwrap_or(f64::NEG_INFINITY);
         for frame in self.recent.iter().filter(|f| f.time_s > after) {
             let _ = connection
                 .send
@@ -175,6 +197,24 @@ impl Follower {
         }
         Some(connection)
     }
+}
+
+/// Whether a stream that closed `how` went away under the session (a crashed or unreachable
+/// server, a cut connection) rather than ending it: a normal end, or a refusal or error the
+/// server meant, is not resumed.
+fn lost(how: &str) -> bool {
+    let grpc_lost = [
+        "Unavailable",
+        "Unknown",
+        "Cancelled",
+        "transport",
+        "h2 protocol",
+    ];
+    how == "connection lost"
+        || how.starts_with("socket ")
+        || how.starts_with("closed 1001")
+        || how.starts_with("closed 1006")
+        || (how.starts_with("stream ended: ") && grpc_lost.iter().any(|s| how.contains(s)))
 }
 
 enum Heard {

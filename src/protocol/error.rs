@@ -116,6 +116,10 @@ impl ServiceError {
             ServiceError::InvalidFrame { field, .. }
             | ServiceError::InvalidMessage { field, .. }
             | ServiceError::InvalidStart { field, .. } => field.as_deref(),
+            ServiceError::ResumeRefused(
+                super::snapshot::ResumeError::NotFound
+                | super::snapshot::ResumeError::StoreUnavailable(_),
+            ) => Some("start.resume_id"),
             ServiceError::ResumeRefused(_) => Some("start.resume_token"),
             _ => None,
         }

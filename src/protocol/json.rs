@@ -94,6 +94,9 @@ pub struct JsonStart {
     /// A `migrate` or `checkpoint` notice's token: continue that session.
     #[serde(skip_serializing_if = "String::is_empty")]
     pub resume_token: String,
+    /// An `accepted` message's `resume_id`: continue from the shared snapshot store.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub resume_id: String,
 }
 
 /// `{"head": {"position": [x, y, z], "orientation": [x, y, z, w]}, "left_hand": ..., ...}`.
@@ -189,6 +192,7 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             devices: DeviceSetup::default(),
             track_imu_headings: s.track_imu_headings,
             resume_token: (!s.resume_token.is_empty()).then_some(s.resume_token),
+            resume_id: (!s.resume_id.is_empty()).then_some(s.resume_id),
         },
         s.fixed_betas,
         DeviceFields {
@@ -223,6 +227,7 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
             .map(JsonDeviceOffsets::from_offsets),
         track_imu_headings: p.track_imu_headings,
         resume_token: p.resume_token.clone().unwrap_or_default(),
+        resume_id: p.resume_id.clone().unwrap_or_default(),
     })
 }
 
@@ -251,6 +256,9 @@ pub fn client_message_to_json(message: Inbound) -> JsonClientMessage {
 }
 
 /// A server text message: exactly one key, like the protobuf oneof.
+// `Accepted` (with its model description) comes once per session; boxing it would cost every
+// client match a deref for nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum JsonServerMessage {
@@ -271,6 +279,12 @@ pub struct JsonAccepted {
     pub resumed: bool,
     #[serde(default)]
     pub tick_index: u64,
+    /// With a snapshot store: the id that resumes this session after a lost connection.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resume_id: Option<String>,
+    /// Resumed: the newest frame time the session had accepted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input_time_s: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -353,6 +367,8 @@ pub fn outbound_to_json(o: &Outbound) -> Option<JsonServerMessage> {
             model: (*a.model).clone(),
             resumed: a.resumed,
             tick_index: a.tick_index,
+            resume_id: a.resume_id.clone(),
+            input_time_s: a.input_time_s,
         }),
         Outbound::Pose(p) => JsonServerMessage::Pose(pose_to_json(p)),
         Outbound::Error(e) => JsonServerMessage::Error(error_to_json(e)),
@@ -498,6 +514,7 @@ mod tests {
             .unwrap(),
             track_imu_headings: true,
             resume_token: Some("dG9rZW4".into()),
+            resume_id: Some("0123456789abcdef0123456789abcdef".into()),
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

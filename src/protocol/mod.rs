@@ -62,6 +62,9 @@ pub struct StartParams {
     /// Continue the session this token was taken from (`snapshot`) instead of starting one;
     /// the fields above are then the snapshot's.
     pub resume_token: Option<String>,
+    /// Continue the session whose latest snapshot the shared store holds under this id
+    /// (`Accepted::resume_id`); the front end fetches its token.
+    pub resume_id: Option<String>,
 }
 
 impl StartParams {
@@ -124,6 +127,10 @@ pub struct Accepted {
     pub resumed: bool,
     /// The first tick this session sends.
     pub tick_index: u64,
+    /// The session's key in the shared snapshot store; None without one.
+    pub resume_id: Option<String>,
+    /// Resumed: the newest frame time the session had accepted.
+    pub input_time_s: Option<f64>,
 }
 
 /// A resume token as a notice hands it out.
@@ -280,6 +287,18 @@ fn validate_start(
         };
         ServiceError::invalid_start(field, e.to_string())
     })?;
+    if let Some(id) = &params.resume_id {
+        if !snapshot::is_resume_id(id) {
+            return Err(ServiceError::invalid_start(
+                "start.resume_id",
+                format!(
+                    "a resume_id is {} hexadecimal digits, got {} bytes",
+                    snapshot::RESUME_ID_HEX,
+                    id.len()
+                ),
+            ));
+        }
+    }
     let id = &params.client_session_id;
     if id.len() > MAX_CLIENT_SESSION_ID_BYTES || !id.bytes().all(client_session_id_byte) {
         return Err(ServiceError::invalid_start(

@@ -103,6 +103,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     devices: DeviceSetup::default(),
                     track_imu_headings: start.track_imu_headings,
                     resume_token: (!start.resume_token.is_empty()).then_some(start.resume_token),
+                    resume_id: (!start.resume_id.is_empty()).then_some(start.resume_id),
                 },
                 start.fixed_betas,
                 DeviceFields {
@@ -323,6 +324,7 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
         device_offsets: p.devices.custom.as_ref().map(device_offsets_to_proto),
         track_imu_headings: p.track_imu_headings,
         resume_token: p.resume_token.clone().unwrap_or_default(),
+        resume_id: p.resume_id.clone().unwrap_or_default(),
     }
 }
 
@@ -410,6 +412,8 @@ pub fn outbound_to_proto(o: &Outbound) -> Option<pb::ServerMessage> {
             model: Some(model_info_to_proto(&a.model)),
             resumed: a.resumed,
             tick_index: a.tick_index,
+            resume_id: a.resume_id.clone().unwrap_or_default(),
+            input_time_s: a.input_time_s,
         }),
         Outbound::Pose(p) => Message::Pose(pose_to_proto(p)),
         Outbound::Error(e) => Message::Error(error_to_proto(e)),
@@ -488,6 +492,8 @@ pub fn server_message_to_json(message: pb::ServerMessage) -> Option<JsonServerMe
             model: model_info_from_proto(a.model.unwrap_or_default()),
             resumed: a.resumed,
             tick_index: a.tick_index,
+            resume_id: (!a.resume_id.is_empty()).then_some(a.resume_id),
+            input_time_s: a.input_time_s,
         }),
         M::Pose(p) => JsonServerMessage::Pose(pose_json_from_proto(p)),
         M::Error(e) => JsonServerMessage::Error(JsonError {

@@ -19,6 +19,26 @@ use crate::session::{SessionState, TickMeta};
 pub const FORMAT: &str = "hmdposer-session/1";
 /// Shortest session key: HMAC-SHA256's own block of strength.
 pub const MIN_KEY_BYTES: usize = 32;
+/// A resume id: 128 random bits, lower-case hex.
+pub const RESUME_ID_HEX: usize = 32;
+
+/// Whether `id` has the form of a resume id (anything else is refused unread).
+pub fn is_resume_id(id: &str) -> bool {
+    id.len() == RESUME_ID_HEX
+        && id
+            .bytes()
+            .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
+}
+
+/// A fresh resume id from the system's random source.
+pub fn new_resume_id() -> String {
+    use ring::rand::SecureRandom as _;
+    let mut bytes = [0u8; RESUME_ID_HEX / 2];
+    ring::rand::SystemRandom::new()
+        .fill(&mut bytes)
+        .expect("the system's random source");
+    hex::encode(bytes)
+}
 
 const BASE64: base64::engine::GeneralPurpose = base64::engine::general_purpose::URL_SAFE_NO_PAD;
 
@@ -105,6 +125,8 @@ pub struct Restored {
     pub state: SessionState,
     /// The session's id where the snapshot was taken.
     pub origin_session_id: String,
+    /// Its key in the shared snapshot store, if it had one.
+    pub resume_id: Option<String>,
 }
 
 /// Why a resume token was refused; nothing of it was loaded.
@@ -124,6 +146,10 @@ pub enum ResumeError {
     OtherTenant,
     #[error("resume token holds an unusable session: {0}")]
     Unusable(String),
+    #[error("no snapshot under this resume_id (ended, expired, or never written)")]
+    NotFound,
+    #[error("the snapshot store cannot be read: {0}")]
+    StoreUnavailable(String),
 }
 
 impl ResumeError {
@@ -137,6 +163,8 @@ impl ResumeError {
             ResumeError::OtherBody { .. } => "resume_other_body",
             ResumeError::OtherTenant => "resume_other_tenant",
             ResumeError::Unusable(_) => "resume_unusable",
+            ResumeError::NotFound => "resume_not_found",
+            ResumeError::StoreUnavailable(_) => "resume_store_unavailable",
         }
     }
 }
@@ -154,6 +182,8 @@ pub struct Origin<'a> {
     /// "" without authentication.
     pub tenant: &'a str,
     pub params: &'a StartParams,
+    /// Its key in the shared snapshot store, if any.
+    pub resume_id: Option<&'a str>,
 }
 
 impl Sealer {
@@ -237,6 +267,7 @@ fn to_proto(
 ) -> pb::SessionSnapshot {
     let mut start = start_to_proto(origin.params);
     start.resume_token.clear();
+    start.resume_id.clear();
     let r = &state.resampler;
     let (tracked, imu, heading) = state.mounts.to_raw();
     let mut mounts = Vec::with_capacity(45);
@@ -257,6 +288,7 @@ fn to_proto(
         expires_unix_ms,
         session_id: origin.session_id.to_owned(),
         tenant: origin.tenant.to_owned(),
+        resume_id: origin.resume_id.unwrap_or_default().to_owned(),
         start: Some(start),
         scenario: scenario_to_proto(state.scenario) as i32,
         mounts,
@@ -415,6 +447,7 @@ fn from_proto(s: pb::SessionSnapshot) -> Result<Restored, ResumeError> {
         params,
         state,
         origin_session_id: s.session_id,
+        resume_id: is_resume_id(&s.resume_id).then_some(s.resume_id),
     })
 }
 

@@ -201,6 +201,18 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_RESUME_TTL_S", default_value_t = 300.0)]
     pub resume_ttl_s: f64,
 
+    /// Write every session's snapshot to this Redis (redis://HOST:PORT/DB) each
+    /// --snapshot-interval-ms, so that a client that lost its replica (crash, node loss) resumes
+    /// on another from its `accepted.resume_id`. Redis down: sessions go on, snapshots are
+    /// skipped and counted.
+    #[arg(long, env = "HMDPOSER_SNAPSHOT_STORE", requires = "session_key_file")]
+    pub snapshot_store: Option<String>,
+
+    /// How often every session's snapshot is written to --snapshot-store, in milliseconds: a
+    /// session resumed after a crash goes on from at most this long ago.
+    #[arg(long, env = "HMDPOSER_SNAPSHOT_INTERVAL_MS", default_value_t = 500.0)]
+    pub snapshot_interval_ms: f64,
+
     /// Log line format.
     #[arg(long, env = "HMDPOSER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,
@@ -230,6 +242,9 @@ pub struct Config {
     /// `--session-key-file` (read by `run`); None: a random key of this process.
     pub session_key_file: Option<PathBuf>,
     pub resume_ttl: Duration,
+    /// `--snapshot-store` (connected by `run`) and its interval.
+    pub snapshot_store: Option<String>,
+    pub snapshot_interval: Duration,
     /// Longest a connection may take to send `start`.
     pub start_timeout: Duration,
     /// Open sessions at which the server stops (and resumes) reporting ready.
@@ -414,6 +429,12 @@ impl ServeArgs {
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
             session_key_file: self.session_key_file.clone(),
             resume_ttl: duration("resume-ttl-s", self.resume_ttl_s, 1.0)?,
+            snapshot_store: self.snapshot_store.clone(),
+            snapshot_interval: duration(
+                "snapshot-interval-ms",
+                self.snapshot_interval_ms / 1000.0,
+                0.01,
+            )?,
             start_timeout: duration("start-timeout-s", self.start_timeout_s, 0.01)?,
             ws_send_timeout: duration("ws-send-timeout-s", self.ws_send_timeout_s, 0.01)?,
             http: crate::service::http::HttpLimits {

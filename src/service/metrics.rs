@@ -49,6 +49,12 @@ pub struct Metrics {
     /// Resume tokens sealed (`checkpoint` answers and `migrate` notices) and their sizes.
     pub resume_tokens: Counter,
     pub resume_token_bytes: Histogram,
+    /// The snapshot store: sessions written, their bytes, a batch's write time, and sessions
+    /// not written (by reason).
+    pub snapshots_written: Counter,
+    pub snapshot_bytes: Counter,
+    pub snapshot_write_seconds: Histogram,
+    pub snapshots_skipped: Family<Reason, Counter>,
     pub sessions_refused: Family<Reason, Counter>,
     pub sessions_closed: Family<Reason, Counter>,
     pub frames_received: Counter,
@@ -119,6 +125,10 @@ impl Metrics {
             sessions_resumed: Counter::default(),
             resume_tokens: Counter::default(),
             resume_token_bytes: Histogram::new(exponential_buckets(1024.0, 2.0, 10)),
+            snapshots_written: Counter::default(),
+            snapshot_bytes: Counter::default(),
+            snapshot_write_seconds: Histogram::new(latency_buckets()),
+            snapshots_skipped: Family::default(),
             connections_refused: Family::default(),
             worker_panics: Counter::default(),
             sessions_refused: Family::default(),
@@ -170,6 +180,26 @@ impl Metrics {
             "hmdposer_resume_token_bytes",
             "Size of the resume tokens sealed, in bytes of token text",
             m.resume_token_bytes.clone(),
+        );
+        registry.register(
+            "hmdposer_snapshots_written",
+            "Session snapshots written to the snapshot store",
+            m.snapshots_written.clone(),
+        );
+        registry.register(
+            "hmdposer_snapshot_bytes",
+            "Bytes of resume tokens written to the snapshot store",
+            m.snapshot_bytes.clone(),
+        );
+        registry.register(
+            "hmdposer_snapshot_write_seconds",
+            "Time to seal and write one interval's batch of snapshots",
+            m.snapshot_write_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_snapshots_skipped",
+            "Session snapshots not written, by reason (store_unavailable, writer_busy)",
+            m.snapshots_skipped.clone(),
         );
         registry.register(
             "hmdposer_worker_panics",

@@ -17,6 +17,7 @@ pub mod rate;
 pub mod relay;
 pub mod reload;
 pub mod session_id;
+pub mod snapshots;
 pub mod store;
 pub mod tls;
 pub mod worker;
@@ -184,6 +185,9 @@ pub enum ServeError {
     Tls(#[from] tls::TlsError),
     #[error("--session-key-file {path}: {message}")]
     SessionKey { path: String, message: String },
+    /// The URL is not repeated: it may hold the Redis password.
+    #[error("--snapshot-store: {message}")]
+    SnapshotStore { message: String },
     #[error("binding {addr}: {source}")]
     Bind {
         addr: std::net::SocketAddr,
@@ -355,9 +359,23 @@ pub async fn run_on(
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new(config.limits.workers, config.session_water));
-    let sealer = sealer(&config, &model_info, &body)?;
+    let sealer = Arc::new(sealer(&config, &model_info, &body)?);
+    let snapshots = match &config.snapshot_store {
+        None => None,
+        Some(url) => {
+            let store = snapshots::SnapshotStore::new(url, config.resume_ttl, Arc::clone(&metrics))
+                .map_err(|message| ServeError::SnapshotStore { message })?;
+            let store = Arc::new(store);
+            Some(snapshots::SnapshotParts {
+                batches: snapshots::spawn_writer(Arc::clone(&store), Arc::clone(&sealer)),
+                store,
+                interval: config.snapshot_interval,
+            })
+        }
+    };
     let (store, mut store_task) = store::spawn(store::StoreParts {
-        sealer: Arc::new(sealer),
+        sealer,
+        snapshots,
         limits: config.limits.clone(),
         model: Arc::new(model),
         model_info: Arc::clone(&model_info),

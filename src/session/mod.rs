@@ -248,6 +248,11 @@ impl Session {
             .map_or(self.resampler.next_index(), |q| q.meta.index)
     }
 
+    /// `time_s` of the newest accepted frame.
+    pub fn last_input_time_s(&self) -> Option<f64> {
+        self.resampler.last_time_s()
+    }
+
     pub fn pending_ticks(&self) -> usize {
         self.queue.len()
     }

@@ -65,6 +65,8 @@ pub fn config(limits: Limits) -> Config {
         drain_timeout: Duration::from_secs(2),
         session_key_file: None,
         resume_ttl: Duration::from_secs(60),
+        snapshot_store: None,
+        snapshot_interval: Duration::from_millis(500),
         start_timeout: Duration::from_secs(10),
         // Readiness by workers and draining only; tests/balancer.rs sets marks.
         session_water: hmdposer::service::SessionWater::NEVER,
@@ -221,6 +223,7 @@ pub fn start_params() -> StartParams {
         devices: Default::default(),
         track_imu_headings: false,
         resume_token: None,
+        resume_id: None,
     }
 }
 
@@ -403,4 +406,84 @@ impl AdminServer {
         let _ = self.stop.send(());
         self.task.await.unwrap().unwrap();
     }
+}
+
+/// A session key file shared by the replicas of one test, removed when dropped.
+pub struct KeyFile(pub PathBuf);
+
+impl KeyFile {
+    pub fn new(name: &str) -> Self {
+        let path = std::env::temp_dir().join(format!(
+            "hmdposer-session-key-{}-{name}",
+            std::process::id()
+        ));
+        std::fs::write(&path, format!("{}\n", "k3y-".repeat(10))).unwrap();
+        KeyFile(path)
+    }
+}
+
+impl Drop for KeyFile {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
+/// A one-address stand-in for the balancer: each connection goes to the current upstream;
+/// `cut` breaks every connection at once, as a replica's crash or a lost network would.
+pub struct Switchboard {
+    pub addr: SocketAddr,
+    links: std::sync::Arc<std::sync::Mutex<Vec<tokio::task::JoinHandle<()>>>>,
+}
+
+impl Switchboard {
+    pub async fn start(upstream: std::sync::Arc<std::sync::Mutex<SocketAddr>>) -> Switchboard {
+        let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let addr = listener.local_addr().unwrap();
+        let links = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let held = std::sync::Arc::clone(&links);
+        tokio::spawn(async move {
+            while let Ok((mut client, _)) = listener.accept().await {
+                let to = *upstream.lock().unwrap();
+                let link = tokio::spawn(async move {
+                    if let Ok(mut server) = tokio::net::TcpStream::connect(to).await {
+                        let _ = tokio::io::copy_bidirectional(&mut client, &mut server).await;
+                    }
+                });
+                held.lock().unwrap().push(link);
+            }
+        });
+        Switchboard { addr, links }
+    }
+
+    /// Drops every connection made so far, both ends.
+    pub fn cut(&self) {
+        for link in self.links.lock().unwrap().drain(..) {
+            link.abort();
+        }
+    }
+}
+
+/// A loopback port nothing listens on now (for a helper process to bind).
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// What two poses must share bit for bit: everything but the server's timings.
+pub fn content(p: &JsonPose) -> JsonPose {
+    JsonPose {
+        timings: Default::default(),
+        ..p.clone()
+    }
+}
+
+/// The next thing a session's stream hears, within 30 s.
+pub async fn next(connection: &mut Connection) -> Received {
+    tokio::time::timeout(Duration::from_secs(30), connection.receive.recv())
+        .await
+        .expect("server answers")
+        .expect("stream open")
 }

@@ -51,6 +51,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         state_len,
         events_tx,
     )?;
+    let snapshot_store = parts.snapshots.clone();
     let (commands_tx, commands) = mpsc::channel(COMMAND_CAPACITY);
     let (control_tx, control) = mpsc::unbounded_channel();
     let store = Store {
@@ -66,11 +67,13 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         draining: None,
         busy_since: vec![None; parts.limits.workers],
         tenant_sessions: HashMap::new(),
+        ended_snapshots: Vec::new(),
         parts,
     };
     let task = tokio::spawn(store.run(commands, control, events));
     Ok((
         StoreHandle {
+            snapshot_store: snapshot_store.map(|s| s.store),
             commands: commands_tx,
             control: control_tx,
         },
@@ -106,6 +109,11 @@ struct Live {
     /// Ending to move to another replica (a drain or a hand-over): closes as draining, with a
     /// `migrate` notice first where another replica can resume it.
     handing_over: bool,
+    /// Its key in the snapshot store (`--snapshot-store`).
+    resume_id: Option<String>,
+    /// Frames accepted when its snapshot was last handed to the writer: unchanged sessions
+    /// are not written again.
+    snapshot_frames: Option<u64>,
 }
 
 impl Live {
@@ -161,6 +169,8 @@ struct Store {
     busy_since: Vec<Option<Instant>>,
     /// Open sessions per tenant name.
     tenant_sessions: HashMap<String, usize>,
+    /// Resume ids of sessions that ended for good, to delete from the snapshot store.
+    ended_snapshots: Vec<String>,
 }
 
 impl Store {
@@ -176,6 +186,11 @@ impl Store {
             .clamp(Duration::from_millis(10), Duration::from_secs(1));
         let mut reaper = tokio::time::interval(reap_every);
         reaper.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let mut snapshot_timer = self.parts.snapshots.as_ref().map(|s| {
+            let mut timer = tokio::time::interval(s.interval);
+            timer.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+            timer
+        });
         let (mut commands_open, mut control_open) = (true, true);
         while commands_open || control_open {
             let deadline = (!self.idle_workers.is_empty())
@@ -195,6 +210,7 @@ impl Store {
                 _ = tokio::time::sleep_until(deadline.unwrap_or_else(Instant::now)),
                     if deadline.is_some() => {}
                 _ = reaper.tick() => self.reap(),
+                _ = resume::tick(&mut snapshot_timer) => self.snapshot_all(),
             }
             self.dispatch();
             self.finish_drain();
@@ -292,6 +308,7 @@ impl Store {
             params,
             session,
             resumed_from,
+            resume_id,
         } = match admitted {
             Ok(admitted) => admitted,
             Err(refusal) => {
@@ -325,6 +342,8 @@ impl Store {
             model: Arc::clone(&self.parts.model_info),
             resumed: resumed_from.is_some(),
             tick_index: session.next_tick(),
+            resume_id: resume_id.clone(),
+            input_time_s: session.last_input_time_s(),
         });
         let mut live = Live {
             params,
@@ -353,6 +372,8 @@ impl Store {
             tenant,
             checkpoint_wanted: false,
             handing_over: false,
+            resume_id,
+            snapshot_frames: None,
         };
         live.span.in_scope(|| match &resumed_from {
             None => info!(scenario = ?live.params.scenario, "session opened"),
@@ -580,6 +601,12 @@ impl Store {
                 "session closed"
             )
         });
+        if let (Some(id), Retire::Finished | Retire::Idle | Retire::Error(_)) =
+            (&live.resume_id, &why)
+        {
+            // Over for good: nobody may resume it. A lost client or a drain keeps it.
+            self.ended_snapshots.push(id.clone());
+        }
         let closing = match why {
             Retire::Gone => return,
             Retire::Finished => Closing::Normal("session ended".into()),

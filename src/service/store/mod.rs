@@ -15,11 +15,12 @@ use crate::calibration::Calibration;
 use crate::frame::Frame;
 use crate::model::Model;
 use crate::protocol::error::ServiceError;
-use crate::protocol::snapshot::Sealer;
+use crate::protocol::snapshot::{ResumeError, Sealer};
 use crate::protocol::{Inbound, ModelInfo, StartParams};
 use crate::service::auth::Tenant;
 use crate::service::config::Limits;
 use crate::service::metrics::Metrics;
+use crate::service::snapshots::{SnapshotParts, SnapshotStore};
 use crate::service::Readiness;
 
 /// Messages a session may have queued for its client before it counts as a slow consumer.
@@ -87,6 +88,8 @@ pub const STUCK_AFTER: std::time::Duration = std::time::Duration::from_secs(30);
 /// The front ends' way into the store.
 #[derive(Clone)]
 pub struct StoreHandle {
+    /// Where a `resume_id` is looked up (`--snapshot-store`).
+    snapshot_store: Option<Arc<SnapshotStore>>,
     commands: mpsc::Sender<Command>,
     // Unbounded so that a disconnect can be reported from `Drop` and is never lost.
     control: mpsc::UnboundedSender<Command>,
@@ -98,9 +101,19 @@ impl StoreHandle {
     pub async fn open(
         &self,
         tenant: Option<Arc<Tenant>>,
-        params: StartParams,
+        mut params: StartParams,
         out: impl Into<Outlet>,
     ) -> Result<SessionId, ServiceError> {
+        if let (None, Some(id)) = (&params.resume_token, &params.resume_id) {
+            // Read here, on the connection's task: the store's loop never waits for Redis.
+            let token = match &self.snapshot_store {
+                Some(store) => store.token_for(id).await,
+                None => Err(ResumeError::StoreUnavailable(
+                    "this server has no --snapshot-store".into(),
+                )),
+            };
+            params.resume_token = Some(token.map_err(ServiceError::ResumeRefused)?);
+        }
         let (reply, answer) = oneshot::channel();
         let stopped = || ServiceError::ShuttingDown;
         let out = out.into();
@@ -200,6 +213,8 @@ impl Drop for SessionGuard {
 pub struct StoreParts {
     /// Seals snapshots into resume tokens and opens them.
     pub sealer: Arc<Sealer>,
+    /// `--snapshot-store`: where every session's snapshot is written each interval.
+    pub snapshots: Option<SnapshotParts>,
     pub limits: Limits,
     pub model: Arc<Model>,
     pub model_info: Arc<ModelInfo>,

@@ -7,9 +7,11 @@ use tracing::info;
 
 use super::{Live, Store};
 use crate::protocol::error::ServiceError;
-use crate::protocol::snapshot::Origin;
+use crate::protocol::snapshot::{new_resume_id, Origin};
 use crate::protocol::{NoticeKind, Outbound, ResumePoint, StartParams};
 use crate::service::auth::Tenant;
+use crate::service::metrics::Reason;
+use crate::service::snapshots::{Batch, SnapshotJob};
 use crate::service::store::SessionId;
 use crate::session::Session;
 
@@ -26,6 +28,8 @@ pub(super) struct Admitted {
     pub session: Session,
     /// The session's id on the replica it was taken from, when resumed.
     pub resumed_from: Option<String>,
+    /// Its key in the snapshot store: kept from the snapshot, or new.
+    pub resume_id: Option<String>,
 }
 
 impl Store {
@@ -37,11 +41,13 @@ impl Store {
         tenant: Option<&Tenant>,
     ) -> Result<Admitted, ServiceError> {
         let backlog = self.parts.limits.max_session_backlog;
+        let stored = self.parts.snapshots.is_some();
         let Some(token) = &params.resume_token else {
             return Ok(Admitted {
                 session: Session::new(params.session_config(backlog), self.state_len),
                 params,
                 resumed_from: None,
+                resume_id: stored.then(new_resume_id),
             });
         };
         let tenant = tenant.map_or("", |t| t.name.as_str());
@@ -56,6 +62,7 @@ impl Store {
             params: restored.params,
             session,
             resumed_from: Some(restored.origin_session_id),
+            resume_id: stored.then(|| restored.resume_id.unwrap_or_else(new_resume_id)),
         })
     }
 
@@ -73,6 +80,7 @@ impl Store {
             session_id: &session_id,
             tenant: live.tenant.as_ref().map_or("", |t| t.name.as_str()),
             params: &live.params,
+            resume_id: live.resume_id.as_deref(),
         };
         let token = self.parts.sealer.seal(&origin, &state, now_unix_ms());
         let metrics = &self.parts.metrics;
@@ -115,6 +123,76 @@ impl Store {
     /// tokens.
     pub(super) fn migrates(&self) -> bool {
         self.parts.sealer.keys.shared()
+    }
+}
+
+impl Store {
+    /// One interval of the snapshot store: every session with new frames and no model call
+    /// holding its state, and the sessions that ended for good, to the writer task.
+    pub(super) fn snapshot_all(&mut self) {
+        let Some(snapshots) = &self.parts.snapshots else {
+            return;
+        };
+        let mut batch = Batch {
+            write: Vec::new(),
+            delete: std::mem::take(&mut self.ended_snapshots),
+        };
+        let mut taken = Vec::new();
+        for (id, live) in &self.sessions {
+            let frames = live.session.accepted_frames();
+            let (Some(resume_id), false) = (&live.resume_id, live.in_flight) else {
+                continue;
+            };
+            if live.snapshot_frames == Some(frames) || frames == 0 {
+                continue;
+            }
+            let Some(state) = live.session.snapshot() else {
+                continue;
+            };
+            taken.push((*id, frames));
+            batch.write.push(SnapshotJob {
+                resume_id: resume_id.clone(),
+                session_id: id.to_string(),
+                tenant: live
+                    .tenant
+                    .as_ref()
+                    .map_or(String::new(), |t| t.name.clone()),
+                params: live.params.clone(),
+                state,
+            });
+        }
+        if batch.write.is_empty() && batch.delete.is_empty() {
+            return;
+        }
+        match snapshots.batches.try_send(batch) {
+            Ok(()) => {
+                for (id, frames) in taken {
+                    if let Some(live) = self.sessions.get_mut(&id) {
+                        live.snapshot_frames = Some(frames);
+                    }
+                }
+            }
+            Err(refused) => {
+                // The writer is still on the last batch (Redis slow): skip this interval.
+                let batch = refused.into_inner();
+                self.ended_snapshots.extend(batch.delete);
+                self.parts
+                    .metrics
+                    .snapshots_skipped
+                    .get_or_create(&Reason::of("writer_busy"))
+                    .inc_by(batch.write.len() as u64);
+            }
+        }
+    }
+}
+
+/// The next tick of an optional timer; never, without one.
+pub(super) async fn tick(timer: &mut Option<tokio::time::Interval>) {
+    match timer {
+        Some(timer) => {
+            timer.tick().await;
+        }
+        None => std::future::pending().await,
     }
 }
 
