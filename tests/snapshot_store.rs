@@ -15,9 +15,9 @@ use hmdposer::protocol::{Encoding, Inbound, JsonPose, JsonServerMessage, StartPa
 
 use crate::server_support::*;
 
-struct Redis {
+pub struct Redis {
     child: Child,
-    url: String,
+    pub url: String,
 }
 
 impl Drop for Redis {
@@ -28,7 +28,7 @@ impl Drop for Redis {
 }
 
 /// A private Redis on a free loopback port, without persistence.
-async fn start_redis() -> Option<Redis> {
+pub async fn start_redis() -> Option<Redis> {
     let installed = Command::new("redis-server")
         .arg("--version")
         .stdout(Stdio::null())

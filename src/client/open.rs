@@ -25,10 +25,12 @@ impl OpenError {
     /// Whether another attempt, perhaps on another replica, may succeed.
     fn is_transient(&self) -> bool {
         match self {
-            OpenError::Transport(TransportError::Refused(status)) => matches!(
-                status.code(),
-                tonic::Code::ResourceExhausted | tonic::Code::Unavailable
-            ),
+            OpenError::Transport(TransportError::Refused(status)) => {
+                matches!(
+                    status.code(),
+                    tonic::Code::ResourceExhausted | tonic::Code::Unavailable
+                ) || balancer_unavailable(status.message())
+            }
             // Not reachable: a replica restarting behind the balancer.
             OpenError::Transport(TransportError::Grpc(_) | TransportError::WebSocket(_)) => true,
             OpenError::Transport(_) => false,
@@ -38,6 +40,7 @@ impl OpenError {
                 why.contains("resource_exhausted")
                     || why.starts_with("closed 1013")
                     || why.starts_with("closed 1001")
+                    || balancer_unavailable(why)
             }
         }
     }
@@ -94,6 +97,12 @@ pub async fn accepted(connection: &mut Connection) -> Result<JsonAccepted, OpenE
         Some(Received::Closed(how)) => Err(OpenError::Refused(how)),
         None => Err(OpenError::Refused("connection lost".into())),
     }
+}
+
+/// A balancer with no healthy replica for the request (HTTP 503, which tonic reports inside
+/// other codes), as while it has not yet noticed a replica is gone.
+fn balancer_unavailable(message: &str) -> bool {
+    message.contains("503 Service Unavailable")
 }
 
 /// A number in [0, 1) from the clock: enough to spread retries, no RNG dependency.
