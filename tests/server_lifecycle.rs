@@ -93,6 +93,10 @@ async fn sessions_beyond_the_limit_are_refused() {
     let second = open_grpc(&server).await.unwrap();
     let refused = open_grpc(&server).await.unwrap_err();
     assert_eq!(refused.code(), tonic::Code::ResourceExhausted, "{refused}");
+    // A machine-readable hint to come back in a second (google.rpc.RetryInfo).
+    use tonic_types::StatusExt;
+    let retry = refused.get_details_retry_info().expect("RetryInfo");
+    assert_eq!(retry.retry_delay, Some(Duration::from_secs(1)));
     assert_eq!(ws_close_code(&server).await, Some(1013));
     server
         .wait_metric(

@@ -336,8 +336,19 @@ async fn the_admin_port_hands_sessions_over_on_request() {
             matches!(next(&mut connection).await, Received::Closed(how) if how.starts_with("closed 1001"))
         );
     }
-    // Still up, cordoned: not ready, and new sessions are refused until DELETE.
+    // Still up, cordoned: not ready, and new sessions are refused until DELETE, with a hint
+    // to retry at once (on another replica).
     assert_eq!(http_get(admin, "/readyz").await.unwrap().0, 503);
     assert_eq!(http_get(admin, "/healthz").await.unwrap().0, 200);
+    let grpc = format!("grpc://{}", server.grpc);
+    match transport::connect(&grpc, Encoding::Protobuf, Inbound::Start(start_params())).await {
+        Err(TransportError::Refused(status)) => {
+            use tonic_types::StatusExt;
+            assert_eq!(status.code(), tonic::Code::Unavailable, "{status:?}");
+            let retry = status.get_details_retry_info().expect("RetryInfo");
+            assert_eq!(retry.retry_delay, Some(Duration::from_millis(100)));
+        }
+        other => panic!("expected a refusal, got {:?}", other.map(|_| ())),
+    }
     server.stop().await;
 }

@@ -331,3 +331,68 @@ fn session_keys_are_long_lines_and_rotate() {
     assert!(!SessionKeys::random().shared());
     assert_eq!(FORMAT, "hmdposer-session/1");
 }
+
+/// Where a client does not send the frames it sent after the snapshot (it lost them), the
+/// resumed session starts from state up to a snapshot interval old, across a gap: how far its
+/// joints are from the uninterrupted session's, and how fast that fades. Measured on the
+/// embedded default model, reported in docs/api.md ("Resume"). A client that sends them again,
+/// as `hmdposer client` does, continues exactly (the tests above).
+#[test]
+fn a_resume_without_the_missed_frames_reconverges() {
+    use hmdposer::model::default_body;
+    let model = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
+    let body = default_body().unwrap();
+    let frames = frames_90hz(900);
+    let params = start_params();
+    let config = || params.session_config(600);
+    let mut worker = model.worker();
+    let mut reference = Session::new(config(), model.state_len());
+    let expected = replay_into(&mut worker, &body, &mut reference, &frames)
+        .unwrap()
+        .poses;
+    let at_time = |t: f64| {
+        expected
+            .iter()
+            .find(|p| (p.time_s - t).abs() < 1e-9)
+            .expect("a reference tick at that time")
+    };
+    // Snapshot after 4 s; the next 0.5 s of frames never reach the resumed session.
+    let (cut, lag) = (360, 45);
+    let mut first = Session::new(config(), model.state_len());
+    replay_into(&mut worker, &body, &mut first, &frames[..cut]).unwrap();
+    let mut resumed =
+        Session::restore(config(), model.state_len(), first.snapshot().unwrap()).unwrap();
+    let after = replay_into(&mut worker, &body, &mut resumed, &frames[cut + lag..]).unwrap();
+    assert!(after.rejected.is_empty());
+    let resumed_at = frames[cut + lag].time_s;
+    let windows = [0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
+    let mut worst = vec![0.0f32; windows.len()];
+    for pose in &after.poses {
+        let since = pose.time_s - resumed_at;
+        let reference = at_time(pose.time_s);
+        let deviation = pose
+            .pose
+            .joints
+            .iter()
+            .zip(&reference.pose.joints)
+            .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f32>().sqrt())
+            .fold(0.0f32, f32::max);
+        if let Some(w) = windows.iter().position(|&end| since < end) {
+            worst[w] = worst[w].max(deviation);
+        }
+    }
+    let mut from = 0.0;
+    for (end, deviation) in windows.iter().zip(&worst) {
+        println!(
+            "resumed 0.5 s late: {from:.2}-{end:.2} s after, max joint deviation {:.1} mm",
+            deviation * 1000.0
+        );
+        from = *end;
+    }
+    assert!(worst[0] > 0.0, "a stale state leaves a trace");
+    // Measured 2026-12-21: 168, 21, 3.5, 3.2, 0.0, 0.0 mm.
+    assert!(
+        worst[4] < 1e-3 && worst[5] < 1e-3,
+        "gone within a second: {worst:?}"
+    );
+}

@@ -22,6 +22,18 @@ pub enum OpenError {
 }
 
 impl OpenError {
+    /// The delay a gRPC refusal's `google.rpc.RetryInfo` asks for; zero without one.
+    fn retry_delay(&self) -> Duration {
+        use tonic_types::StatusExt;
+        match self {
+            OpenError::Transport(TransportError::Refused(status)) => status
+                .get_details_retry_info()
+                .and_then(|info| info.retry_delay)
+                .unwrap_or_default(),
+            _ => Duration::ZERO,
+        }
+    }
+
     /// Whether another attempt, perhaps on another replica, may succeed.
     fn is_transient(&self) -> bool {
         match self {
@@ -61,8 +73,9 @@ pub async fn open(
         match open_once(target, encoding, start.clone()).await {
             Ok(opened) => return Ok(opened),
             Err(error) if attempt < retries && error.is_transient() => {
-                // Jitter, so that the clients of a drained replica do not return in lockstep.
-                let wait = backoff.mul_f64(0.5 + jitter());
+                // Jitter, so that the clients of a drained replica do not return in lockstep;
+                // never sooner than the server asked (gRPC RetryInfo).
+                let wait = backoff.mul_f64(0.5 + jitter()).max(error.retry_delay());
                 on_retry(&error, wait);
                 tokio::time::sleep(wait).await;
                 backoff = (backoff * 2).min(MAX_BACKOFF);

@@ -82,6 +82,11 @@ pub fn bounded(message: String) -> String {
     format!("{}... ({} bytes in all)", &message[..end], message.len())
 }
 
+/// `retry_after` of a draining replica: the balancer has another one ready now.
+pub const RETRY_DRAINING: std::time::Duration = std::time::Duration::from_millis(100);
+/// `retry_after` of a full replica or a saturated batcher: load moves in seconds.
+pub const RETRY_OVERLOADED: std::time::Duration = std::time::Duration::from_secs(1);
+
 /// WebSocket close codes (RFC 6455 section 7.4.1).
 pub mod close_code {
     /// A normal end only: the client's `end`, or the idle time-out.
@@ -167,6 +172,15 @@ impl ServiceError {
     /// The gRPC status a stream ends with when this error closes or refuses it.
     pub fn to_status(&self) -> tonic::Status {
         let message = self.to_string();
+        if let Some(delay) = self.retry_after() {
+            use tonic_types::{ErrorDetails, StatusExt};
+            let code = match self {
+                ServiceError::ShuttingDown => tonic::Code::Unavailable,
+                _ => tonic::Code::ResourceExhausted,
+            };
+            let details = ErrorDetails::with_retry_info(Some(delay));
+            return tonic::Status::with_error_details(code, message, details);
+        }
         match self {
             ServiceError::InvalidFrame { .. }
             | ServiceError::InvalidMessage { .. }
@@ -182,6 +196,17 @@ impl ServiceError {
             ServiceError::ResumeRefused(_) => tonic::Status::failed_precondition(message),
             ServiceError::ShuttingDown => tonic::Status::unavailable(message),
             ServiceError::Internal(_) => tonic::Status::internal(message),
+        }
+    }
+
+    /// How long a client refused by this should wait before opening the session again
+    /// (gRPC `google.rpc.RetryInfo`): at once elsewhere for a draining replica, a moment for a
+    /// full one. None: retrying will not help, or the session goes on.
+    pub fn retry_after(&self) -> Option<std::time::Duration> {
+        match self {
+            ServiceError::ShuttingDown => Some(RETRY_DRAINING),
+            ServiceError::Overloaded(_) => Some(RETRY_OVERLOADED),
+            _ => None,
         }
     }
 

@@ -373,6 +373,7 @@ pub async fn http_request(addr: std::net::SocketAddr, method: &str, path: &str) 
 
 /// A server with an admin port (`--admin-addr`), not yet ready; `stop` shuts it down.
 pub struct AdminServer {
+    pub grpc: SocketAddr,
     pub http: SocketAddr,
     pub admin: SocketAddr,
     stop: oneshot::Sender<()>,
@@ -388,6 +389,7 @@ impl AdminServer {
             http: bind().await,
             admin: Some(bind().await),
         };
+        let grpc = listeners.grpc.local_addr().unwrap();
         let http = listeners.http.local_addr().unwrap();
         let admin = listeners.admin.as_ref().unwrap().local_addr().unwrap();
         let (stop, stopped) = oneshot::channel::<()>();
@@ -395,6 +397,7 @@ impl AdminServer {
             let _ = stopped.await;
         }));
         AdminServer {
+            grpc,
             http,
             admin,
             stop,

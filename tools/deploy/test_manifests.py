@@ -149,3 +149,37 @@ def test_no_cpu_limit_and_a_locked_down_container():
     assert security["runAsNonRoot"] and security["readOnlyRootFilesystem"]
     assert security["allowPrivilegeEscalation"] is False
     assert security["capabilities"]["drop"] == ["ALL"]
+
+
+def documented_metrics():
+    """Every metric name in docs/api.md's metrics table (without label sets)."""
+    text = (ROOT / "docs/api.md").read_text()
+    return set(re.findall(r"^\| `([a-z_]+)(?:\{[^`]*\})?` \|", text, re.MULTILINE))
+
+
+def test_the_dashboard_plots_only_documented_metrics():
+    import json
+
+    dashboard = json.loads((ROOT / "deploy/grafana-dashboard.json").read_text())
+    documented = documented_metrics()
+    assert "hmdposer_sessions_live" in documented, "docs/api.md's metrics table was not found"
+    plotted = set()
+    for panel in dashboard["panels"]:
+        assert panel["targets"], panel["title"]
+        for target in panel["targets"]:
+            names = re.findall(r"\b((?:hmdposer|process)_[a-z_]+)", target["expr"])
+            assert names, target["expr"]
+            for name in names:
+                # Histograms are queried by their series, counters' documented names
+                # already end in _total.
+                base = re.sub(r"_(bucket|sum|count)$", "", name)
+                assert base in documented, f"{panel['title']}: {name} is not in docs/api.md"
+                plotted.add(base)
+    # The signals an operator of long-lived sessions needs are all there.
+    for needed in [
+        "hmdposer_sessions_live",
+        "hmdposer_latency_seconds",
+        "hmdposer_sessions_resumed_total",
+        "hmdposer_snapshots_skipped_total",
+    ]:
+        assert needed in plotted, needed
