@@ -352,3 +352,67 @@ async fn the_admin_port_hands_sessions_over_on_request() {
     }
     server.stop().await;
 }
+
+/// A backend relaying several users over one `TrackMany` stream: when the replica drains, every
+/// channel gets its `migrate`, the relay stream is opened again through the balancer, and each
+/// channel resumes on it with bit-identical poses.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn relay_channels_follow_a_migration_on_a_new_relay_stream() {
+    use hmdposer::client::relay::RelaySlot;
+    let key = KeyFile::new("relay");
+    let (a, b) = (replica(Some(&key)).await, replica(Some(&key)).await);
+    let frames = frames_90hz(270);
+    let (reference, _, _) =
+        stream_session(&b.grpc_url(), Encoding::Protobuf, start_params(), &frames).await;
+    let reference: Vec<JsonPose> = reference.iter().map(content).collect();
+    let upstream = Arc::new(Mutex::new(a.grpc));
+    let front = Switchboard::start(Arc::clone(&upstream)).await;
+    let slot = RelaySlot::new(Target::new(format!("grpc://{}", front.addr)));
+    let mut channels = Vec::new();
+    for _ in 0..3 {
+        let (connection, _) = resume::open_channel(Arc::clone(&slot), start_params(), 5, |_, _| {})
+            .await
+            .expect("a channel opens");
+        send_frames(&connection, frames[..140].to_vec()).await;
+        channels.push(connection);
+    }
+    a.wait_metric("hmdposer_frames_processed_total", 3.0 * 140.0)
+        .await;
+    *upstream.lock().unwrap() = b.grpc;
+    let stopping = tokio::spawn(a.stop());
+    let mut outcomes = Vec::new();
+    for mut connection in channels {
+        let mut poses = Vec::new();
+        poses_until(&mut connection, NoticeKind::Draining, &mut poses)
+            .await
+            .expect("a draining notice");
+        outcomes.push((connection, poses));
+    }
+    let mut finished = Vec::new();
+    for (connection, mut poses) in outcomes {
+        let (rest, others, how) = stream_frames(connection, frames[140..].to_vec()).await;
+        assert!(how.contains("(OK)"), "{how}");
+        assert!(
+            others
+                .iter()
+                .any(|m| matches!(m, JsonServerMessage::Accepted(a) if a.resumed)),
+            "the channel resumed: {how}"
+        );
+        poses.extend(rest);
+        finished.push(poses);
+    }
+    stopping.await.unwrap();
+    for poses in finished {
+        let got: Vec<JsonPose> = poses.iter().map(content).collect();
+        assert_eq!(
+            got.len(),
+            reference.len(),
+            "one pose per tick across the move"
+        );
+        assert!(
+            got == reference,
+            "poses differ from the uninterrupted session"
+        );
+    }
+    b.wait_metric("hmdposer_sessions_resumed_total", 3.0).await;
+}

@@ -206,14 +206,18 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
     }
 }
 
-/// Opens a stream per session, or one relay stream for the whole group.
+/// Opens a stream per session, or one relay stream for the whole group (opened again when its
+/// replica drains: its channels follow their sessions).
 async fn connect_group(group: &[SessionPlan], relayed: bool) -> Vec<Result<Connection, String>> {
     let relay = match relayed {
         false => None,
-        true => match hmdposer::client::relay::connect_to(&group[0].target).await {
-            Ok(relay) => Some(relay),
-            Err(e) => return group.iter().map(|_| Err(e.to_string())).collect(),
-        },
+        true => {
+            let slot = hmdposer::client::relay::RelaySlot::new(group[0].target.clone());
+            if let Err(e) = slot.relay().await {
+                return group.iter().map(|_| Err(e.to_string())).collect();
+            }
+            Some(slot)
+        }
     };
     let opening = group
         .iter()

@@ -5,8 +5,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
-use hmdposer::client::open::{self, OpenError};
-use hmdposer::client::relay::Relay;
+use hmdposer::client::open::OpenError;
+use hmdposer::client::relay::RelaySlot;
 use hmdposer::client::resume;
 use hmdposer::client::transport::{Connection, Received, Target};
 use hmdposer::convention::Convention;
@@ -84,28 +84,30 @@ impl SessionPlan {
 /// Opens the session on a stream of its own (which follows the session to another replica on
 /// a `migrate` notice), or on a channel of `relay`, and waits for `accepted`; Err says why the
 /// server refused or failed.
-pub async fn connect(plan: &SessionPlan, relay: Option<&Relay>) -> Result<Connection, String> {
+pub async fn connect(
+    plan: &SessionPlan,
+    relay: Option<&Arc<RelaySlot>>,
+) -> Result<Connection, String> {
     let opening = async {
-        let Some(relay) = relay else {
-            let opened = resume::open(
-                &plan.target,
-                plan.encoding,
-                plan.start_params(),
-                0,
-                |_, _| {},
-            );
-            return opened.await.map(|(c, _)| c).map_err(|e| match e {
-                OpenError::Refused(why) => why,
-                other => other.to_string(),
-            });
+        let opened = match relay {
+            None => {
+                resume::open(
+                    &plan.target,
+                    plan.encoding,
+                    plan.start_params(),
+                    0,
+                    |_, _| {},
+                )
+                .await
+            }
+            Some(slot) => {
+                resume::open_channel(Arc::clone(slot), plan.start_params(), 0, |_, _| {}).await
+            }
         };
-        let opened = relay.open(Inbound::Start(plan.start_params())).await;
-        let mut connection = opened.map_err(|e| e.to_string())?;
-        match open::accepted(&mut connection).await {
-            Ok(_) => Ok(connection),
-            Err(OpenError::Refused(why)) => Err(why),
-            Err(other) => Err(other.to_string()),
-        }
+        opened.map(|(c, _)| c).map_err(|e| match e {
+            OpenError::Refused(why) => why,
+            other => other.to_string(),
+        })
     };
     tokio::time::timeout(CONNECT_TIMEOUT, opening)
         .await

@@ -44,7 +44,11 @@ impl OpenError {
                 ) || balancer_unavailable(status.message())
             }
             // Not reachable: a replica restarting behind the balancer.
-            OpenError::Transport(TransportError::Grpc(_) | TransportError::WebSocket(_)) => true,
+            OpenError::Transport(
+                TransportError::Grpc(_)
+                | TransportError::WebSocket(_)
+                | TransportError::RelayClosed,
+            ) => true,
             OpenError::Transport(_) => false,
             // WebSocket: the `resource_exhausted` error, or close 1013 (try again later) /
             // 1001 (going away).
@@ -53,6 +57,9 @@ impl OpenError {
                     || why.starts_with("closed 1013")
                     || why.starts_with("closed 1001")
                     || balancer_unavailable(why)
+                    // A relay stream that ended under the new channel: the next attempt
+                    // opens a new one.
+                    || why.starts_with("relay stream ended")
             }
         }
     }
@@ -65,12 +72,28 @@ pub async fn open(
     encoding: Encoding,
     start: Inbound,
     retries: u32,
-    mut on_retry: impl FnMut(&OpenError, Duration),
+    on_retry: impl FnMut(&OpenError, Duration),
 ) -> Result<(Connection, JsonAccepted), OpenError> {
+    open_with(retries, on_retry, || {
+        open_once(target, encoding, start.clone())
+    })
+    .await
+}
+
+/// [`open`] with any way of making one attempt (a stream of its own, a relay channel).
+pub async fn open_with<F, Fut>(
+    retries: u32,
+    mut on_retry: impl FnMut(&OpenError, Duration),
+    mut attempt_once: F,
+) -> Result<(Connection, JsonAccepted), OpenError>
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Result<(Connection, JsonAccepted), OpenError>>,
+{
     let mut backoff = FIRST_BACKOFF;
     let mut attempt = 0;
     loop {
-        match open_once(target, encoding, start.clone()).await {
+        match attempt_once().await {
             Ok(opened) => return Ok(opened),
             Err(error) if attempt < retries && error.is_transient() => {
                 // Jitter, so that the clients of a drained replica do not return in lockstep;
@@ -92,6 +115,17 @@ async fn open_once(
     start: Inbound,
 ) -> Result<(Connection, JsonAccepted), OpenError> {
     let mut connection = transport::connect_to(target, encoding, start).await?;
+    let accepted = accepted(&mut connection).await?;
+    Ok((connection, accepted))
+}
+
+/// One attempt on a channel of `slot`'s relay stream (reconnected if it has ended).
+pub async fn open_on_relay(
+    slot: &super::relay::RelaySlot,
+    start: Inbound,
+) -> Result<(Connection, JsonAccepted), OpenError> {
+    let relay = slot.relay().await?;
+    let mut connection = relay.open(start).await?;
     let accepted = accepted(&mut connection).await?;
     Ok((connection, accepted))
 }

@@ -68,7 +68,39 @@ pub async fn connect_to(target: &Target) -> Result<Relay, TransportError> {
     })
 }
 
+/// A relay stream to `target` that is opened again once the current one has ended (its replica
+/// drained or was lost): what sessions following a migration reopen their channels on.
+pub struct RelaySlot {
+    target: Target,
+    current: tokio::sync::Mutex<Option<Arc<Relay>>>,
+}
+
+impl RelaySlot {
+    pub fn new(target: Target) -> Arc<RelaySlot> {
+        Arc::new(RelaySlot {
+            target,
+            current: tokio::sync::Mutex::new(None),
+        })
+    }
+
+    /// The open relay stream, connecting a new one (through the balancer) if there is none.
+    pub async fn relay(&self) -> Result<Arc<Relay>, TransportError> {
+        let mut current = self.current.lock().await;
+        if let Some(relay) = current.as_ref().filter(|r| !r.is_closed()) {
+            return Ok(Arc::clone(relay));
+        }
+        let relay = Arc::new(connect_to(&self.target).await?);
+        *current = Some(Arc::clone(&relay));
+        Ok(relay)
+    }
+}
+
 impl Relay {
+    /// Whether the stream has ended (no channel can be opened on it any more).
+    pub fn is_closed(&self) -> bool {
+        lock(&self.routes).is_none()
+    }
+
     /// Opens a session on a new channel with `start` as its first message; its acceptance (or
     /// refusal) arrives on the connection like on a stream of its own. Dropping the
     /// connection's sender ends the session, like half-closing a `Track` stream.

@@ -12,7 +12,10 @@ use tokio::sync::mpsc;
 use crate::frame::Frame;
 use crate::protocol::{Encoding, Inbound, JsonNotice, JsonServerMessage, NoticeKind, StartParams};
 
+use std::sync::Arc;
+
 use super::open::{self, OpenError};
+use super::relay::RelaySlot;
 use super::transport::{Connection, Received, Target, CHANNEL};
 
 /// Frames kept for sending again after a migration: ~34 s at 120 Hz, far more than a drain's
@@ -29,21 +32,66 @@ pub async fn open(
     retries: u32,
     on_retry: impl FnMut(&OpenError, Duration),
 ) -> Result<(Connection, crate::protocol::JsonAccepted), OpenError> {
-    let (connection, accepted) = open::open(
-        target,
+    let opener = Opener::Stream {
+        target: target.clone(),
         encoding,
-        Inbound::Start(start.clone()),
-        retries,
-        on_retry,
-    )
-    .await?;
+    };
+    follow(opener, start, retries, on_retry).await
+}
+
+/// [`open`] on a channel of `slot`'s relay stream: when the replica drains or is lost, the
+/// channel is reopened on a new relay stream through the balancer (shared by the slot's other
+/// channels).
+pub async fn open_channel(
+    slot: Arc<RelaySlot>,
+    start: StartParams,
+    retries: u32,
+    on_retry: impl FnMut(&OpenError, Duration),
+) -> Result<(Connection, crate::protocol::JsonAccepted), OpenError> {
+    follow(Opener::Relay(slot), start, retries, on_retry).await
+}
+
+/// Where a session is (re)opened.
+enum Opener {
+    Stream { target: Target, encoding: Encoding },
+    Relay(Arc<RelaySlot>),
+}
+
+impl Opener {
+    async fn open(
+        &self,
+        start: StartParams,
+        retries: u32,
+        on_retry: impl FnMut(&OpenError, Duration),
+    ) -> Result<(Connection, crate::protocol::JsonAccepted), OpenError> {
+        let start = Inbound::Start(start);
+        match self {
+            Opener::Stream { target, encoding } => {
+                open::open(target, *encoding, start, retries, on_retry).await
+            }
+            Opener::Relay(slot) => {
+                open::open_with(retries, on_retry, || {
+                    open::open_on_relay(slot, start.clone())
+                })
+                .await
+            }
+        }
+    }
+}
+
+async fn follow(
+    opener: Opener,
+    start: StartParams,
+    retries: u32,
+    on_retry: impl FnMut(&OpenError, Duration),
+) -> Result<(Connection, crate::protocol::JsonAccepted), OpenError> {
+    let (connection, accepted) = opener.open(start.clone(), retries, on_retry).await?;
     let (send, from_caller) = mpsc::channel(CHANNEL);
     let (to_caller, receive) = mpsc::channel(CHANNEL);
     let follower = Follower {
         resume_id: accepted.resume_id.clone(),
         next_tick: accepted.tick_index,
-        target: target.clone(),
-        encoding,
+        opener,
         start,
         retries,
         recent: VecDeque::new(),
@@ -62,8 +110,7 @@ struct Follower {
     /// The tick the caller hears next: a session resumed from an older snapshot sends some
     /// ticks again (bit for bit the same), which are not passed on.
     next_tick: u64,
-    target: Target,
-    encoding: Encoding,
+    opener: Opener,
     start: StartParams,
     retries: u32,
     /// Frames sent, newest last: those after a token's `input_time_s` are sent again.
@@ -165,14 +212,7 @@ impl Follower {
                 return None;
             }
         };
-        let opened = open::open(
-            &self.target,
-            self.encoding,
-            Inbound::Start(start),
-            self.retries,
-            |_, _| {},
-        )
-        .await;
+        let opened = self.opener.open(start, self.retries, |_, _| {}).await;
         let (connection, accepted) = match opened {
             Ok(opened) => opened,
             Err(error) => {
