@@ -30,6 +30,13 @@ pub fn is_resume_id(id: &str) -> bool {
             .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
 }
 
+/// Milliseconds since the Unix epoch: token expiry is wall-clock time, shared across replicas.
+pub fn now_unix_ms() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64)
+}
+
 /// A fresh resume id from the system's random source.
 pub fn new_resume_id() -> String {
     use ring::rand::SecureRandom as _;

@@ -4,13 +4,13 @@
 //! batches are skipped and counted, never a stall of the session store.
 
 use std::sync::Arc;
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::Duration;
 
 use redis::aio::{ConnectionManager, ConnectionManagerConfig};
 use tokio::sync::{mpsc, Mutex};
 use tracing::{info, warn};
 
-use crate::protocol::snapshot::{Origin, ResumeError, Sealer};
+use crate::protocol::snapshot::{now_unix_ms, Origin, ResumeError, Sealer};
 use crate::protocol::StartParams;
 use crate::service::metrics::{Metrics, Reason};
 use crate::session::SessionState;
@@ -144,9 +144,7 @@ pub fn spawn_writer(store: Arc<SnapshotStore>, sealer: Arc<Sealer>) -> mpsc::Sen
         let mut failing = false;
         while let Some(batch) = received.recv().await {
             let started = std::time::Instant::now();
-            let now_ms = SystemTime::now()
-                .duration_since(UNIX_EPOCH)
-                .map_or(0, |d| d.as_millis() as u64);
+            let now_ms = now_unix_ms();
             let tokens: Vec<(String, String)> = batch
                 .write
                 .iter()

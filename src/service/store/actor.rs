@@ -379,7 +379,8 @@ impl Store {
             None => info!(scenario = ?live.params.scenario, "session opened"),
             Some(origin) => info!(%origin, tick = live.session.next_tick(), "session resumed"),
         });
-        let backlog = live.restored_backlog();
+        // Ticks a restored session brought with it, as if they had just become ready.
+        let backlog = live.pending();
         if backlog > 0 {
             live.ready_at.extend(std::iter::repeat_n(now, backlog));
             live.queued = true;

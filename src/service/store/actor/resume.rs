@@ -1,26 +1,17 @@
 //! Sessions that outlive their connection: opening a session from a resume token, and sealing
 //! one into a token (`checkpoint` answers, `migrate` notices on a drain).
 
-use std::time::{SystemTime, UNIX_EPOCH};
-
 use tracing::info;
 
-use super::{Live, Store};
+use super::Store;
 use crate::protocol::error::ServiceError;
-use crate::protocol::snapshot::{new_resume_id, Origin};
+use crate::protocol::snapshot::{new_resume_id, now_unix_ms, Origin};
 use crate::protocol::{NoticeKind, Outbound, ResumePoint, StartParams};
 use crate::service::auth::Tenant;
 use crate::service::metrics::Reason;
 use crate::service::snapshots::{Batch, SnapshotJob};
 use crate::service::store::SessionId;
 use crate::session::Session;
-
-/// Milliseconds since the Unix epoch: token expiry is wall-clock time, shared across replicas.
-fn now_unix_ms() -> u64 {
-    SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map_or(0, |d| d.as_millis() as u64)
-}
 
 /// A session ready to be admitted: new, or restored from a resume token.
 pub(super) struct Admitted {
@@ -193,12 +184,5 @@ pub(super) async fn tick(timer: &mut Option<tokio::time::Interval>) {
             timer.tick().await;
         }
         None => std::future::pending().await,
-    }
-}
-
-impl Live {
-    /// Ticks a restored session brought with it, as if they had just become ready.
-    pub(super) fn restored_backlog(&self) -> usize {
-        self.session.pending_ticks()
     }
 }
