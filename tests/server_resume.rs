@@ -136,6 +136,50 @@ async fn a_checkpointed_session_resumes_bit_for_bit_on_another_replica() {
         .await;
 }
 
+/// Each checkpoint seals the whole state on the sessions' task: a client asking for one per
+/// message gets its burst, then `rate_limited` errors, and its session goes on.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn checkpoints_beyond_the_rate_are_refused_and_the_session_goes_on() {
+    let key = KeyFile::new("checkpoint-flood");
+    let server = replica(Some(&key)).await;
+    let frames = frames_90hz(90);
+    let mut connection = transport::connect(
+        &server.ws_url(),
+        Encoding::Json,
+        Inbound::Start(start_params()),
+    )
+    .await
+    .unwrap();
+    accepted(&mut connection).await;
+    send_frames(&connection, frames[..45].to_vec()).await;
+    for _ in 0..12 {
+        connection.send.send(Inbound::Checkpoint).await.unwrap();
+    }
+    let (mut tokens, mut refused) = (0, 0);
+    while tokens + refused < 12 {
+        match next(&mut connection).await {
+            Received::Message(JsonServerMessage::Notice(n)) if n.kind == NoticeKind::Checkpoint => {
+                assert!(n.resume_token.is_some());
+                tokens += 1;
+            }
+            Received::Message(JsonServerMessage::Error(e)) => {
+                assert_eq!(e.code, "rate_limited", "{e:?}");
+                assert!(e.message.contains("checkpoints"), "{}", e.message);
+                refused += 1;
+            }
+            Received::Message(_) => {}
+            Received::Closed(how) => panic!("closed: {how}"),
+        }
+    }
+    // Four at once, and a fifth if a second passed on a slow machine.
+    assert!((4..=5).contains(&tokens), "{tokens} checkpoints answered");
+    server
+        .wait_metric("hmdposer_checkpoints_refused_total", refused as f64)
+        .await;
+    let (poses, _, how) = stream_frames(connection, frames[45..].to_vec()).await;
+    assert!(!poses.is_empty(), "the session went on: {how}");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_draining_replica_hands_its_sessions_over_with_migrate() {
     let key = KeyFile::new("migrate");

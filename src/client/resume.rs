@@ -21,6 +21,11 @@ use super::transport::{Connection, Received, Target, CHANNEL};
 /// Frames kept for sending again after a migration: ~34 s at 120 Hz, far more than a drain's
 /// flush takes.
 const RESEND_WINDOW: usize = 4096;
+/// Attempts at resuming a session after its replica drained or was lost, whatever the caller
+/// allows for opening it: a balancer answers 503 until its health checks notice the replica
+/// is gone, and the others may be full for a moment. With the back-off this is ~15 s of
+/// trying, far inside a token's lifetime.
+const RESUME_RETRIES: u32 = 8;
 
 /// Opens a session like [`open::open`]; the connection returned follows the session across
 /// `migrate` notices. The caller sees the notice, then the new `accepted` (with `resumed`
@@ -212,7 +217,8 @@ impl Follower {
                 return None;
             }
         };
-        let opened = self.opener.open(start, self.retries, |_, _| {}).await;
+        let retries = self.retries.max(RESUME_RETRIES);
+        let opened = self.opener.open(start, retries, |_, _| {}).await;
         let (connection, accepted) = match opened {
             Ok(opened) => opened,
             Err(error) => {

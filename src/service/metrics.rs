@@ -49,6 +49,8 @@ pub struct Metrics {
     /// Resume tokens sealed (`checkpoint` answers and `migrate` notices) and their sizes.
     pub resume_tokens: Counter,
     pub resume_token_bytes: Histogram,
+    /// `checkpoint`s refused: beyond the session's rate.
+    pub checkpoints_refused: Counter,
     /// The snapshot store: sessions written, their bytes, a batch's write time, and sessions
     /// not written (by reason).
     pub snapshots_written: Counter,
@@ -124,6 +126,7 @@ impl Metrics {
             sessions_opened: Counter::default(),
             sessions_resumed: Counter::default(),
             resume_tokens: Counter::default(),
+            checkpoints_refused: Counter::default(),
             resume_token_bytes: Histogram::new(exponential_buckets(1024.0, 2.0, 10)),
             snapshots_written: Counter::default(),
             snapshot_bytes: Counter::default(),
@@ -175,6 +178,11 @@ impl Metrics {
             "hmdposer_resume_tokens",
             "Resume tokens sealed (checkpoint answers and migrate notices)",
             m.resume_tokens.clone(),
+        );
+        registry.register(
+            "hmdposer_checkpoints_refused",
+            "Checkpoint requests refused: beyond the session's checkpoint rate",
+            m.checkpoints_refused.clone(),
         );
         registry.register(
             "hmdposer_resume_token_bytes",

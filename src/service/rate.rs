@@ -9,6 +9,11 @@ use tokio::time::Instant;
 pub const DEFAULT_MAX_TICK_RATE: f64 = 90.0;
 /// Seconds of frames or ticks absorbed at once beyond the sustained rate.
 pub const DEFAULT_BURST_S: f64 = 2.0;
+/// `checkpoint` answers a second per session, sustained, and how many at once: each seals the
+/// whole state (tens of KB, tens of microseconds on the store's task), and a client that keeps
+/// its own token for a crash needs one every second or so, not one a frame.
+pub const MAX_CHECKPOINT_RATE: f64 = 1.0;
+pub const CHECKPOINT_BURST: f64 = 4.0;
 /// Frames a second allowed per session: twice its declared rate, and never less than twice
 /// the fastest common tracking rate (120 Hz, for clients that declare nothing) or than twice
 /// the tick rate limit (so that raising that raises both).

@@ -106,6 +106,8 @@ struct Live {
     tenant: Option<Arc<Tenant>>,
     /// A `checkpoint` arrived while a model call held the state: answer when it returns.
     checkpoint_wanted: bool,
+    /// Wall-clock budget of `checkpoint` answers (`rate::MAX_CHECKPOINT_RATE`).
+    checkpoint_budget: TokenBucket,
     /// Ending to move to another replica (a drain or a hand-over): closes as draining, with a
     /// `migrate` notice first where another replica can resume it.
     handing_over: bool,
@@ -371,6 +373,11 @@ impl Store {
             rate_limited: false,
             tenant,
             checkpoint_wanted: false,
+            checkpoint_budget: TokenBucket::new(
+                rate::MAX_CHECKPOINT_RATE,
+                rate::CHECKPOINT_BURST / rate::MAX_CHECKPOINT_RATE,
+                now,
+            ),
             handing_over: false,
             resume_id,
             snapshot_frames: None,

@@ -1,6 +1,7 @@
 //! Sessions that outlive their connection: opening a session from a resume token, and sealing
 //! one into a token (`checkpoint` answers, `migrate` notices on a drain).
 
+use tokio::time::Instant;
 use tracing::info;
 
 use super::Store;
@@ -9,6 +10,7 @@ use crate::protocol::snapshot::{new_resume_id, now_unix_ms, Origin};
 use crate::protocol::{NoticeKind, Outbound, ResumePoint, StartParams};
 use crate::service::auth::Tenant;
 use crate::service::metrics::Reason;
+use crate::service::rate;
 use crate::service::snapshots::{Batch, SnapshotJob};
 use crate::service::store::SessionId;
 use crate::session::Session;
@@ -98,11 +100,24 @@ impl Store {
         self.send_or_retire(id, Outbound::Resume(Box::new(point)));
     }
 
-    /// A `checkpoint`: answered now, or once the model call holding the state returns.
+    /// A `checkpoint`: answered now, or once the model call holding the state returns; one
+    /// beyond the session's budget is refused (the session goes on).
     pub(super) fn on_checkpoint(&mut self, id: SessionId) {
         let Some(live) = self.sessions.get_mut(&id) else {
             return;
         };
+        let now = Instant::now();
+        if !live.checkpoint_budget.has_token(now) {
+            self.parts.metrics.checkpoints_refused.inc();
+            let error = ServiceError::RateLimited(format!(
+                "at most {} checkpoints at once and {} a second; this one is not answered, the \
+                 session goes on",
+                rate::CHECKPOINT_BURST,
+                rate::MAX_CHECKPOINT_RATE
+            ));
+            return self.send_or_retire(id, Outbound::Error(error));
+        }
+        live.checkpoint_budget.spend(1.0, now);
         if live.in_flight {
             live.checkpoint_wanted = true;
         } else {
