@@ -25,7 +25,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use crate::server_support::*;
 
 /// The balancer process, stopped when dropped.
-struct Haproxy(Child);
+pub struct Haproxy(Child);
 
 impl Drop for Haproxy {
     fn drop(&mut self) {
@@ -34,7 +34,7 @@ impl Drop for Haproxy {
     }
 }
 
-fn haproxy_installed() -> bool {
+pub fn haproxy_installed() -> bool {
     let found = Command::new("haproxy")
         .arg("-v")
         .stdout(Stdio::null())
@@ -47,7 +47,7 @@ fn haproxy_installed() -> bool {
 }
 
 /// deploy/haproxy.cfg in front of `replicas` (each its gRPC and HTTP address).
-fn start_haproxy(replicas: &[(SocketAddr, SocketAddr)]) -> (Haproxy, SocketAddr, SocketAddr) {
+pub fn start_haproxy(replicas: &[(SocketAddr, SocketAddr)]) -> (Haproxy, SocketAddr, SocketAddr) {
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("deploy/haproxy.cfg");
     let grpc: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
     let http: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();

@@ -255,15 +255,43 @@ fn lost(how: &str) -> bool {
         "Cancelled",
         "transport",
         "h2 protocol",
+        // A stream cut mid-message (a replica killed behind a balancer).
+        "Unexpected EOF",
     ];
     how == "connection lost"
         || how.starts_with("socket ")
         || how.starts_with("closed 1001")
         || how.starts_with("closed 1006")
-        || (how.starts_with("stream ended: ") && grpc_lost.iter().any(|s| how.contains(s)))
+        || ((how.starts_with("stream ended: ") || how.starts_with("relay stream ended: "))
+            && grpc_lost.iter().any(|s| how.contains(s)))
 }
 
 enum Heard {
     Continue,
     Closed(String),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::lost;
+
+    #[test]
+    fn a_lost_stream_is_told_from_an_ended_or_refused_one() {
+        let truncated = "code: 'Unknown error', message: \"protocol error: missing grpc-status \
+                         trailer\"";
+        assert!(lost(&format!("stream ended: {truncated}")));
+        assert!(lost(&format!("relay stream ended: {truncated}")));
+        assert!(lost(
+            "relay stream ended: code: 'Internal error', message: \"Unexpected EOF decoding \
+             stream.\""
+        ));
+        assert!(lost("connection lost"));
+        assert!(lost("closed 1006 (abnormal)"));
+        assert!(!lost("stream ended (OK)"));
+        assert!(!lost("relay stream ended (OK)"));
+        assert!(!lost("closed 1000 (session ended)"));
+        let refused = "code: 'The system is not in a state required for the operation', \
+                       message: \"resume refused\"";
+        assert!(!lost(&format!("stream ended: {refused}")));
+    }
 }
