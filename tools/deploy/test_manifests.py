@@ -183,3 +183,31 @@ def test_the_dashboard_plots_only_documented_metrics():
         "hmdposer_snapshots_skipped_total",
     ]:
         assert needed in plotted, needed
+
+
+def test_the_image_script_builds_the_dockerfile_with_podman(tmp_path):
+    """deploy/build-image.sh against a stand-in podman that records its arguments: the real
+    one needs the base images from a registry this machine cannot reach."""
+    import os
+    import subprocess
+
+    recorded = tmp_path / "args"
+    fake = tmp_path / "podman"
+    fake.write_text(f'#!/bin/sh\nprintf "%s\\n" "$@" > {recorded}\n')
+    fake.chmod(0o755)
+    env = dict(os.environ, PATH=f"{tmp_path}:{os.environ['PATH']}")
+    version = re.search(r'^version = "(.*)"$', (ROOT / "Cargo.toml").read_text(), re.M)[1]
+    run = subprocess.run([str(ROOT / "deploy/build-image.sh")], cwd=tmp_path, env=env,
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    args = recorded.read_text().split("\n")
+    assert args[0] == "build"
+    assert args[args.index("-f") + 1] == str(ROOT / "deploy/Dockerfile")
+    assert args[args.index("-t") + 1] == f"hmdposer:{version}"
+    assert args[-2] == str(ROOT)
+    # Without podman: a clear message, not a shell error.
+    bare = dict(os.environ, PATH="/usr/bin:/bin")
+    if not any(pathlib.Path(d, "podman").exists() for d in ("/usr/bin", "/bin")):
+        run = subprocess.run([str(ROOT / "deploy/build-image.sh")], env=bare,
+                             capture_output=True, text=True)
+        assert run.returncode == 1 and "apt install podman" in run.stderr
