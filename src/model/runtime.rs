@@ -141,6 +141,16 @@ impl Model {
         }
     }
 
+    /// The native runtimes' inner loop on this CPU (AVX-512, AVX2, portable or AMX-BF16); none
+    /// for tract.
+    pub fn native_kernel(&self) -> Option<Kernel> {
+        match &self.inner.backend {
+            Backend::Native(net) => Some(net.kernel()),
+            #[cfg(feature = "tract")]
+            Backend::Tract(_) => None,
+        }
+    }
+
     pub(crate) fn backend(&self) -> &Backend {
         &self.inner.backend
     }

@@ -1,14 +1,14 @@
 //! Dense layers `y = x W^T + b` with W packed once at load into 32-column panels, so a step only
-//! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, portable otherwise;
-//! AMX bf16 tiles when asked for (`amx`).
+//! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, else AVX2 + FMA,
+//! portable otherwise; AMX bf16 tiles when asked for (`amx`).
 
 #[cfg(target_arch = "x86_64")]
-use super::amx;
+use super::{amx, simd};
 
 /// Output columns per packed panel: two 16-lane AVX-512 registers.
-const NR: usize = 32;
+pub(super) const NR: usize = 32;
 /// Activation rows per micro-kernel call (24 accumulators + 2 weight registers of the 32).
-const MR: usize = 12;
+pub(super) const MR: usize = 12;
 /// Depth processed per pass, so a weight sub-panel (KC x 32 floats = 64 KB) stays in L2 next to
 /// the packed activations while every row block uses it.
 const KC: usize = 512;
@@ -18,6 +18,10 @@ const KC: usize = 512;
 pub enum Kernel {
     /// `std::arch` AVX-512F intrinsics (x86-64 CPUs that report the feature).
     Avx512,
+    /// `std::arch` AVX2 + FMA intrinsics (x86-64 CPUs without AVX-512: AMD Zen 1-3, Intel
+    /// Haswell to Comet Lake, Alder Lake and later client cores). Each output is summed in the
+    /// same order with the same fused multiply-adds as `Avx512`, so the two give the same bits.
+    Avx2,
     /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
     Portable,
     /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
@@ -30,13 +34,25 @@ impl Kernel {
     /// FMA (`NativeNetwork::chunk_avx512`), so all three are checked.
     pub fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("fma")
         {
-            return Kernel::Avx512;
+            let avx2_fma =
+                std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+            if avx2_fma && std::is_x86_feature_detected!("avx512f") {
+                return Kernel::Avx512;
+            }
+            if avx2_fma {
+                return Kernel::Avx2;
+            }
         }
         Kernel::Portable
+    }
+
+    /// Every fp32 kernel this CPU runs, fastest first (for tests and benchmarks).
+    pub fn fp32_runnable() -> Vec<Kernel> {
+        [Kernel::Avx512, Kernel::Avx2, Kernel::Portable]
+            .into_iter()
+            .filter(|k| k.runnable().is_ok())
+            .collect()
     }
 
     /// The AMX-BF16 kernel, or why this CPU or OS cannot run it.
@@ -60,6 +76,8 @@ impl Kernel {
             Kernel::Portable => Ok(()),
             Kernel::Avx512 if Kernel::detect() == Kernel::Avx512 => Ok(()),
             Kernel::Avx512 => Err("this CPU has no AVX-512".into()),
+            Kernel::Avx2 if matches!(Kernel::detect(), Kernel::Avx512 | Kernel::Avx2) => Ok(()),
+            Kernel::Avx2 => Err("this CPU has no AVX2 and FMA".into()),
             Kernel::AmxBf16 => Kernel::amx_bf16().map(|_| ()),
         }
     }
@@ -75,6 +93,11 @@ impl Kernel {
     /// Whether the element-wise ops may be built for AVX-512 (every AMX CPU has it too).
     pub fn avx512(self) -> bool {
         matches!(self, Kernel::Avx512 | Kernel::AmxBf16)
+    }
+
+    /// Whether the element-wise ops may be built for AVX2 and FMA.
+    pub fn avx2(self) -> bool {
+        self == Kernel::Avx2
     }
 }
 
@@ -237,7 +260,9 @@ impl PackedLinear {
     ) {
         match self.kernel {
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx512 => avx512::block(block, a, b, bias, c, ldc),
+            Kernel::Avx512 => simd::avx512::block(block, a, b, bias, c, ldc),
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => simd::avx2::block(block, a, b, bias, c, ldc),
             _ => portable_block(block, a, b, bias, c, ldc),
         }
     }
@@ -246,11 +271,11 @@ impl PackedLinear {
 /// One micro-kernel call: up to MR rows by up to NR columns over `depth` inputs; the first pass
 /// over K starts from the bias, later ones add to what `c` holds.
 #[derive(Clone, Copy)]
-struct Block {
-    rows: usize,
-    cols: usize,
-    depth: usize,
-    first: bool,
+pub(super) struct Block {
+    pub rows: usize,
+    pub cols: usize,
+    pub depth: usize,
+    pub first: bool,
 }
 
 /// Copies `rows` rows of `x[.., k0..k0 + depth]` into MR-row blocks, depth-major inside a block
@@ -305,81 +330,6 @@ unsafe fn portable_block(
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-mod avx512 {
-    use std::arch::x86_64::*;
-
-    use super::{Block, MR, NR};
-
-    /// Safety: as `PackedLinear::block`, and the CPU supports AVX-512F (`Kernel::detect`).
-    pub(super) unsafe fn block(
-        block: Block,
-        a: *const f32,
-        b: *const f32,
-        bias: *const f32,
-        c: *mut f32,
-        ldc: usize,
-    ) {
-        let lanes = |n: usize| -> u16 { ((1u32 << n.min(16)) - 1) as u16 };
-        let masks = (lanes(block.cols), lanes(block.cols.saturating_sub(16)));
-        match block.rows {
-            12 => tile::<12>(block, masks, a, b, bias, c, ldc),
-            11 => tile::<11>(block, masks, a, b, bias, c, ldc),
-            10 => tile::<10>(block, masks, a, b, bias, c, ldc),
-            9 => tile::<9>(block, masks, a, b, bias, c, ldc),
-            8 => tile::<8>(block, masks, a, b, bias, c, ldc),
-            7 => tile::<7>(block, masks, a, b, bias, c, ldc),
-            6 => tile::<6>(block, masks, a, b, bias, c, ldc),
-            5 => tile::<5>(block, masks, a, b, bias, c, ldc),
-            4 => tile::<4>(block, masks, a, b, bias, c, ldc),
-            3 => tile::<3>(block, masks, a, b, bias, c, ldc),
-            2 => tile::<2>(block, masks, a, b, bias, c, ldc),
-            _ => tile::<1>(block, masks, a, b, bias, c, ldc),
-        }
-    }
-
-    /// R rows x 32 columns kept in 2R registers for the whole depth.
-    #[target_feature(enable = "avx512f")]
-    unsafe fn tile<const R: usize>(
-        block: Block,
-        (m0, m1): (u16, u16),
-        a: *const f32,
-        b: *const f32,
-        bias: *const f32,
-        c: *mut f32,
-        ldc: usize,
-    ) {
-        let mut lo = [_mm512_setzero_ps(); R];
-        let mut hi = [_mm512_setzero_ps(); R];
-        if block.first {
-            let (b0, b1) = (
-                _mm512_maskz_loadu_ps(m0, bias),
-                _mm512_maskz_loadu_ps(m1, bias.add(16)),
-            );
-            lo = [b0; R];
-            hi = [b1; R];
-        } else {
-            for r in 0..R {
-                lo[r] = _mm512_maskz_loadu_ps(m0, c.add(r * ldc));
-                hi[r] = _mm512_maskz_loadu_ps(m1, c.add(r * ldc + 16));
-            }
-        }
-        for kk in 0..block.depth {
-            let w0 = _mm512_load_ps(b.add(kk * NR));
-            let w1 = _mm512_load_ps(b.add(kk * NR + 16));
-            for r in 0..R {
-                let x = _mm512_set1_ps(*a.add(kk * MR + r));
-                lo[r] = _mm512_fmadd_ps(x, w0, lo[r]);
-                hi[r] = _mm512_fmadd_ps(x, w1, hi[r]);
-            }
-        }
-        for r in 0..R {
-            _mm512_mask_storeu_ps(c.add(r * ldc), m0, lo[r]);
-            _mm512_mask_storeu_ps(c.add(r * ldc + 16), m1, hi[r]);
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -422,9 +372,11 @@ mod tests {
     /// (k > 512), with strided input and output.
     #[test]
     fn every_kernel_matches_a_float64_reference() {
-        let mut kernels = vec![Kernel::Portable];
-        if Kernel::detect() == Kernel::Avx512 {
-            kernels.push(Kernel::Avx512);
+        let mut kernels = Kernel::fp32_runnable();
+        for kernel in [Kernel::Avx512, Kernel::Avx2] {
+            if let Err(reason) = kernel.runnable() {
+                eprintln!("{kernel:?} kernel not tested: {reason}");
+            }
         }
         match Kernel::amx_bf16() {
             Ok(amx) => kernels.push(amx),
@@ -479,6 +431,44 @@ mod tests {
                     // Columns between n and the stride are never written.
                     assert!(y[r * ys + n..(r + 1) * ys].iter().all(|v| v.is_nan()));
                 }
+            }
+        }
+    }
+
+    /// The SIMD kernels sum each output from its bias with one fused multiply-add per input, in
+    /// input order (depth passes continue from the stored sum): the bits of this scalar model,
+    /// so a session moves between AVX2 and AVX-512 replicas bit for bit.
+    #[test]
+    fn the_simd_kernels_give_the_bits_of_ordered_fused_sums() {
+        let simd: Vec<Kernel> = Kernel::fp32_runnable()
+            .into_iter()
+            .filter(|&k| k != Kernel::Portable)
+            .collect();
+        if simd.is_empty() {
+            eprintln!("no AVX2 or AVX-512 kernel on this CPU: not tested");
+            return;
+        }
+        for &(rows, k, n) in &[(1, 3, 5), (13, 135, 132), (7, 1100, 47), (25, 600, 16)] {
+            let x = values(rows * k, 4);
+            let w = values(n * k, 5);
+            let b = values(n, 6);
+            let want: Vec<u32> = (0..rows * n)
+                .map(|i| {
+                    let (r, j) = (i / n, i % n);
+                    (0..k)
+                        .fold(b[j], |acc, kk| x[r * k + kk].mul_add(w[j * k + kk], acc))
+                        .to_bits()
+                })
+                .collect();
+            for &kernel in &simd {
+                let layer = PackedLinear::new(&w, &b, n, k, kernel);
+                let mut y = vec![0.0; rows * n];
+                layer.forward(&x, k, rows, &mut y, n, &mut Vec::new());
+                let got: Vec<u32> = y.iter().map(|v| v.to_bits()).collect();
+                assert!(
+                    got == want,
+                    "{kernel:?} {rows}x{k}x{n}: not the ordered FMA sums"
+                );
             }
         }
     }

@@ -6,6 +6,8 @@
 mod amx;
 mod linear;
 mod ops;
+#[cfg(target_arch = "x86_64")]
+mod simd;
 mod weights;
 
 use std::sync::Arc;
@@ -172,6 +174,19 @@ impl NativeNetwork {
             // Safety: both AVX-512 kernels are only chosen on CPUs that report AVX-512F.
             return unsafe { self.chunk_avx512(n, frames, s) };
         }
+        #[cfg(target_arch = "x86_64")]
+        if self.kernel.avx2() {
+            // Safety: the AVX2 kernel is only chosen on CPUs that report AVX2 and FMA.
+            return unsafe { self.chunk_avx2(n, frames, s) };
+        }
+        self.chunk_body(n, frames, s)
+    }
+
+    /// The same code built with AVX2 and FMA enabled (8 lanes). The element-wise ops keep
+    /// their results: Rust does not fuse a separate multiply and add into an FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn chunk_avx2(&self, n: usize, frames: usize, s: &mut Scratch) {
         self.chunk_body(n, frames, s)
     }
 
