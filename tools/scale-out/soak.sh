@@ -7,15 +7,36 @@
 #
 #   cargo build --release --workspace --bins
 #   tools/scale-out/soak.sh [DURATION_S=180] [OUT=/tmp/hmdposer-soak]
+# HMDPOSER_BIN_DIR picks other builds (default target/release; .ci/run uses the test build in
+# target/debug). The exit status fails when a load test does: a session lost, a tick missing
+# or repeated, an error.
 #
-# Needs redis-server and haproxy (Debian packages). Loopback ports 51001-51003 (gRPC),
-# 8101-8103 (HTTP), 50061 and 8090 (the balancer), 6390 (Redis) must be free.
+# Needs redis-server, haproxy (Debian packages) and python3; every process listens on free
+# loopback ports picked at the start.
 set -euo pipefail
 duration=${1:-180}
 out=${2:-/tmp/hmdposer-soak}
 root=$(cd "$(dirname "$0")/../.." && pwd)
-bin=$root/target/release
+bin=${HMDPOSER_BIN_DIR:-$root/target/release}
 mkdir -p "$out"
+read -r -a ports <<< "$(python3 -c '
+import socket
+held = [socket.socket() for _ in range(9)]
+for s in held:
+    s.bind(("127.0.0.1", 0))
+print(" ".join(str(s.getsockname()[1]) for s in held))')"
+# ports: r1..r3 gRPC, r1..r3 HTTP, the balancer's gRPC and HTTP, Redis.
+grpc_port() { echo "${ports[$(($1 - 1))]}"; }
+http_port() { echo "${ports[$(($1 + 2))]}"; }
+lb_grpc=127.0.0.1:${ports[6]}
+lb_http=127.0.0.1:${ports[7]}
+redis_port=${ports[8]}
+ready() { python3 -c '
+import sys, urllib.request
+try:
+    urllib.request.urlopen(sys.argv[1], timeout=1)
+except Exception:
+    sys.exit(1)' "$1"; }
 rm -f "$out"/*.txt "$out"/*.json "$out"/*.log
 
 pids=()
@@ -24,18 +45,19 @@ trap cleanup EXIT
 
 head -c 32 /dev/urandom | od -An -tx1 | tr -d ' \n' > "$out/session.key"
 echo >> "$out/session.key"
-redis-server --port 6390 --bind 127.0.0.1 --save "" --appendonly no > "$out/redis.log" 2>&1 &
+redis-server --port "$redis_port" --bind 127.0.0.1 --save "" --appendonly no > "$out/redis.log" 2>&1 &
 pids+=($!)
 
 declare -A replica_pids
 start_replica() {
     local n=$1
-    "$bin/hmdposer" serve --grpc-addr "127.0.0.1:5100$n" --http-addr "127.0.0.1:810$n" \
-        --workers 1 --session-key-file "$out/session.key" \
-        --snapshot-store redis://127.0.0.1:6390/0 >> "$out/r$n.log" 2>&1 &
+    "$bin/hmdposer" serve --grpc-addr "127.0.0.1:$(grpc_port "$n")" \
+        --http-addr "127.0.0.1:$(http_port "$n")" --workers 1 \
+        --session-key-file "$out/session.key" \
+        --snapshot-store "redis://127.0.0.1:$redis_port/0" >> "$out/r$n.log" 2>&1 &
     replica_pids[$n]=$!
     for _ in $(seq 1 200); do
-        curl -sf "http://127.0.0.1:810$n/readyz" > /dev/null && return 0
+        ready "http://127.0.0.1:$(http_port "$n")/readyz" && return 0
         sleep 0.05
     done
     echo "replica $n did not become ready" >&2
@@ -49,9 +71,10 @@ stop_replica() { # $1 replica, $2 signal
 stamp() { echo "$(date +%T.%3N) $*" | tee -a "$out/events.txt"; }
 
 for n in 1 2 3; do start_replica "$n"; done
-LB_GRPC=127.0.0.1:50061 LB_HTTP=127.0.0.1:8090 \
-R1_HOST=127.0.0.1 R1_GRPC=51001 R1_HTTP=8101 R2_HOST=127.0.0.1 R2_GRPC=51002 R2_HTTP=8102 \
-R3_HOST=127.0.0.1 R3_GRPC=51003 R3_HTTP=8103 \
+LB_GRPC=$lb_grpc LB_HTTP=$lb_http \
+R1_HOST=127.0.0.1 R1_GRPC=$(grpc_port 1) R1_HTTP=$(http_port 1) \
+R2_HOST=127.0.0.1 R2_GRPC=$(grpc_port 2) R2_HTTP=$(http_port 2) \
+R3_HOST=127.0.0.1 R3_GRPC=$(grpc_port 3) R3_HTTP=$(http_port 3) \
     haproxy -db -f "$root/deploy/haproxy.cfg" > "$out/haproxy.log" 2>&1 &
 pids+=($!)
 sleep 1.5 # two health checks: every replica up
@@ -65,9 +88,9 @@ load() { # name, then the load test's target options
 }
 loads=()
 stamp "load starts: ${duration} s"
-load grpc --url grpc://127.0.0.1:50061
-load ws --url ws://127.0.0.1:8090/v1/track --binary
-load relay --url grpc://127.0.0.1:50061 --sessions-per-stream 4
+load grpc --url "grpc://$lb_grpc"
+load ws --url "ws://$lb_http/v1/track" --binary
+load relay --url "grpc://$lb_grpc" --sessions-per-stream 4
 
 # The moves, spread over the run: a rolling restart, then a crash.
 step=$((duration / 6))
