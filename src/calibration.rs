@@ -5,7 +5,8 @@
 use glam::{DMat3, DQuat, DVec3};
 
 use crate::body::{BodyModel, HEAD_JOINT, MAX_ABS_BETA, NUM_BETAS};
-use crate::frame::{Device, MountOffsets, ValidFrame};
+use crate::frame::{Device, ValidFrame};
+use crate::mounts::MountOffsets;
 
 /// The three body-worn IMUs, in feature order.
 pub const IMU_DEVICES: [Device; 3] = [Device::LeftLegImu, Device::RightLegImu, Device::PelvisImu];
@@ -305,7 +306,8 @@ pub fn fit_betas(body: &BodyModel, size: &BodySize) -> [f32; NUM_BETAS] {
 mod tests {
     use super::*;
     use crate::convention::Convention;
-    use crate::frame::{validate, Frame, ImuSample, InputSettings, MountOffsets, TrackedPose};
+    use crate::frame::{validate, Frame, ImuSample, InputSettings, TrackedPose};
+    use crate::mounts::MountOffsets;
 
     fn quat(q: DQuat) -> [f32; 4] {
         [q.x as f32, q.y as f32, q.z as f32, q.w as f32]

@@ -4,7 +4,7 @@
 
 use glam::{DQuat, DVec3};
 
-use crate::frame::RigidOffset;
+use crate::mounts::RigidOffset;
 
 /// Standard gravity, m/s^2.
 pub const STANDARD_GRAVITY: f64 = 9.80665;

@@ -4,7 +4,8 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use crate::frame::{Device, MountOffsets, RigidOffset};
+use crate::frame::Device;
+use crate::mounts::{MountOffsets, RigidOffset};
 
 crate::named_enum! {
     /// What the head and hand poses a session sends are.

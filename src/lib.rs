@@ -6,13 +6,15 @@
 //! frame (raw device sample)
 //!   -> frame::ValidFrame         validated at the edge, in the session's convention; head and
 //!                                hands moved to their joints (`device_profile`), IMUs mounted
-//!                                and turned into the XR world (`calibration`)
+//!                                and turned into the XR world (`calibration`), both by the
+//!                                session's `mounts`
 //!   -> convention                converted into the model's z-up world
 //!   -> resample                  device timeline -> exact 60 Hz model ticks
 //!   -> features                  the 135-value HMD-Poser input vector
 //!   -> session                   per-session resampler, feature history, LSTM state (and all
 //!                                of it as plain values, `SessionState`, for snapshots)
-//!   -> model                     manifest + native (weights.npz; fp32, or bf16 on AMX) or
+//!   -> model                     manifest + native (weights.npz; fp32 on AVX-512, AVX2 or
+//!                                portable kernels, or bf16 on AMX) or
 //!                                tract (ONNX) runtime, batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
 //!   -> pose                      what a client receives
@@ -47,6 +49,7 @@ pub mod features;
 pub mod frame;
 pub mod kinematics;
 pub mod model;
+pub mod mounts;
 pub mod names;
 pub mod npy;
 pub mod pose;

@@ -10,8 +10,9 @@ use hmdposer::convention::Convention;
 use hmdposer::device_profile::{ControllerPose, DeviceProfile, DeviceSetup};
 use hmdposer::eval::{self, DeviceCase};
 use hmdposer::features::Scenario;
-use hmdposer::frame::{validate, Frame, InputSettings, MountOffsets, TrackedPose};
+use hmdposer::frame::{validate, Frame, InputSettings, TrackedPose};
 use hmdposer::model::{default_body, default_model};
+use hmdposer::mounts::MountOffsets;
 use hmdposer::protocol::{Encoding, JsonServerMessage};
 use tokio_tungstenite::tungstenite::Message;
 

@@ -11,8 +11,9 @@ use crate::calibration::{self, BodySize, Calibration, CalibrationError};
 use crate::convention::Convention;
 use crate::device_profile::{DeviceProfile, DeviceSetup, HEAD_JOINT_IN_VIEW, REFERENCE_STATURE_M};
 use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
-use crate::frame::{self, Device, Frame, FrameError, InputSettings, MountOffsets, ValidFrame};
+use crate::frame::{self, Device, Frame, FrameError, InputSettings, ValidFrame};
 use crate::model::{LstmState, StepOutput};
+use crate::mounts::MountOffsets;
 use crate::pose::{Pose, PoseError};
 use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
 

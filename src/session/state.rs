@@ -6,8 +6,9 @@ use glam::{DQuat, DVec3};
 
 use super::{QueuedTick, Session, SessionConfig, SessionError, TickMeta, BETAS_LEN};
 use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
-use crate::frame::{ImuReading, MountOffsets, ValidFrame, WorldPose};
+use crate::frame::{ImuReading, ValidFrame, WorldPose};
 use crate::model::LstmState;
+use crate::mounts::MountOffsets;
 use crate::resample::{DevicePoses, Resampler, ResamplerState};
 use crate::session::ScenarioChoice;
 
