@@ -251,6 +251,10 @@ async fn a_device_profile_travels_through_both_wire_formats() {
         .collect();
     let names: Vec<&str> = DeviceProfile::ALL.iter().map(|p| p.name()).collect();
     assert_eq!(listed, names);
+    // What runs is said too: the native runtime's kernel for this CPU.
+    let kernel = hmdposer::model::native::Kernel::detect();
+    assert_eq!(info["runtime"], "native");
+    assert_eq!(info["kernel"], kernel.name(), "{body}");
     server.stop().await;
 }
 

@@ -11,6 +11,7 @@ use hmdposer::body::JOINT_NAMES;
 use hmdposer::convention::{AccelerationInput, Convention};
 use hmdposer::device_profile::{ControllerPose, DeviceProfile};
 use hmdposer::features::Scenario;
+use hmdposer::model::native::Kernel;
 use hmdposer::model::Runtime;
 use hmdposer::names::Named;
 use hmdposer::protocol::proto as pb;
@@ -43,7 +44,7 @@ fn names<T: Named>() -> Vec<String> {
 #[test]
 fn schema_enums_are_the_code_names() {
     let schema = schema();
-    let cases: [(&str, Vec<String>); 11] = [
+    let cases: [(&str, Vec<String>); 12] = [
         (
             "/$defs/SessionStart/properties/device_profile/enum",
             names::<DeviceProfile>(),
@@ -80,6 +81,7 @@ fn schema_enums_are_the_code_names() {
             "/$defs/ModelInfo/properties/runtime/enum",
             names::<Runtime>(),
         ),
+        ("/$defs/ModelInfo/properties/kernel/enum", names::<Kernel>()),
         (
             "/$defs/SessionAccepted/properties/scenario/oneOf/0/enum",
             names::<Scenario>(),

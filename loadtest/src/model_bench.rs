@@ -44,6 +44,10 @@ pub struct BenchRow {
 #[derive(Debug, Clone, Serialize)]
 pub struct ModelBenchReport {
     pub model_dir: PathBuf,
+    /// The CPU's model name and the SIMD features the kernels care about (Linux
+    /// /proc/cpuinfo), and the kernel native fp32 ran with.
+    pub cpu: String,
+    pub native_kernel: String,
     pub frames_per_call: usize,
     pub ort_threads: usize,
     pub seconds_per_batch: f64,
@@ -210,6 +214,8 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
     };
     Ok(ModelBenchReport {
         model_dir: spec.model_dir.clone(),
+        cpu: cpu_features(),
+        native_kernel: hmdposer::model::native::Kernel::detect().name().to_owned(),
         frames_per_call: spec.frames_per_call,
         ort_threads: spec.threads,
         seconds_per_batch: spec.seconds,
@@ -222,7 +228,36 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
     })
 }
 
+/// "MODEL NAME; avx2 fma ...": the figures of one CPU class are only comparable with its own.
+fn cpu_features() -> String {
+    let Ok(info) = std::fs::read_to_string("/proc/cpuinfo") else {
+        return "unknown (no /proc/cpuinfo)".to_owned();
+    };
+    let field = |name: &str| {
+        info.lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l.split_once(':'))
+            .map(|(_, v)| v.trim().to_owned())
+            .unwrap_or_default()
+    };
+    let flags = field("flags");
+    let simd: Vec<&str> = flags
+        .split_whitespace()
+        .filter(|f| {
+            ["avx2", "fma", "avx_vnni", "f16c"].contains(f)
+                || f.starts_with("avx512")
+                || f.starts_with("amx")
+        })
+        .collect();
+    format!("{}; {}", field("model name"), simd.join(" "))
+}
+
 pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "CPU: {}; native fp32 kernel: {}",
+        report.cpu, report.native_kernel
+    )?;
     writeln!(
         out,
         "{}: {} frame(s) per call; native, native-bf16 and tract 1 thread, onnxruntime {} thread(s)",
@@ -302,6 +337,8 @@ mod tests {
     #[test]
     fn table_marks_a_skipped_runtime() {
         let report = ModelBenchReport {
+            cpu: "test CPU; avx2 fma".into(),
+            native_kernel: "avx2".into(),
             model_dir: "m".into(),
             frames_per_call: 1,
             ort_threads: 1,
@@ -321,7 +358,11 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("native-bf16 skipped: no AMX"), "{text}");
-        let first = text.lines().nth(2).unwrap();
+        assert!(
+            text.starts_with("CPU: test CPU; avx2 fma; native fp32 kernel: avx2\n"),
+            "{text}"
+        );
+        let first = text.lines().nth(3).unwrap();
         assert!(first.trim_start().starts_with('1'), "{text}");
         // native 2 ms/call next to tract 1 ms/call, no ORT column values.
         assert!(first.contains("2.000") && first.contains("1.000"), "{text}");

@@ -201,6 +201,9 @@ pub struct ModelInfo {
     pub device_profiles: Vec<String>,
     /// How clients authenticate: "none", or "+"-joined in this order "api-key", "jwt", "mtls".
     pub auth: String,
+    /// A native `Kernel` name (what runs on this CPU); empty, and absent in JSON, for tract.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub kernel: String,
 }
 
 impl ModelInfo {
@@ -236,6 +239,9 @@ impl ModelInfo {
                 .map(|p| p.name().to_owned())
                 .collect(),
             auth: "none".to_owned(),
+            kernel: model
+                .native_kernel()
+                .map_or(String::new(), |k| k.name().to_owned()),
         }
     }
 }

@@ -351,6 +351,7 @@ pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
         runtime: m.runtime.clone(),
         device_profiles: m.device_profiles.clone(),
         auth: m.auth.clone(),
+        kernel: m.kernel.clone(),
     }
 }
 
@@ -575,6 +576,7 @@ pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
         runtime: m.runtime,
         device_profiles: m.device_profiles,
         auth: m.auth,
+        kernel: m.kernel,
     }
 }
 

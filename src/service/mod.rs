@@ -353,7 +353,7 @@ pub async fn run_on(
         model = %model.dir().label(),
         hidden = model.hidden_size(),
         runtime = %model.runtime(),
-        kernel = model.native_kernel().map_or("-".to_owned(), |k| format!("{k:?}")),
+        kernel = %model_info.kernel,
         provenance = %model_info.provenance,
         body = %body_label,
         "model loaded"

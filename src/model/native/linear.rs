@@ -13,20 +13,23 @@ pub(super) const MR: usize = 12;
 /// the packed activations while every row block uses it.
 const KC: usize = 512;
 
-/// Which inner loop a layer runs; fixed at load (the CPU does not change under a process).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kernel {
-    /// `std::arch` AVX-512F intrinsics (x86-64 CPUs that report the feature).
-    Avx512,
-    /// `std::arch` AVX2 + FMA intrinsics (x86-64 CPUs without AVX-512: AMD Zen 1-3, Intel
-    /// Haswell to Comet Lake, Alder Lake and later client cores). Each output is summed in the
-    /// same order with the same fused multiply-adds as `Avx512`, so the two give the same bits.
-    Avx2,
-    /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
-    Portable,
-    /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
-    /// it rounds the factors of every product to 8 significant bits.
-    AmxBf16,
+crate::named_enum! {
+    /// Which inner loop a layer runs; fixed at load (the CPU does not change under a process).
+    /// The names are what `/v1/model` reports as `kernel`.
+    pub enum Kernel: "kernel" {
+        /// `std::arch` AVX-512F intrinsics (x86-64 CPUs that report the feature).
+        Avx512 = "avx512",
+        /// `std::arch` AVX2 + FMA intrinsics (x86-64 CPUs without AVX-512: AMD Zen 1-3, Intel
+        /// Haswell to Comet Lake, Alder Lake and later client cores). Each output is summed in
+        /// the same order with the same fused multiply-adds as `Avx512`, so the two give the
+        /// same bits.
+        Avx2 = "avx2",
+        /// Plain Rust over the same packed layout; the compiler vectorises it for the target.
+        Portable = "portable",
+        /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
+        /// it rounds the factors of every product to 8 significant bits.
+        AmxBf16 = "amx-bf16",
+    }
 }
 
 impl Kernel {
