@@ -46,8 +46,11 @@ pub fn haproxy_installed() -> bool {
     found
 }
 
-/// deploy/haproxy.cfg in front of `replicas` (each its gRPC and HTTP address).
-pub fn start_haproxy(replicas: &[(SocketAddr, SocketAddr)]) -> (Haproxy, SocketAddr, SocketAddr) {
+/// deploy/haproxy.cfg in front of `replicas` (each its gRPC and HTTP address), once it
+/// answers and has checked every replica healthy (every 500 ms, two to rise).
+pub async fn start_haproxy(
+    replicas: &[(SocketAddr, SocketAddr)],
+) -> (Haproxy, SocketAddr, SocketAddr) {
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("deploy/haproxy.cfg");
     let grpc: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
     let http: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
@@ -66,11 +69,18 @@ pub fn start_haproxy(replicas: &[(SocketAddr, SocketAddr)]) -> (Haproxy, SocketA
             .env(format!("R{n}_GRPC"), grpc.port().to_string())
             .env(format!("R{n}_HTTP"), http.port().to_string());
     }
-    (
-        Haproxy(command.spawn().expect("haproxy starts")),
-        grpc,
-        http,
-    )
+    let haproxy = Haproxy(command.spawn().expect("haproxy starts"));
+    let mut up = false;
+    for _ in 0..250 {
+        up = matches!(http_get(http, "/readyz").await, Ok((200, _)));
+        if up {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(up, "haproxy never answered");
+    tokio::time::sleep(Duration::from_millis(1200)).await;
+    (haproxy, grpc, http)
 }
 
 async fn live(server: &TestServer) -> f64 {
@@ -133,16 +143,7 @@ async fn sessions_are_placed_one_by_one_and_full_replicas_are_skipped() {
     let r2 = TestServer::start(limits()).await;
     let r3 = TestServer::start(limits()).await;
     let addrs = |r: &TestServer| (r.grpc, r.http);
-    let (_haproxy, lb_grpc, lb_http) = start_haproxy(&[addrs(&r1), addrs(&r2), addrs(&r3)]);
-    let mut up = false;
-    for _ in 0..250 {
-        if let Ok((200, _)) = http_get(lb_http, "/readyz").await {
-            up = true;
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    assert!(up, "haproxy never answered");
+    let (_haproxy, lb_grpc, lb_http) = start_haproxy(&[addrs(&r1), addrs(&r2), addrs(&r3)]).await;
 
     // Six streams on one client connection: two per replica, not six on one.
     let channel = tonic::transport::Endpoint::from_shared(format!("http://{lb_grpc}"))
@@ -237,17 +238,8 @@ async fn sessions_survive_a_crashed_and_a_drained_replica() {
         (r1.as_ref().unwrap().grpc, r1.as_ref().unwrap().http),
         (via_grpc.addr, via_http.addr),
         (r3.grpc, r3.http),
-    ]);
-    let mut up = false;
-    for _ in 0..250 {
-        up = matches!(http_get(lb_http, "/readyz").await, Ok((200, _)));
-        if up {
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    assert!(up, "haproxy never answered");
-    tokio::time::sleep(Duration::from_millis(1200)).await; // every replica checked healthy
+    ])
+    .await;
 
     let frames = frames_90hz(360);
     let (reference, _, _) =

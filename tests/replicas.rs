@@ -212,14 +212,7 @@ async fn processes_behind_haproxy_survive_a_drain_a_kill_and_a_rolling_restart()
         replica.ready().await;
     }
     let backends: Vec<_> = replicas.iter().map(|r| (r.grpc, r.http)).collect();
-    let (_haproxy, lb_grpc, lb_http) = start_haproxy(&backends);
-    for _ in 0..250 {
-        if let Ok((200, _)) = http_get(lb_http, "/readyz").await {
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    tokio::time::sleep(Duration::from_millis(1300)).await; // every replica checked healthy
+    let (_haproxy, lb_grpc, lb_http) = start_haproxy(&backends).await;
 
     // The references: each session's frames on one server, uninterrupted, all at once.
     let single = replicas[2].grpc;
