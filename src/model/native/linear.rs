@@ -298,6 +298,12 @@ fn pack_rows(x: &[f32], stride: usize, rows: usize, k0: usize, depth: usize, a: 
     }
 }
 
+/// Rows and columns of one register tile of the portable kernel: 4 x 8 sums are 8 registers of
+/// 4 lanes (SSE2, NEON), which the compiler keeps in registers; the whole 12 x 32 block spilled
+/// on every multiply-add (10-30x slower, docs/performance.md).
+const PORTABLE_ROWS: usize = 4;
+const PORTABLE_COLS: usize = 8;
+
 /// Safety: as `PackedLinear::block`.
 unsafe fn portable_block(
     block: Block,
@@ -307,9 +313,44 @@ unsafe fn portable_block(
     c: *mut f32,
     ldc: usize,
 ) {
-    let mut acc = [[0.0f32; NR]; MR];
-    for (r, row) in acc.iter_mut().enumerate().take(block.rows) {
-        for (j, v) in row.iter_mut().enumerate().take(block.cols) {
+    for c0 in (0..block.cols).step_by(PORTABLE_COLS) {
+        let cols = PORTABLE_COLS.min(block.cols - c0);
+        for r0 in (0..block.rows).step_by(PORTABLE_ROWS) {
+            let rows = PORTABLE_ROWS.min(block.rows - r0);
+            portable_tile(
+                block,
+                rows,
+                cols,
+                a.add(r0),
+                b.add(c0),
+                bias.add(c0),
+                c.add(r0 * ldc + c0),
+                ldc,
+            );
+        }
+    }
+}
+
+/// One tile: `rows` x `cols` of the block from `a` (its first row) and `b` (its first column),
+/// summed from the bias or the previous pass, one multiply and one add per input, in order.
+/// Padding rows and columns are computed in registers and never stored.
+///
+/// Safety: as `PackedLinear::block`, for the tile's rows and columns.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+unsafe fn portable_tile(
+    block: Block,
+    rows: usize,
+    cols: usize,
+    a: *const f32,
+    b: *const f32,
+    bias: *const f32,
+    c: *mut f32,
+    ldc: usize,
+) {
+    let mut acc = [[0.0f32; PORTABLE_COLS]; PORTABLE_ROWS];
+    for (r, row) in acc.iter_mut().enumerate().take(rows) {
+        for (j, v) in row.iter_mut().enumerate().take(cols) {
             *v = if block.first {
                 *bias.add(j)
             } else {
@@ -318,16 +359,18 @@ unsafe fn portable_block(
         }
     }
     for kk in 0..block.depth {
-        let w = std::slice::from_raw_parts(b.add(kk * NR), NR);
-        let col = std::slice::from_raw_parts(a.add(kk * MR), MR);
-        for (row, &x) in acc.iter_mut().zip(col) {
+        // The panel's columns past the layer's last are zero; what the block's rows past its
+        // last hold does not matter, as those sums are never stored.
+        let w: &[f32; PORTABLE_COLS] = &*b.add(kk * NR).cast();
+        let x: &[f32; PORTABLE_ROWS] = &*a.add(kk * MR).cast();
+        for (row, &x) in acc.iter_mut().zip(x) {
             for (v, &w) in row.iter_mut().zip(w) {
                 *v += x * w;
             }
         }
     }
-    for (r, row) in acc.iter().enumerate().take(block.rows) {
-        for (j, &v) in row.iter().enumerate().take(block.cols) {
+    for (r, row) in acc.iter().enumerate().take(rows) {
+        for (j, &v) in row.iter().enumerate().take(cols) {
             *c.add(r * ldc + j) = v;
         }
     }
