@@ -61,6 +61,9 @@ pub struct ModelBenchReport {
     pub ort: Vec<BenchRow>,
     /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
     pub ort_skipped: Option<String>,
+    /// onnxruntime on the `quantize_dynamic` int8 model, and why not.
+    pub ort_int8: Vec<BenchRow>,
+    pub ort_int8_skipped: Option<String>,
 }
 
 /// Deterministic, bounded feature values: dense kernels take the same time whatever they hold,
@@ -120,11 +123,17 @@ fn row(batch: usize, frames_per_call: usize, calls: usize, elapsed: Duration) ->
     }
 }
 
-/// Runs tools/model/bench_ort.py with the same sizes; Err says why onnxruntime was skipped.
-pub fn bench_ort(spec: &ModelBenchSpec) -> Result<Vec<BenchRow>, String> {
+/// Runs tools/model/bench_ort.py with the same sizes, on the model as it is (fp32) or with
+/// `int8`: dynamically quantised the way a user would (`quantize_dynamic`, per-channel int8
+/// weights); Err says why onnxruntime was skipped.
+pub fn bench_ort(spec: &ModelBenchSpec, int8: bool) -> Result<Vec<BenchRow>, String> {
     let mut command = Command::new(&spec.python);
+    if int8 {
+        command.arg(&spec.ort_script).arg("--int8");
+    } else {
+        command.arg(&spec.ort_script);
+    }
     command
-        .arg(&spec.ort_script)
         .arg(&spec.model_dir)
         .arg("--batch")
         .args(spec.batches.iter().map(|b| b.to_string()))
@@ -208,9 +217,16 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         }
     };
     let tract = bench_runtime(spec, Runtime::Tract)?;
-    let (ort, ort_skipped) = match bench_ort(spec) {
+    let (ort, ort_skipped) = match bench_ort(spec, false) {
         Ok(rows) => (rows, None),
         Err(reason) => (Vec::new(), Some(reason)),
+    };
+    let (ort_int8, ort_int8_skipped) = match &ort_skipped {
+        Some(reason) => (Vec::new(), Some(reason.clone())),
+        None => match bench_ort(spec, true) {
+            Ok(rows) => (rows, None),
+            Err(reason) => (Vec::new(), Some(reason)),
+        },
     };
     Ok(ModelBenchReport {
         model_dir: spec.model_dir.clone(),
@@ -225,6 +241,8 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         tract,
         ort,
         ort_skipped,
+        ort_int8,
+        ort_int8_skipped,
     })
 }
 
@@ -267,7 +285,7 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     )?;
     writeln!(
         out,
-        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>9} {:>10}",
+        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>9} {:>10} {:>12}",
         "batch",
         "native ms",
         "fr/s",
@@ -277,9 +295,12 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
         "fr/s",
         "ORT ms",
         "fr/s",
+        "ORT8 ms",
+        "fr/s",
         "native/ORT",
         "bf16/ORT",
-        "tract/ORT"
+        "tract/ORT",
+        "best/bestORT"
     )?;
     let find = |rows: &[BenchRow], batch: usize| rows.iter().find(|r| r.batch == batch).cloned();
     let cells = |r: &Option<BenchRow>| match r {
@@ -298,13 +319,27 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
         let bf16 = find(&report.native_bf16, t.batch);
         let tract = Some(t.clone());
         let ort = find(&report.ort, t.batch);
+        let ort8 = find(&report.ort_int8, t.batch);
         let (n_ms, n_fps) = cells(&native);
         let (b_ms, b_fps) = cells(&bf16);
         let (t_ms, t_fps) = cells(&tract);
         let (o_ms, o_fps) = cells(&ort);
+        let (q_ms, q_fps) = cells(&ort8);
+        // The yardstick: the project's fastest runtime against onnxruntime's fastest
+        // configuration, at this batch size.
+        let fastest = |rows: [&Option<BenchRow>; 3]| {
+            rows.into_iter()
+                .flatten()
+                .max_by(|a, b| a.frames_per_s.total_cmp(&b.frames_per_s))
+                .cloned()
+        };
+        let best = ratio(
+            &fastest([&native, &bf16, &tract]),
+            &fastest([&ort, &ort8, &None]),
+        );
         writeln!(
             out,
-            "{:>6} {n_ms:>10} {n_fps:>9} {b_ms:>10} {b_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {:>11} {:>9} {:>10}",
+            "{:>6} {n_ms:>10} {n_fps:>9} {b_ms:>10} {b_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {q_ms:>10} {q_fps:>9} {:>11} {:>9} {:>10} {best:>12}",
             t.batch,
             ratio(&native, &ort),
             ratio(&bf16, &ort),
@@ -319,6 +354,8 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     }
     if let Some(reason) = &report.ort_skipped {
         writeln!(out, "onnxruntime skipped: {reason}")?;
+    } else if let Some(reason) = &report.ort_int8_skipped {
+        writeln!(out, "onnxruntime int8 skipped: {reason}")?;
     }
     Ok(())
 }
@@ -349,6 +386,8 @@ mod tests {
             tract: vec![row(1, 1, 10, Duration::from_millis(10))],
             ort: vec![],
             ort_skipped: Some("no onnxruntime".into()),
+            ort_int8: vec![],
+            ort_int8_skipped: Some("no onnxruntime".into()),
         };
         let mut out = Vec::new();
         print_table(&report, &mut out).unwrap();
@@ -367,5 +406,34 @@ mod tests {
         // native 2 ms/call next to tract 1 ms/call, no ORT column values.
         assert!(first.contains("2.000") && first.contains("1.000"), "{text}");
         assert!(first.trim_end().ends_with('-'), "{text}");
+    }
+
+    #[test]
+    fn the_best_ratio_compares_the_fastest_of_each_side() {
+        let ms = |ms: u64| Duration::from_millis(ms);
+        let report = ModelBenchReport {
+            cpu: "test CPU".into(),
+            native_kernel: "avx2".into(),
+            model_dir: "m".into(),
+            frames_per_call: 1,
+            ort_threads: 1,
+            seconds_per_batch: 1.0,
+            // 1 frame in 10 ms: 100 fr/s native, 50 tract; onnxruntime 80 fp32, 125 int8.
+            native: vec![row(1, 1, 1, ms(10))],
+            native_bf16: vec![],
+            native_bf16_skipped: Some("no AMX".into()),
+            tract: vec![row(1, 1, 1, ms(20))],
+            ort: vec![row(1, 1, 1, Duration::from_micros(12_500))],
+            ort_skipped: None,
+            ort_int8: vec![row(1, 1, 1, ms(8))],
+            ort_int8_skipped: None,
+        };
+        let mut out = Vec::new();
+        print_table(&report, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let first = text.lines().nth(3).unwrap();
+        // native 100 / int8 125 = 0.80; native / ORT fp32 = 1.25.
+        assert!(first.trim_end().ends_with("0.80"), "{text}");
+        assert!(first.contains(" 1.25 "), "{text}");
     }
 }

@@ -1,7 +1,9 @@
 """Time streaming steps (state fed back) of a model directory with onnxruntime.
 
 Example: python3 tools/model/bench_ort.py models/local/official-random --batch 1 32 --threads 1
-A comparison point for the server's runtimes (native, native-bf16, tract).
+A comparison point for the server's runtimes (native, native-bf16, tract). With --int8 it times
+the same model dynamically quantised as a user would (onnxruntime's quantize_dynamic: int8
+weights per output channel, activations quantised at run time), written to a temporary file.
 `hmdposer-loadtest model` runs it with --frames-per-call, --seconds and --json - to put both
 runtimes in one table.
 """
@@ -11,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -77,6 +80,7 @@ def main() -> None:
     parser.add_argument("--frames-per-call", type=int, default=1, help="frames (time steps) per call")
     parser.add_argument("--seconds", type=float, help="time each batch size this long instead of --steps calls")
     parser.add_argument("--json", help="write the results as JSON to this file ('-': standard output)")
+    parser.add_argument("--int8", action="store_true", help="time the quantize_dynamic int8 model instead")
     args = parser.parse_args()
     if args.frames_per_call < 1:
         parser.error("--frames-per-call must be at least 1")
@@ -88,7 +92,16 @@ def main() -> None:
     options.intra_op_num_threads = args.threads
     options.inter_op_num_threads = 1
     options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-    session = ort.InferenceSession(str(args.model_dir / "model.onnx"), options, providers=["CPUExecutionProvider"])
+    with tempfile.TemporaryDirectory() as scratch:
+        model = args.model_dir / "model.onnx"
+        if args.int8:
+            from onnxruntime.quantization import QuantType, quantize_dynamic
+
+            quantized = Path(scratch) / "model.int8.onnx"
+            quantize_dynamic(model, quantized, weight_type=QuantType.QInt8, per_channel=True)
+            model = quantized
+        session = ort.InferenceSession(str(model), options, providers=["CPUExecutionProvider"])
+    precision = "int8" if args.int8 else "fp32"
     state = manifest["state"]
     # With JSON on standard output the human lines move to standard error.
     human = sys.stderr if args.json == "-" else sys.stdout
@@ -105,7 +118,7 @@ def main() -> None:
         )
         frames = f", {args.frames_per_call} frames/call" if args.frames_per_call != 1 else ""
         print(
-            f"ort {args.threads} thread(s) B={batch}{frames}: mean {ms.mean():.3f} ms, p50 {np.median(ms):.3f} ms, "
+            f"ort {precision} {args.threads} thread(s) B={batch}{frames}: mean {ms.mean():.3f} ms, p50 {np.median(ms):.3f} ms, "
             f"p90 {np.percentile(ms, 90):.3f} ms, min {ms.min():.3f} ms, per session {ms.mean() / batch:.3f} ms, "
             f"cpu/step {cpu_ms:.2f} ms",
             file=human,
@@ -113,6 +126,7 @@ def main() -> None:
         rows.append(
             {
                 "batch": batch,
+                "precision": precision,
                 "frames_per_call": args.frames_per_call,
                 "calls": len(ms),
                 "ms_per_call": float(ms.mean()),

@@ -34,4 +34,15 @@ def test_json_on_stdout_moves_the_human_lines_to_stderr():
     )
     rows = json.loads(done.stdout)
     assert len(rows) == 1 and rows[0]["calls"] >= 3
-    assert "ort 1 thread(s) B=2" in done.stderr
+    assert "ort fp32 1 thread(s) B=2" in done.stderr
+
+
+def test_int8_times_the_dynamically_quantised_model():
+    done = subprocess.run(
+        [sys.executable, str(TOOLS / "bench_ort.py"), str(FIXTURE), "--batch", "1", "--steps", "3",
+         "--int8", "--json", "-"],
+        check=True, capture_output=True, text=True,
+    )
+    (row,) = json.loads(done.stdout)
+    assert row["precision"] == "int8" and row["calls"] == 3 and row["ms_per_call"] > 0
+    assert "ort int8 1 thread(s) B=1" in done.stderr
