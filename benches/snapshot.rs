@@ -1,12 +1,14 @@
-//! Cost of a session snapshot on the embedded default model: taking the state, sealing it into
-//! a resume token (protobuf, HMAC-SHA256, base64) and opening it again; what the snapshot
-//! store spends per session per interval (docs/performance.md, "Snapshots").
+//! Cost of a session snapshot: taking the state, sealing it into a resume token (protobuf,
+//! HMAC-SHA256, base64) and opening it again; what the snapshot store spends per session per
+//! interval (docs/performance.md, "Snapshots"). The embedded default model, or the model
+//! directory in HMDPOSER_BENCH_MODEL (e.g. models/local/official-random from
+//! tools/model/make_random.py) with the default body.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use hmdposer::client::demo::demo_frames;
-use hmdposer::model::{default_body, default_model};
+use hmdposer::model::{default_body, default_model, Model};
 use hmdposer::protocol::snapshot::{Identity, Origin, Sealer, SessionKeys};
 use hmdposer::protocol::{Encoding, Inbound, StartParams};
 use hmdposer::replay::replay_into;
@@ -22,7 +24,16 @@ fn start() -> StartParams {
 }
 
 fn bench_snapshot(c: &mut Criterion) {
-    let model = default_model().expect("embedded model");
+    let (model, label) = match std::env::var_os("HMDPOSER_BENCH_MODEL") {
+        Some(dir) => (
+            Model::load(std::path::Path::new(&dir)).expect("HMDPOSER_BENCH_MODEL loads"),
+            dir.to_string_lossy().into_owned(),
+        ),
+        None => (
+            default_model().expect("embedded model"),
+            "default model".into(),
+        ),
+    };
     let body = default_body().expect("embedded body");
     let params = start();
     let mut session = Session::new(params.session_config(600), model.state_len());
@@ -44,7 +55,11 @@ fn bench_snapshot(c: &mut Criterion) {
     };
     let state = session.snapshot().unwrap();
     let token = sealer.seal(&origin, &state, 0).token;
-    println!("snapshot: default model token of {} bytes", token.len());
+    println!(
+        "snapshot: {label} (hidden {}), token of {} bytes",
+        model.hidden_size(),
+        token.len()
+    );
     let mut group = c.benchmark_group("snapshot");
     group.throughput(Throughput::Elements(1));
     group.bench_function("take state", |b| b.iter(|| black_box(session.snapshot())));
