@@ -12,16 +12,37 @@ use tokio::time::Instant;
 
 use crate::service::session_id::SessionId;
 
-/// Smallest batch worth splitting off for another idle worker. A model call streams every
-/// weight once whatever its rows, so below ~8 sessions halving a batch nearly doubles its cost
-/// per frame; above, two half batches on two cores finish in about half the time of one.
+/// Smallest part of a batch split off for another idle worker until the workers have timed
+/// the model (`min_shared_batch`). A model call streams every weight once whatever its rows,
+/// so at small batches halving one saves little time; at larger ones two halves on two cores
+/// finish in about half the time of one.
 pub const MIN_SHARED_BATCH: usize = 8;
+
+/// A split must save at least this share of a call's time: two half batches take two cores,
+/// and a second worker busy with a half is not free for the next tick's batch.
+const SPLIT_GAIN: f64 = 0.8;
 
 #[derive(Debug, Clone, Copy)]
 pub struct BatchPolicy {
     pub max_batch: usize,
     pub max_wait: Duration,
     pub max_chunk: usize,
+    /// Smallest part worth a worker of its own (`MIN_SHARED_BATCH`, then from the model's
+    /// measured call times, `min_shared_batch`).
+    pub min_shared: usize,
+}
+
+/// The smallest part `p` for which two calls of `p` rows, in parallel, finish in at most
+/// `SPLIT_GAIN` of one call of `2p`; `costs` are (batch size, time of one single-frame call),
+/// as a worker measured them at warm-up. None when no measured pair pays (never split).
+pub fn min_shared_batch(costs: &[(usize, Duration)]) -> Option<usize> {
+    let cost = |b: usize| costs.iter().find(|(size, _)| *size == b).map(|(_, t)| *t);
+    let mut sizes: Vec<usize> = costs.iter().map(|(b, _)| *b).collect();
+    sizes.sort_unstable();
+    sizes.into_iter().find(|&p| match (cost(p), cost(2 * p)) {
+        (Some(half), Some(whole)) => half.as_secs_f64() <= SPLIT_GAIN * whole.as_secs_f64(),
+        _ => false,
+    })
 }
 
 impl BatchPolicy {
@@ -34,9 +55,9 @@ impl BatchPolicy {
     }
 
     /// Most sessions for the next call when `queued` sessions wait and `idle_workers` workers
-    /// are free: an even share per worker, in parts of at least `MIN_SHARED_BATCH`.
+    /// are free: an even share per worker, in parts of at least `min_shared`.
     pub fn share(&self, queued: usize, idle_workers: usize) -> usize {
-        let parts = idle_workers.min(queued / MIN_SHARED_BATCH).max(1);
+        let parts = idle_workers.min(queued / self.min_shared.max(1)).max(1);
         queued.div_ceil(parts).clamp(1, self.max_batch)
     }
 
@@ -130,7 +151,32 @@ mod tests {
             max_batch: 3,
             max_wait: Duration::from_millis(2),
             max_chunk: 8,
+            min_shared: MIN_SHARED_BATCH,
         }
+    }
+
+    #[test]
+    fn the_split_threshold_follows_the_measured_call_times() {
+        let ms = |v: f64| Duration::from_secs_f64(v / 1e3);
+        // Bound by streaming the weights up to 4 rows, by arithmetic beyond: halves of 2 and 4
+        // save too little, halves of 8 (parts of 4) and more pay.
+        let streaming = [
+            (1, 6.6),
+            (2, 7.0),
+            (4, 8.0),
+            (8, 19.0),
+            (16, 34.0),
+            (32, 63.0),
+        ];
+        let costs: Vec<_> = streaming.iter().map(|&(b, t)| (b, ms(t))).collect();
+        assert_eq!(min_shared_batch(&costs), Some(4));
+        // Linear in the rows: any split pays.
+        let linear: Vec<_> = [1, 2, 4, 8].iter().map(|&b| (b, ms(b as f64))).collect();
+        assert_eq!(min_shared_batch(&linear), Some(1));
+        // Flat: none does, and a lone size says nothing.
+        let flat: Vec<_> = [1, 2, 4].iter().map(|&b| (b, ms(5.0))).collect();
+        assert_eq!(min_shared_batch(&flat), None);
+        assert_eq!(min_shared_batch(&[(4, ms(1.0))]), None);
     }
 
     #[test]

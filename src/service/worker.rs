@@ -53,6 +53,9 @@ pub struct JobDone {
 /// Reports from the model workers to the store.
 #[derive(Debug)]
 pub enum Event {
+    /// The first worker's measured time of one single-frame call per batch size, before it
+    /// reports ready (`batcher::min_shared_batch`).
+    CallCosts(Vec<(usize, Duration)>),
     WorkerReady(usize),
     WorkerFailed(usize, String),
     JobDone(Box<JobDone>),
@@ -147,6 +150,12 @@ fn serve_jobs(
             state: &mut state,
         }],
     );
+    if index == 0 && warm_up.is_ok() {
+        let costs = time_calls(&mut worker, batch_sizes, state_len);
+        if events.send(Event::CallCosts(costs)).is_err() {
+            return;
+        }
+    }
     let ready = match warm_up {
         Ok(_) => Event::WorkerReady(index),
         Err(e) => Event::WorkerFailed(index, e.to_string()),
@@ -204,4 +213,42 @@ fn serve_jobs(
             return;
         }
     }
+}
+
+/// The median of three timed single-frame calls per batch size (after one untimed), on zero
+/// features and state: what a call of each size costs this model on this CPU. A size that
+/// fails is left out (the warm-up step has already shown the model runs).
+fn time_calls(
+    worker: &mut crate::model::ModelWorker,
+    batch_sizes: &[usize],
+    state_len: usize,
+) -> Vec<(usize, Duration)> {
+    let features = vec![0.0f32; crate::features::FEATURE_LEN];
+    let mut costs = Vec::new();
+    for &batch in batch_sizes {
+        let mut states = vec![LstmState::zeros(state_len); batch];
+        let mut times = Vec::new();
+        for attempt in 0..4 {
+            let mut requests: Vec<StepRequest> = states
+                .iter_mut()
+                .map(|state| StepRequest {
+                    features: &features,
+                    state,
+                })
+                .collect();
+            // The wall clock, even under a test's paused tokio time.
+            let started = std::time::Instant::now();
+            if worker.step(1, &mut requests).is_err() {
+                break;
+            }
+            if attempt > 0 {
+                times.push(started.elapsed());
+            }
+        }
+        if times.len() == 3 {
+            times.sort_unstable();
+            costs.push((batch, times[1]));
+        }
+    }
+    costs
 }

@@ -43,6 +43,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         max_batch: parts.limits.max_batch,
         max_wait: parts.limits.max_wait,
         max_chunk: parts.limits.max_chunk,
+        min_shared: crate::service::batcher::MIN_SHARED_BATCH,
     };
     let pool = WorkerPool::start(
         Arc::clone(&parts.model),
@@ -68,6 +69,7 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         busy_since: vec![None; parts.limits.workers],
         tenant_sessions: HashMap::new(),
         ended_snapshots: Vec::new(),
+        late_snapshots: Vec::new(),
         parts,
     };
     let task = tokio::spawn(store.run(commands, control, events));
@@ -116,11 +118,19 @@ struct Live {
     /// Frames accepted when its snapshot was last handed to the writer: unchanged sessions
     /// are not written again.
     snapshot_frames: Option<u64>,
+    /// An interval's snapshot found a model call holding the state: taken when it returns.
+    snapshot_wanted: bool,
 }
 
 impl Live {
     fn pending(&self) -> usize {
         self.session.pending_ticks()
+    }
+
+    /// Frames accepted since its last snapshot went to the writer.
+    fn has_new_frames(&self) -> bool {
+        let frames = self.session.accepted_frames();
+        frames > 0 && self.snapshot_frames != Some(frames)
     }
 
     /// Queues `message`, keeping room for the final `Close`.
@@ -173,6 +183,8 @@ struct Store {
     tenant_sessions: HashMap<String, usize>,
     /// Resume ids of sessions that ended for good, to delete from the snapshot store.
     ended_snapshots: Vec<String>,
+    /// Snapshots taken between intervals, waiting for the writer to be free.
+    late_snapshots: Vec<resume::Taken>,
 }
 
 impl Store {
@@ -381,6 +393,7 @@ impl Store {
             handing_over: false,
             resume_id,
             snapshot_frames: None,
+            snapshot_wanted: false,
         };
         live.span.in_scope(|| match &resumed_from {
             None => info!(scenario = ?live.params.scenario, "session opened"),
@@ -566,8 +579,10 @@ impl Store {
                 (None, false) => Retire::Finished,
             };
             if matches!(why, Retire::Draining) && self.migrates() {
-                // Every pose owed is sent and no call holds the state: hand it over.
+                // Every pose owed is sent and no call holds the state: hand it over, and
+                // store it too, for a client whose connection breaks before the notice.
                 self.send_resume_point(id, NoticeKind::Migrate);
+                self.snapshot_soon(id);
             }
             self.retire(id, why);
         }
@@ -609,11 +624,12 @@ impl Store {
                 "session closed"
             )
         });
-        if let (Some(id), Retire::Finished | Retire::Idle | Retire::Error(_)) =
+        if let (Some(resume_id), Retire::Finished | Retire::Idle | Retire::Error(_)) =
             (&live.resume_id, &why)
         {
             // Over for good: nobody may resume it. A lost client or a drain keeps it.
-            self.ended_snapshots.push(id.clone());
+            self.drop_late_snapshot(id);
+            self.ended_snapshots.push(resume_id.clone());
         }
         let closing = match why {
             Retire::Gone => return,

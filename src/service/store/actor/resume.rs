@@ -132,61 +132,126 @@ impl Store {
     }
 }
 
+/// A session's snapshot on its way to the writer, and the frames it covers.
+pub(super) struct Taken {
+    id: SessionId,
+    frames: u64,
+    job: SnapshotJob,
+}
+
 impl Store {
-    /// One interval of the snapshot store: every session with new frames and no model call
-    /// holding its state, and the sessions that ended for good, to the writer task.
+    /// One interval of the snapshot store: every session with new frames, and the sessions
+    /// that ended for good, to the writer task. A session a model call holds is snapshotted
+    /// when the call returns (`Live::snapshot_wanted`): under load a session can be in a call
+    /// at nearly every interval, and would otherwise never be written.
     pub(super) fn snapshot_all(&mut self) {
-        let Some(snapshots) = &self.parts.snapshots else {
+        if self.parts.snapshots.is_none() {
             return;
-        };
-        let mut batch = Batch {
-            write: Vec::new(),
-            delete: std::mem::take(&mut self.ended_snapshots),
-        };
-        let mut taken = Vec::new();
-        for (id, live) in &self.sessions {
-            let frames = live.session.accepted_frames();
-            let (Some(resume_id), false) = (&live.resume_id, live.in_flight) else {
+        }
+        let mut write = std::mem::take(&mut self.late_snapshots);
+        let ids: Vec<SessionId> = self.sessions.keys().copied().collect();
+        for id in ids {
+            let Some(live) = self.sessions.get_mut(&id) else {
                 continue;
             };
-            if live.snapshot_frames == Some(frames) || frames == 0 {
+            if live.resume_id.is_none() || !live.has_new_frames() {
                 continue;
             }
-            let Some(state) = live.session.snapshot() else {
-                continue;
-            };
-            taken.push((*id, frames));
-            batch.write.push(SnapshotJob {
-                resume_id: resume_id.clone(),
+            if live.in_flight {
+                live.snapshot_wanted = true;
+            } else if let Some(taken) = self.take_snapshot(id) {
+                write.retain(|t| t.id != id);
+                write.push(taken);
+            }
+        }
+        let delete = std::mem::take(&mut self.ended_snapshots);
+        if let Err(write) = self.send_snapshots(write, delete) {
+            // The writer is still on the last batch (Redis slow): skip this interval; the
+            // sessions are taken again at the next.
+            self.parts
+                .metrics
+                .snapshots_skipped
+                .get_or_create(&Reason::of("writer_busy"))
+                .inc_by(write.len() as u64);
+        }
+    }
+
+    /// `id`'s state now, for the writer as soon as it is free: the model call that held it
+    /// returned with a snapshot wanted, or the session is handed over (its `migrate` notice
+    /// may never reach a client whose connection breaks, which then resumes by id).
+    pub(super) fn snapshot_soon(&mut self, id: SessionId) {
+        if self.parts.snapshots.is_none() {
+            return;
+        }
+        if let Some(live) = self.sessions.get_mut(&id) {
+            live.snapshot_wanted = false;
+        }
+        let Some(taken) = self.take_snapshot(id) else {
+            return;
+        };
+        self.late_snapshots.retain(|t| t.id != id);
+        self.late_snapshots.push(taken);
+        let late = std::mem::take(&mut self.late_snapshots);
+        if let Err(late) = self.send_snapshots(late, Vec::new()) {
+            self.late_snapshots = late;
+        }
+    }
+
+    /// Forgets a session's snapshot not yet written: it ended for good.
+    pub(super) fn drop_late_snapshot(&mut self, id: SessionId) {
+        self.late_snapshots.retain(|t| t.id != id);
+    }
+
+    fn take_snapshot(&self, id: SessionId) -> Option<Taken> {
+        let live = self.sessions.get(&id)?;
+        Some(Taken {
+            id,
+            frames: live.session.accepted_frames(),
+            job: SnapshotJob {
+                resume_id: live.resume_id.clone()?,
                 session_id: id.to_string(),
                 tenant: live
                     .tenant
                     .as_ref()
                     .map_or(String::new(), |t| t.name.clone()),
                 params: live.params.clone(),
-                state,
-            });
+                state: live.session.snapshot()?,
+            },
+        })
+    }
+
+    /// Hands the writer one batch; the writes back when it is still busy with the last
+    /// (the deletes are kept for the next batch).
+    fn send_snapshots(&mut self, write: Vec<Taken>, delete: Vec<String>) -> Result<(), Vec<Taken>> {
+        if write.is_empty() && delete.is_empty() {
+            return Ok(());
         }
-        if batch.write.is_empty() && batch.delete.is_empty() {
-            return;
-        }
+        let Some(snapshots) = &self.parts.snapshots else {
+            return Ok(());
+        };
+        let covered: Vec<(SessionId, u64)> = write.iter().map(|t| (t.id, t.frames)).collect();
+        let batch = Batch {
+            write: write.into_iter().map(|t| t.job).collect(),
+            delete,
+        };
         match snapshots.batches.try_send(batch) {
             Ok(()) => {
-                for (id, frames) in taken {
+                for (id, frames) in covered {
                     if let Some(live) = self.sessions.get_mut(&id) {
                         live.snapshot_frames = Some(frames);
                     }
                 }
+                Ok(())
             }
             Err(refused) => {
-                // The writer is still on the last batch (Redis slow): skip this interval.
                 let batch = refused.into_inner();
                 self.ended_snapshots.extend(batch.delete);
-                self.parts
-                    .metrics
-                    .snapshots_skipped
-                    .get_or_create(&Reason::of("writer_busy"))
-                    .inc_by(batch.write.len() as u64);
+                let write = covered
+                    .into_iter()
+                    .zip(batch.write)
+                    .map(|((id, frames), job)| Taken { id, frames, job })
+                    .collect();
+                Err(write)
             }
         }
     }

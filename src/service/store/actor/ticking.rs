@@ -84,6 +84,20 @@ impl Store {
 
     pub(super) fn on_event(&mut self, event: Event) {
         match event {
+            Event::CallCosts(costs) => {
+                let measured = crate::service::batcher::min_shared_batch(&costs);
+                // Never worth splitting: no batch is large enough to share.
+                self.policy.min_shared = measured.unwrap_or(usize::MAX);
+                let costs_ms: Vec<String> = costs
+                    .iter()
+                    .map(|(b, t)| format!("{b}:{:.3}", t.as_secs_f64() * 1e3))
+                    .collect();
+                info!(
+                    min_shared = ?measured,
+                    costs_ms = %costs_ms.join(" "),
+                    "batch split threshold from the measured call times"
+                );
+            }
             Event::WorkerReady(worker) => {
                 info!(worker, "model worker ready");
                 self.idle_workers.push(worker);
@@ -187,8 +201,12 @@ impl Store {
             live.queued = true;
             self.ready.push(id, oldest);
         }
+        let snapshot = live.snapshot_wanted;
         if std::mem::take(&mut live.checkpoint_wanted) {
             self.send_resume_point(id, NoticeKind::Checkpoint);
+        }
+        if snapshot {
+            self.snapshot_soon(id);
         }
         self.finish_if_done(id);
     }
