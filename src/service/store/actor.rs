@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use tokio::sync::{mpsc, oneshot};
 use tokio::time::{Duration, Instant};
-use tracing::{info, warn, Span};
+use tracing::{info, warn};
 
 use crate::calibration::Calibration;
 use crate::features::FEATURE_LEN;
@@ -23,17 +23,19 @@ use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
 use crate::service::rate::{self, TokenBucket};
 use crate::service::worker::{Event, Job, JobDone, JobItem, WorkerPool};
-use crate::session::Session;
 
 use super::{
-    Command, Health, Outlet, SessionId, StoreHandle, StoreParts, Undeliverable, COMMAND_CAPACITY,
-    STUCK_AFTER,
+    Command, Health, Outlet, SessionId, StoreHandle, StoreParts, COMMAND_CAPACITY, STUCK_AFTER,
 };
 
 // Model calls: planning batches, handing them to the workers, delivering their poses.
 mod ticking;
 // Resume tokens: sessions restored from them, and sealed into them.
 mod resume;
+// The session record and why one is freed.
+mod live;
+
+use live::{Live, Retire};
 
 /// Starts the worker threads and the store task.
 pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::JoinHandle<()>)> {
@@ -81,87 +83,6 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
         },
         task,
     ))
-}
-
-/// A live session as the store keeps it.
-struct Live {
-    params: StartParams,
-    session: Session,
-    out: Outlet,
-    span: Span,
-    /// When each pending tick became ready, oldest first.
-    ready_at: VecDeque<Instant>,
-    in_flight: bool,
-    queued: bool,
-    ending: bool,
-    /// Why the client's stream broke, when it did on a message it could not skip.
-    end_error: Option<ServiceError>,
-    opened: Instant,
-    last_frame: Instant,
-    ticks_sent: u64,
-    /// Wall-clock budgets of frames and ticks (`rate`).
-    frame_budget: TokenBucket,
-    tick_budget: TokenBucket,
-    /// The client was told it is rate limited and frames are being dropped: one error per
-    /// episode, or a flood of frames would become a flood of errors.
-    rate_limited: bool,
-    tenant: Option<Arc<Tenant>>,
-    /// A `checkpoint` arrived while a model call held the state: answer when it returns.
-    checkpoint_wanted: bool,
-    /// Wall-clock budget of `checkpoint` answers (`rate::MAX_CHECKPOINT_RATE`).
-    checkpoint_budget: TokenBucket,
-    /// Ending to move to another replica (a drain or a hand-over): closes as draining, with a
-    /// `migrate` notice first where another replica can resume it.
-    handing_over: bool,
-    /// Its key in the snapshot store (`--snapshot-store`).
-    resume_id: Option<String>,
-    /// Frames accepted when its snapshot was last handed to the writer: unchanged sessions
-    /// are not written again.
-    snapshot_frames: Option<u64>,
-    /// An interval's snapshot found a model call holding the state: taken when it returns.
-    snapshot_wanted: bool,
-}
-
-impl Live {
-    fn pending(&self) -> usize {
-        self.session.pending_ticks()
-    }
-
-    /// Frames accepted since its last snapshot went to the writer.
-    fn has_new_frames(&self) -> bool {
-        let frames = self.session.accepted_frames();
-        frames > 0 && self.snapshot_frames != Some(frames)
-    }
-
-    /// Queues `message`, keeping room for the final `Close`.
-    fn send(&self, message: Outbound) -> Result<(), Retire> {
-        self.out.send(message).map_err(|why| match why {
-            Undeliverable::Gone => Retire::Gone,
-            Undeliverable::Full(queued) => Retire::Error(ServiceError::SlowConsumer(queued)),
-        })
-    }
-}
-
-/// Why a session is freed.
-#[derive(Debug)]
-enum Retire {
-    Finished,
-    Idle,
-    Draining,
-    Gone,
-    Error(ServiceError),
-}
-
-impl Retire {
-    fn reason(&self) -> &'static str {
-        match self {
-            Retire::Finished => "ended",
-            Retire::Idle => "idle_timeout",
-            Retire::Draining => "draining",
-            Retire::Gone => "disconnected",
-            Retire::Error(e) => e.reason(),
-        }
-    }
 }
 
 struct Store {
