@@ -305,7 +305,7 @@ impl Store {
             ),
             rate_limited: false,
             tenant,
-            checkpoint_wanted: false,
+            checkpoints_wanted: 0,
             checkpoint_budget: TokenBucket::new(
                 rate::MAX_CHECKPOINT_RATE,
                 rate::CHECKPOINT_BURST / rate::MAX_CHECKPOINT_RATE,

@@ -36,8 +36,9 @@ pub(super) struct Live {
     /// episode, or a flood of frames would become a flood of errors.
     pub(super) rate_limited: bool,
     pub(super) tenant: Option<Arc<Tenant>>,
-    /// A `checkpoint` arrived while a model call held the state: answer when it returns.
-    pub(super) checkpoint_wanted: bool,
+    /// `checkpoint`s that arrived while a model call held the state: each is answered when it
+    /// returns (at most the checkpoint budget's burst).
+    pub(super) checkpoints_wanted: u32,
     /// Wall-clock budget of `checkpoint` answers (`rate::MAX_CHECKPOINT_RATE`).
     pub(super) checkpoint_budget: TokenBucket,
     /// Ending to move to another replica (a drain or a hand-over): closes as draining, with a

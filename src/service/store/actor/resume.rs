@@ -119,7 +119,7 @@ impl Store {
         }
         live.checkpoint_budget.spend(1.0, now);
         if live.in_flight {
-            live.checkpoint_wanted = true;
+            live.checkpoints_wanted += 1;
         } else {
             self.send_resume_point(id, NoticeKind::Checkpoint);
         }
@@ -182,9 +182,6 @@ impl Store {
     pub(super) fn snapshot_soon(&mut self, id: SessionId) {
         if self.parts.snapshots.is_none() {
             return;
-        }
-        if let Some(live) = self.sessions.get_mut(&id) {
-            live.snapshot_wanted = false;
         }
         let Some(taken) = self.take_snapshot(id) else {
             return;

@@ -201,8 +201,8 @@ impl Store {
             live.queued = true;
             self.ready.push(id, oldest);
         }
-        let snapshot = live.snapshot_wanted;
-        if std::mem::take(&mut live.checkpoint_wanted) {
+        let snapshot = std::mem::take(&mut live.snapshot_wanted);
+        for _ in 0..std::mem::take(&mut live.checkpoints_wanted) {
             self.send_resume_point(id, NoticeKind::Checkpoint);
         }
         if snapshot {
