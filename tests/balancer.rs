@@ -46,8 +46,12 @@ pub fn haproxy_installed() -> bool {
     found
 }
 
+/// How long deploy/haproxy.cfg takes to send to a replica that just became ready: its checks
+/// run every 500 ms and two must pass.
+pub const CHECKED_HEALTHY: Duration = Duration::from_millis(1300);
+
 /// deploy/haproxy.cfg in front of `replicas` (each its gRPC and HTTP address), once it
-/// answers and has checked every replica healthy (every 500 ms, two to rise).
+/// answers and has checked every replica healthy.
 pub async fn start_haproxy(
     replicas: &[(SocketAddr, SocketAddr)],
 ) -> (Haproxy, SocketAddr, SocketAddr) {
@@ -79,7 +83,7 @@ pub async fn start_haproxy(
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     assert!(up, "haproxy never answered");
-    tokio::time::sleep(Duration::from_millis(1200)).await;
+    tokio::time::sleep(CHECKED_HEALTHY).await;
     (haproxy, grpc, http)
 }
 

@@ -20,7 +20,7 @@ use hmdposer::client::transport::{http_get, Connection, Received, Target};
 use hmdposer::frame::Frame;
 use hmdposer::protocol::{Encoding, JsonPose, JsonServerMessage, NoticeKind};
 
-use crate::balancer::{haproxy_installed, start_haproxy};
+use crate::balancer::{haproxy_installed, start_haproxy, CHECKED_HEALTHY};
 use crate::server_support::*;
 
 /// Frames per session (90 Hz, 6 s: 360 ticks) and the sessions' motions' offsets into one
@@ -189,11 +189,10 @@ async fn live(replicas: &[Replica]) -> Vec<f64> {
     counts
 }
 
-/// Waits until haproxy forwards to a replica that just became ready (its checks: every
-/// 500 ms, two to rise).
+/// Waits until haproxy forwards to a replica that just became ready.
 async fn balancer_sees(replica: &Replica) {
     replica.ready().await;
-    tokio::time::sleep(Duration::from_millis(1300)).await;
+    tokio::time::sleep(CHECKED_HEALTHY).await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
