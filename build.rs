@@ -1,7 +1,8 @@
 //! Generates the protobuf types, the gRPC client and the reflection descriptor set from proto/
 //! with protox, a pure-Rust protobuf compiler, so building never needs a system `protoc`; and
 //! the server stub of `PoseTracker` by hand (tonic-build's manual builder), so that `Track`
-//! can read a message it cannot decode as an in-band error instead of a broken stream.
+//! can read a message it cannot decode as an in-band error instead of a broken stream. And the
+//! table of the web page's built files (web/dist/, committed) that `service::web` serves.
 
 use std::path::PathBuf;
 
@@ -11,6 +12,8 @@ const PROTO: &str = "proto/hmdposer/v1/pose_tracker.proto";
 /// Not part of the service: what resume tokens and the snapshot store carry.
 const SNAPSHOT_PROTO: &str = "proto/hmdposer/v1/session_snapshot.proto";
 const PB: &str = "crate::protocol::proto";
+/// The avatar page, built by `npm run build` in web/ and committed, so cargo never needs Node.
+const WEB_DIST: &str = "web/dist";
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("cargo:rerun-if-changed={PROTO}");
@@ -88,5 +91,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .build_server(true)
         .out_dir(&stub_dir)
         .compile(&[service]);
+    web_assets(&out_dir)
+}
+
+/// `web_assets.rs`: one `(url path, file)` row per file of web/dist, each embedded with
+/// `include_bytes!`; `service::web` gives them their headers.
+fn web_assets(out_dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    println!("cargo:rerun-if-changed={WEB_DIST}");
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR")?).join(WEB_DIST);
+    let mut files = Vec::new();
+    let mut pending = vec![root.clone()];
+    while let Some(dir) = pending.pop() {
+        for entry in std::fs::read_dir(&dir)? {
+            let path = entry?.path();
+            if path.is_dir() {
+                println!("cargo:rerun-if-changed={}", path.display());
+                pending.push(path);
+            } else {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    let mut table = String::from("&[\n");
+    for file in files {
+        let url = file
+            .strip_prefix(&root)?
+            .to_str()
+            .ok_or("web/dist: a file name that is not UTF-8")?
+            .replace('\\', "/");
+        table.push_str(&format!(
+            "    (\"/{url}\", include_bytes!({:?}) as &[u8]),\n",
+            file.display().to_string()
+        ));
+    }
+    table.push(']');
+    std::fs::write(out_dir.join("web_assets.rs"), table)?;
     Ok(())
 }

@@ -28,7 +28,8 @@
 //! protocol   the wire (protobuf + JSON mirror, error and close codes), for server and client;
 //!            session snapshots sealed into resume tokens (`protocol::snapshot`)
 //! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers,
-//!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md)
+//!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md);
+//!            the avatar page (web/, built and committed) embedded and served at `/`
 //! client     the other end of the protocol: a command-line client that follows its session
 //!            across a `migrate`, and the relay client
 //! ```

@@ -34,3 +34,4 @@ mod session_resume;
 mod snapshot_store;
 mod store_paused_time;
 mod tls;
+mod web_page;

@@ -186,6 +186,11 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_CORS_ORIGINS", value_delimiter = ',')]
     pub cors_origins: Vec<String>,
 
+    /// Do not serve the avatar page (web/, embedded in the binary) at `/` of the HTTP port; the
+    /// page opens sessions like any other WebSocket client, so this only hides it.
+    #[arg(long, env = "HMDPOSER_NO_WEB_PAGE")]
+    pub no_web_page: bool,
+
     /// Longest a graceful shutdown waits for sessions to flush, in seconds.
     #[arg(long, env = "HMDPOSER_DRAIN_TIMEOUT_S", default_value_t = 5.0)]
     pub drain_timeout_s: f64,
@@ -238,6 +243,8 @@ pub struct Config {
     pub limits: Limits,
     pub ws_ping: Duration,
     pub cors_origins: Vec<String>,
+    /// Serve the avatar page at `/` (`--no-web-page`: not).
+    pub web_page: bool,
     pub drain_timeout: Duration,
     /// `--session-key-file` (read by `run`); None: a random key of this process.
     pub session_key_file: Option<PathBuf>,
@@ -426,6 +433,7 @@ impl ServeArgs {
             limits,
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),
+            web_page: !self.no_web_page,
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
             session_key_file: self.session_key_file.clone(),
             resume_ttl: duration("resume-ttl-s", self.resume_ttl_s, 1.0)?,

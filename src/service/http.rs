@@ -118,9 +118,9 @@ pub async fn server(
     Ok(())
 }
 
-/// The HTTP port's routes: sessions, the model, the probes, and `/metrics` unless an admin
-/// port serves it (`admin_app`).
-pub fn app(state: AppState, cors: CorsLayer, serve_metrics: bool) -> Router {
+/// The HTTP port's routes: sessions, the model, the probes, `/metrics` unless an admin port
+/// serves it (`admin_app`), and the avatar page unless `--no-web-page`.
+pub fn app(state: AppState, cors: CorsLayer, serve_metrics: bool, serve_page: bool) -> Router {
     let mut router = Router::new()
         .route(
             "/v1/track",
@@ -135,6 +135,9 @@ pub fn app(state: AppState, cors: CorsLayer, serve_metrics: bool) -> Router {
         .route("/readyz", get(readyz));
     if serve_metrics {
         router = router.route("/metrics", get(metrics));
+    }
+    if serve_page {
+        router = router.merge(super::web::routes());
     }
     router.layer(cors).with_state(state)
 }

@@ -20,6 +20,7 @@ pub mod session_id;
 pub mod snapshots;
 pub mod store;
 pub mod tls;
+pub mod web;
 pub mod worker;
 pub mod ws;
 
@@ -475,7 +476,7 @@ pub async fn run_on(
         None => None,
     };
     let http_server = http::server(
-        http::app(state, cors, admin_server.is_none()),
+        http::app(state, cors, admin_server.is_none(), config.web_page),
         http,
         config.http.clone(),
         stop_signal(stopped),

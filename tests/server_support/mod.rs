@@ -62,6 +62,7 @@ pub fn config(limits: Limits) -> Config {
         limits,
         ws_ping: Duration::from_secs(10),
         cors_origins: vec![],
+        web_page: true,
         drain_timeout: Duration::from_secs(2),
         session_key_file: None,
         resume_ttl: Duration::from_secs(60),
