@@ -29,7 +29,8 @@
 //!            session snapshots sealed into resume tokens (`protocol::snapshot`)
 //! service    session store, batcher, model worker threads; gRPC and HTTP/WebSocket servers,
 //!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md);
-//!            the avatar page (web/, built and committed) embedded and served at `/`
+//!            the avatar page (web/, built and committed) embedded and served at `/`;
+//!            session recording (`--record-dir`, `protocol::recording`, replayed by `replay`)
 //! client     the other end of the protocol: a command-line client that follows its session
 //!            across a `migrate`, and the relay client
 //! ```

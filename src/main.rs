@@ -59,7 +59,7 @@ struct ApiKeyArgs {
 }
 
 #[derive(clap::Args)]
-#[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames"]))]
+#[command(group = clap::ArgGroup::new("input").required(true).args(["features", "frames", "recording"]))]
 struct ReplayArgs {
     #[command(flatten)]
     model: ModelArgs,
@@ -69,6 +69,11 @@ struct ReplayArgs {
     /// Raw-frame replay: a recorded session, one JSON frame per line.
     #[arg(long)]
     frames: Option<PathBuf>,
+    /// A session recorded by `serve --record-dir` (its directory): replayed with its start,
+    /// calibrations and model-call chunks, so the poses are the served ones bit for bit. Needs
+    /// the model and body model it was served with (meta.json names their sha256).
+    #[arg(long)]
+    recording: Option<PathBuf>,
     /// Scenario; features are masked to it. Frames infer it from their IMUs when omitted.
     #[arg(long, value_enum)]
     scenario: Option<Scenario>,
@@ -186,6 +191,46 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
             "replayed {} frames ({} rejected) -> {} ticks -> {}",
             frames.len(),
             result.rejected.len(),
+            poses.len(),
+            args.out.display()
+        );
+    } else if let Some(dir) = &args.recording {
+        let recording = hmdposer::protocol::recording::read(dir)?;
+        let served = &recording.meta.model.onnx_sha256;
+        let served_body = &recording.meta.model.body_sha256;
+        if served != &model.manifest().onnx_sha256 || served_body != &body.sha256() {
+            bail!(
+                "{}: recorded on model {served} with body {}; this is model {} with body {} \
+                 (pass the same --model-dir and --body-model for the same poses)",
+                dir.display(),
+                served_body,
+                model.manifest().onnx_sha256,
+                body.sha256()
+            );
+        }
+        if !recording.meta.complete {
+            eprintln!(
+                "warning: the recording is incomplete (gaps {}, truncated {}, closed {:?}): \
+                 poses after the missing part will differ from those served",
+                recording.meta.gaps, recording.meta.truncated, recording.meta.close_reason
+            );
+        }
+        let taken = recording.taken();
+        let result = replay::replay_chunked(
+            &mut worker,
+            &body,
+            recording.session_config(),
+            &taken,
+            &recording.chunks,
+        )?;
+        let times: Vec<f64> = result.poses.iter().map(|p| p.time_s).collect();
+        let poses: Vec<_> = result.poses.into_iter().map(|p| p.pose).collect();
+        replay::write_poses_npz(&args.out, &poses, Some(&times))?;
+        eprintln!(
+            "replayed session {} ({} messages, {} model calls) -> {} ticks -> {}",
+            recording.meta.session_id,
+            taken.len(),
+            recording.chunks.len(),
             poses.len(),
             args.out.display()
         );

@@ -1,5 +1,6 @@
-//! Offline replay on the serving path: a recorded session (JSONL frames) or a feature matrix is
-//! pushed through `Session` and the model one 60 Hz tick per step, exactly as the server does.
+//! Offline replay on the serving path: recorded frames (JSONL), a session recorded by the server
+//! (with its model calls' chunking) or a feature matrix is pushed through `Session` and the
+//! model, exactly as the server does.
 
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
@@ -7,6 +8,7 @@ use std::path::{Path, PathBuf};
 use glam::DVec3;
 
 use crate::body::BodyModel;
+use crate::calibration::Calibration;
 use crate::features::{Scenario, FEATURE_LEN};
 use crate::frame::Frame;
 use crate::kinematics::POSE6D_LEN;
@@ -116,6 +118,71 @@ pub fn replay_into(
             )?;
             out.poses.extend(session.apply(&metas, &step[0], body)?);
         }
+    }
+    Ok(out)
+}
+
+/// What a recorded session took, in order (a recording's messages as core values).
+#[derive(Debug, Clone)]
+pub enum Taken {
+    Frame(Box<Frame>),
+    Calibrate(Calibration),
+}
+
+/// Replays a recorded session: its frames and calibrations in order, the model stepped in the
+/// recorded chunks, each applied after the number of messages it names, as the server applied
+/// them; so the poses are the served ones bit for bit (a multi-tick chunk is equal to single
+/// steps only within float rounding). Ticks left after the last chunk (a session whose client
+/// vanished) are stepped one at a time.
+pub fn replay_chunked(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    config: SessionConfig,
+    taken: &[Taken],
+    chunks: &[(usize, usize)],
+) -> Result<FrameReplay, ReplayError> {
+    let mut session = Session::new(config, worker.model().state_len());
+    let mut out = FrameReplay::default();
+    let mut features = Vec::with_capacity(FEATURE_LEN);
+    let mut step = |session: &mut Session, ticks: usize, out: &mut FrameReplay| {
+        let ticks = ticks.min(session.pending_ticks());
+        if ticks == 0 {
+            return Ok::<(), ReplayError>(());
+        }
+        features.clear();
+        let metas = session.take_ticks(ticks, &mut features);
+        let request = StepRequest {
+            features: &features,
+            state: session.state_mut(),
+        };
+        let output = worker.step(ticks, &mut [request])?;
+        out.poses.extend(session.apply(&metas, &output[0], body)?);
+        Ok(())
+    };
+    let mut next = 0;
+    for i in 0..=taken.len() {
+        while let Some(&(_, ticks)) = chunks.get(next).filter(|(after, _)| *after == i) {
+            step(&mut session, ticks, &mut out)?;
+            next += 1;
+        }
+        match taken.get(i) {
+            Some(Taken::Frame(frame)) => {
+                if let Err(error) = session.push(frame) {
+                    out.rejected.push(Rejected {
+                        frame_index: i,
+                        error,
+                    });
+                }
+            }
+            // Refused calibrations left the session unchanged, on the server as here.
+            Some(Taken::Calibrate(calibration)) => {
+                let _ = session.calibrate(calibration, body);
+            }
+            None => {}
+        }
+    }
+    while session.pending_ticks() > 0 {
+        step(&mut session, 1, &mut out)?;
     }
     Ok(out)
 }

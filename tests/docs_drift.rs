@@ -152,6 +152,7 @@ fn schema_objects_have_the_fields_the_server_writes() {
         track_imu_headings: true,
         resume_token: "t".into(),
         resume_id: "0".repeat(32),
+        record: Some(true),
         ..JsonStart::default()
     };
     let start = serde_json::to_value(&start).unwrap();

@@ -22,6 +22,7 @@ mod kinematics_golden;
 mod model_fixture;
 mod native_runtime;
 mod properties;
+mod recording;
 mod replicas;
 mod server_grpc;
 mod server_lifecycle;

@@ -43,6 +43,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
         body: Arc::new(body),
         metrics: Arc::clone(&metrics),
         readiness: Arc::new(Readiness::new(1, hmdposer::service::SessionWater::NEVER)),
+        recorder: None,
     })
     .expect("store starts");
     (handle, metrics)

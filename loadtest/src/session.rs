@@ -68,6 +68,7 @@ impl SessionPlan {
             track_imu_headings: false,
             resume_token: None,
             resume_id: None,
+            record: None,
         }
     }
 

@@ -177,6 +177,7 @@ impl ClientArgs {
             track_imu_headings: false,
             resume_token: None,
             resume_id: None,
+            record: None,
         })
     }
 

@@ -97,6 +97,10 @@ pub struct JsonStart {
     /// An `accepted` message's `resume_id`: continue from the shared snapshot store.
     #[serde(skip_serializing_if = "String::is_empty")]
     pub resume_id: String,
+    /// false: the user does not agree to the session being recorded; true: they do (what
+    /// `--record-consent-required` asks for); absent: the server's default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub record: Option<bool>,
 }
 
 /// `{"head": {"position": [x, y, z], "orientation": [x, y, z, w]}, "left_hand": ..., ...}`.
@@ -193,6 +197,7 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             track_imu_headings: s.track_imu_headings,
             resume_token: (!s.resume_token.is_empty()).then_some(s.resume_token),
             resume_id: (!s.resume_id.is_empty()).then_some(s.resume_id),
+            record: s.record,
         },
         s.fixed_betas,
         DeviceFields {
@@ -228,6 +233,7 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
         track_imu_headings: p.track_imu_headings,
         resume_token: p.resume_token.clone().unwrap_or_default(),
         resume_id: p.resume_id.clone().unwrap_or_default(),
+        record: p.record,
     })
 }
 
@@ -515,6 +521,7 @@ mod tests {
             track_imu_headings: true,
             resume_token: Some("dG9rZW4".into()),
             resume_id: Some("0123456789abcdef0123456789abcdef".into()),
+            record: Some(false),
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

@@ -10,6 +10,7 @@ mod json;
 pub mod lenient;
 pub mod proto;
 mod protobuf;
+pub mod recording;
 pub mod snapshot;
 pub mod tls;
 
@@ -65,6 +66,9 @@ pub struct StartParams {
     /// Continue the session whose latest snapshot the shared store holds under this id
     /// (`Accepted::resume_id`); the front end fetches its token.
     pub resume_id: Option<String>,
+    /// Whether the user agrees to the session being recorded (`--record-dir`): Some(false)
+    /// opts out; with `--record-consent-required` only Some(true) is recorded.
+    pub record: Option<bool>,
 }
 
 impl StartParams {

@@ -104,6 +104,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     track_imu_headings: start.track_imu_headings,
                     resume_token: (!start.resume_token.is_empty()).then_some(start.resume_token),
                     resume_id: (!start.resume_id.is_empty()).then_some(start.resume_id),
+                    record: start.record,
                 },
                 start.fixed_betas,
                 DeviceFields {
@@ -325,6 +326,7 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
         track_imu_headings: p.track_imu_headings,
         resume_token: p.resume_token.clone().unwrap_or_default(),
         resume_id: p.resume_id.clone().unwrap_or_default(),
+        record: p.record,
     }
 }
 

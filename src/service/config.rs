@@ -218,6 +218,9 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_SNAPSHOT_INTERVAL_MS", default_value_t = 500.0)]
     pub snapshot_interval_ms: f64,
 
+    #[command(flatten)]
+    pub record: crate::service::recorder::RecordArgs,
+
     /// Log line format.
     #[arg(long, env = "HMDPOSER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,
@@ -245,6 +248,8 @@ pub struct Config {
     pub cors_origins: Vec<String>,
     /// Serve the avatar page at `/` (`--no-web-page`: not).
     pub web_page: bool,
+    /// `--record-dir` and its limits; None: sessions are not recorded.
+    pub record: Option<crate::service::recorder::RecordConfig>,
     pub drain_timeout: Duration,
     /// `--session-key-file` (read by `run`); None: a random key of this process.
     pub session_key_file: Option<PathBuf>,
@@ -434,6 +439,10 @@ impl ServeArgs {
             ws_ping: duration("ws-ping-s", self.ws_ping_s, 0.01)?,
             cors_origins: self.cors_origins.clone(),
             web_page: !self.no_web_page,
+            record: self
+                .record
+                .config()
+                .map_err(|(flag, message)| ConfigError::Invalid { flag, message })?,
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
             session_key_file: self.session_key_file.clone(),
             resume_ttl: duration("resume-ttl-s", self.resume_ttl_s, 1.0)?,

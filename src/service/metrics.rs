@@ -57,6 +57,13 @@ pub struct Metrics {
     pub snapshot_bytes: Counter,
     pub snapshot_write_seconds: Histogram,
     pub snapshots_skipped: Family<Reason, Counter>,
+    /// `--record-dir`: recordings being written, finished, their bytes, events the writer's
+    /// queue lost, and recordings deleted by the limits (by reason).
+    pub recordings_open: Gauge,
+    pub recordings_finished: Counter,
+    pub recording_bytes: Counter,
+    pub recording_events_dropped: Counter,
+    pub recordings_deleted: Family<Reason, Counter>,
     pub sessions_refused: Family<Reason, Counter>,
     pub sessions_closed: Family<Reason, Counter>,
     pub frames_received: Counter,
@@ -132,6 +139,11 @@ impl Metrics {
             snapshot_bytes: Counter::default(),
             snapshot_write_seconds: Histogram::new(latency_buckets()),
             snapshots_skipped: Family::default(),
+            recordings_open: Gauge::default(),
+            recordings_finished: Counter::default(),
+            recording_bytes: Counter::default(),
+            recording_events_dropped: Counter::default(),
+            recordings_deleted: Family::default(),
             connections_refused: Family::default(),
             worker_panics: Counter::default(),
             sessions_refused: Family::default(),
@@ -208,6 +220,32 @@ impl Metrics {
             "hmdposer_snapshots_skipped",
             "Session snapshots not written, by reason (store_unavailable, writer_busy)",
             m.snapshots_skipped.clone(),
+        );
+        registry.register(
+            "hmdposer_recordings_open",
+            "Session recordings being written (--record-dir)",
+            m.recordings_open.clone(),
+        );
+        registry.register(
+            "hmdposer_recordings_finished",
+            "Session recordings closed",
+            m.recordings_finished.clone(),
+        );
+        registry.register(
+            "hmdposer_recording_bytes",
+            "Bytes written to session recordings",
+            m.recording_bytes.clone(),
+        );
+        registry.register(
+            "hmdposer_recording_events_dropped",
+            "Recording events lost because the writer's queue was full (the recording is marked \
+             incomplete)",
+            m.recording_events_dropped.clone(),
+        );
+        registry.register(
+            "hmdposer_recordings_deleted",
+            "Finished recordings deleted by the limits, by reason (age, total_size)",
+            m.recordings_deleted.clone(),
         );
         registry.register(
             "hmdposer_worker_panics",

@@ -14,6 +14,7 @@ pub mod http;
 pub mod listener;
 pub mod metrics;
 pub mod rate;
+pub mod recorder;
 pub mod relay;
 pub mod reload;
 pub mod session_id;
@@ -375,6 +376,18 @@ pub async fn run_on(
             })
         }
     };
+    let recorder = match &config.record {
+        Some(record) => {
+            info!(dir = %record.dir.display(), consent_required = record.consent_required, "recording sessions");
+            Some(recorder::Recorder::spawn(
+                record.clone(),
+                Arc::clone(&model_info),
+                body.sha256(),
+                Arc::clone(&metrics),
+            )?)
+        }
+        None => None,
+    };
     let (store, mut store_task) = store::spawn(store::StoreParts {
         sealer,
         snapshots,
@@ -384,6 +397,7 @@ pub async fn run_on(
         body: Arc::new(body),
         metrics: Arc::clone(&metrics),
         readiness: Arc::clone(&readiness),
+        recorder,
     })?;
 
     let (stop, stopped) = watch::channel(false);

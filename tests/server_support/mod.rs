@@ -63,6 +63,7 @@ pub fn config(limits: Limits) -> Config {
         ws_ping: Duration::from_secs(10),
         cors_origins: vec![],
         web_page: true,
+        record: None,
         drain_timeout: Duration::from_secs(2),
         session_key_file: None,
         resume_ttl: Duration::from_secs(60),
@@ -225,6 +226,7 @@ pub fn start_params() -> StartParams {
         track_imu_headings: false,
         resume_token: None,
         resume_id: None,
+        record: None,
     }
 }
 

@@ -90,10 +90,13 @@ async function run(source) {
   });
   page.state = "open";
   hud.setState(`open: ${session.accepted?.session_id}`);
-  const stopSource = source.run((frame) => {
-    session.sendFrame(frame);
-    scene.setDevices(frame);
-  });
+  const stopSource = source.run(
+    (frame) => {
+      session.sendFrame(frame);
+      scene.setDevices(frame);
+    },
+    (how) => session.calibrate(how),
+  );
   current = { session, stop: stopSource, source: source.name };
   if (source instanceof XrSource) xrFrameSource = source;
   el("stop").disabled = false;

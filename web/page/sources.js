@@ -22,8 +22,9 @@ export class DemoSource {
 }
 
 /**
- * A recording: one frame object per line (as `hmdposer client --frames` reads them), or
- * `{"frame": ...}` lines; a `{"start": ...}` line sets the session's parameters.
+ * A recording: one frame object per line (as `hmdposer client --frames` reads them), or a
+ * server recording's session.jsonl (`--record-dir`): a `{"start": ...}` line with the
+ * session's parameters, then `{"frame": ...}` and `{"calibrate": ...}` lines.
  */
 export class ReplaySource {
   name = "replay";
@@ -31,8 +32,8 @@ export class ReplaySource {
   constructor(text, onDone) {
     /** @type {SessionStart} */
     this.start = { input_convention: "openxr" };
-    /** @type {Frame[]} */
-    this.frames = [];
+    /** Frames, and calibrations sent right after the frame before them. @type {Array<{frame: Frame} | {calibrate: import("../src/types.js").Calibrate}>} */
+    this.items = [];
     text.split("\n").forEach((line, i) => {
       if (!line.trim()) return;
       let value;
@@ -42,21 +43,34 @@ export class ReplaySource {
         throw new Error(`line ${i + 1} is not JSON: ${error}`);
       }
       if (value.start) this.start = value.start;
-      else this.frames.push(value.frame ?? value);
+      else if (value.calibrate) this.items.push({ calibrate: value.calibrate });
+      else this.items.push({ frame: value.frame ?? value });
     });
-    if (!this.frames.length) throw new Error("the recording holds no frames");
-    if (this.frames.some((f) => typeof f.time_s !== "number")) throw new Error("every frame needs a numeric time_s");
+    const frames = this.items.flatMap((item) => ("frame" in item ? [item.frame] : []));
+    if (!frames.length) throw new Error("the recording holds no frames");
+    if (frames.some((f) => typeof f.time_s !== "number")) throw new Error("every frame needs a numeric time_s");
+    this.firstTime = frames[0].time_s;
     this.onDone = onDone;
   }
-  /** Sends each frame when its time has come (the recording's own clock, from its first frame). @param {Send} send */
-  run(send) {
+  /**
+   * Sends each frame when its time has come (the recording's own clock, from its first
+   * frame), and each calibration after the frame before it.
+   * @param {Send} send
+   * @param {(how: import("../src/types.js").Calibrate) => void} [calibrate]
+   */
+  run(send, calibrate) {
     const t0 = performance.now();
-    const first = this.frames[0].time_s;
     let next = 0;
     const timer = setInterval(() => {
       const elapsed = (performance.now() - t0) / 1000;
-      while (next < this.frames.length && this.frames[next].time_s - first <= elapsed) send(this.frames[next++]);
-      if (next === this.frames.length) {
+      while (next < this.items.length) {
+        const item = this.items[next];
+        if ("calibrate" in item) calibrate?.(item.calibrate);
+        else if (item.frame.time_s - this.firstTime <= elapsed) send(item.frame);
+        else break;
+        next++;
+      }
+      if (next === this.items.length) {
         clearInterval(timer);
         this.onDone?.();
       }

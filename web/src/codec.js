@@ -149,6 +149,7 @@ function protoStart(s) {
     trackImuHeadings: s.track_imu_headings ?? false,
     resumeToken: s.resume_token ?? "",
     resumeId: s.resume_id ?? "",
+    record: s.record,
   };
 }
 

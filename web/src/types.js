@@ -51,6 +51,7 @@
  * @property {boolean} [track_imu_headings]
  * @property {string} [resume_token]
  * @property {string} [resume_id]
+ * @property {boolean} [record] on a recording server: false opts out, true consents
  *
  * @typedef {{standing: {}} | {t_pose: {}} | {offsets: {left_leg_imu?: number[], right_leg_imu?: number[], pelvis_imu?: number[]}}} Calibrate
  *

@@ -23,6 +23,7 @@ use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
 use crate::service::rate::{self, TokenBucket};
 use crate::service::worker::{Event, Job, JobDone, JobItem, WorkerPool};
+use crate::session::SessionError;
 
 use super::{
     Command, Health, Outlet, SessionId, StoreHandle, StoreParts, COMMAND_CAPACITY, STUCK_AFTER,
@@ -268,6 +269,10 @@ impl Store {
         if let Some(t) = &tenant {
             *self.tenant_sessions.entry(t.name.clone()).or_insert(0) += 1;
         }
+        let recording =
+            self.parts.recorder.as_ref().and_then(|recorder| {
+                recorder.open(id, &params, resumed_from.is_some(), tenant_name)
+            });
         let params_rate = params.expected_input_rate_hz;
         let now = Instant::now();
         let accepted = Outbound::Accepted(Accepted {
@@ -315,6 +320,7 @@ impl Store {
             resume_id,
             snapshot_frames: None,
             snapshot_wanted: false,
+            recording,
         };
         live.span.in_scope(|| match &resumed_from {
             None => info!(scenario = ?live.params.scenario, "session opened"),
@@ -369,6 +375,13 @@ impl Store {
         live.rate_limited = false;
         let scenario_known = live.session.scenario().is_some();
         let result = live.session.push(frame);
+        if let Some(recording) = &mut live.recording {
+            // A frame refused for the backlog never reached the session's state (nor would it
+            // reach replay's, which has none); an invalid one is refused by replay the same way.
+            if !matches!(result, Err(SessionError::Backlog { .. })) {
+                recording.frame(frame);
+            }
+        }
         live.frame_budget.spend(1.0, received);
         if let Ok(ready) = result {
             live.tick_budget.spend(ready as f64, received);
@@ -400,6 +413,9 @@ impl Store {
         let Some(live) = self.sessions.get_mut(&id) else {
             return;
         };
+        if let Some(recording) = &mut live.recording {
+            recording.calibrate(calibration);
+        }
         match live.session.calibrate(calibration, &self.parts.body) {
             Ok(calibrated) => {
                 let text = describe_calibration(&calibrated);
@@ -512,9 +528,12 @@ impl Store {
     /// Frees a session: the only place one leaves the store, so a session closed twice (a
     /// client gone while it is being reaped) is freed once.
     fn retire(&mut self, id: SessionId, why: Retire) {
-        let Some(live) = self.sessions.remove(&id) else {
+        let Some(mut live) = self.sessions.remove(&id) else {
             return;
         };
+        if let Some(recording) = live.recording.take() {
+            recording.close(why.reason());
+        }
         self.parts.readiness.sessions_changed(self.sessions.len());
         self.queued_ticks -= live.ready_at.len();
         if let Some(tenant) = &live.tenant {

@@ -221,6 +221,8 @@ pub struct StoreParts {
     pub body: Arc<BodyModel>,
     pub metrics: Arc<Metrics>,
     pub readiness: Arc<Readiness>,
+    /// `--record-dir`: the session recorder.
+    pub recorder: Option<crate::service::recorder::Recorder>,
 }
 
 mod actor;

@@ -10,6 +10,7 @@ use crate::protocol::error::ServiceError;
 use crate::protocol::{Outbound, StartParams};
 use crate::service::auth::Tenant;
 use crate::service::rate::TokenBucket;
+use crate::service::recorder::Recording;
 use crate::service::store::{Outlet, Undeliverable};
 use crate::session::Session;
 
@@ -51,6 +52,8 @@ pub(super) struct Live {
     pub(super) snapshot_frames: Option<u64>,
     /// An interval's snapshot found a model call holding the state: taken when it returns.
     pub(super) snapshot_wanted: bool,
+    /// `--record-dir`: what the session takes and how it is stepped, for replay.
+    pub(super) recording: Option<Recording>,
 }
 
 impl Live {

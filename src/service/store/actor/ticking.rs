@@ -168,6 +168,9 @@ impl Store {
             .session
             .put_state(item.state)
             .and_then(|()| live.session.apply(&item.metas, &output, &self.parts.body));
+        if let (Ok(_), Some(recording)) = (&applied, &mut live.recording) {
+            recording.chunk(item.metas.len());
+        }
         let poses = match applied {
             Ok(poses) => poses,
             Err(error) => {

@@ -374,6 +374,16 @@ export declare type SessionStart = Message<"hmdposer.v1.SessionStart"> & {
    * @generated from field: string resume_id = 13;
    */
   resumeId: string;
+
+  /**
+   * Whether the user agrees to this session being recorded on a server started with
+   * `--record-dir` (docs/api.md, "Recording"): false opts out; true is what a server started
+   * with `--record-consent-required` needs before it records; unset: the server's default
+   * (recorded unless consent is required). Resumed sessions are never recorded.
+   *
+   * @generated from field: optional bool record = 14;
+   */
+  record?: boolean | undefined;
 };
 
 /**
