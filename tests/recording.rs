@@ -125,6 +125,18 @@ async fn a_recorded_session_replays_bit_for_bit() {
     messages.extend(frames(all));
     let served = session(&server, start_params(), messages).await;
     server.stop().await;
+    // A stopped server has waited for its writer: the recording is closed on disk already.
+    let closed_at_stop = std::fs::read_dir(dir.path())
+        .unwrap()
+        .flatten()
+        .all(|entry| {
+            let text = std::fs::read_to_string(entry.path().join(META_FILE)).unwrap();
+            serde_json::from_str::<Meta>(&text)
+                .unwrap()
+                .ended_unix_ms
+                .is_some()
+        });
+    assert!(closed_at_stop);
 
     let [(path, meta)] = finished_recordings(dir.path(), 1).await.try_into().unwrap();
     assert!(meta.complete, "{meta:?}");

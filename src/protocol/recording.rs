@@ -38,7 +38,7 @@ pub struct Meta {
     pub gaps: u64,
     /// Stopped at --record-max-session-mb.
     pub truncated: bool,
-    /// Replayable bit for bit: closed, nothing lost, nothing cut.
+    /// Replayable bit for bit: its close recorded (any reason), nothing lost, nothing cut.
     pub complete: bool,
 }
 

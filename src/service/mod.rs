@@ -376,17 +376,18 @@ pub async fn run_on(
             })
         }
     };
-    let recorder = match &config.record {
+    let (recorder, recorder_thread) = match &config.record {
         Some(record) => {
             info!(dir = %record.dir.display(), consent_required = record.consent_required, "recording sessions");
-            Some(recorder::Recorder::spawn(
+            let (recorder, thread) = recorder::Recorder::spawn(
                 record.clone(),
                 Arc::clone(&model_info),
                 body.sha256(),
                 Arc::clone(&metrics),
-            )?)
+            )?;
+            (Some(recorder), Some(thread))
         }
-        None => None,
+        None => (None, None),
     };
     let (store, mut store_task) = store::spawn(store::StoreParts {
         sealer,
@@ -546,6 +547,10 @@ pub async fn run_on(
         finish(store_task, patience),
         admin_finished
     );
+    // The store (and with it every recording's sender) is gone: the writer closes them all.
+    if let Some(thread) = recorder_thread {
+        thread.finished(RECORDER_FLUSH).await;
+    }
     Ok(())
 }
 
@@ -560,6 +565,8 @@ impl Drop for AbortOnDrop {
 
 /// What the servers get to close their connections when the drain used all its time.
 const LAST_WORDS: std::time::Duration = std::time::Duration::from_millis(250);
+/// Longest a shutdown waits for the recorder to put its last recordings on disk.
+const RECORDER_FLUSH: std::time::Duration = std::time::Duration::from_secs(2);
 
 async fn finish<T>(mut task: tokio::task::JoinHandle<T>, deadline: tokio::time::Instant) {
     if tokio::time::timeout_at(deadline, &mut task).await.is_err() {

@@ -38,8 +38,9 @@ pub struct RecordArgs {
     )]
     pub record_consent_required: bool,
 
-    /// Largest recording of one session, in MiB; it stops there, marked truncated.
-    #[arg(long, env = "HMDPOSER_RECORD_MAX_SESSION_MB", default_value_t = 64.0)]
+    /// Largest recording of one session, in MiB; it stops there, marked truncated (a 90 Hz
+    /// session writes about 32 KB/s: 256 MiB is over two hours).
+    #[arg(long, env = "HMDPOSER_RECORD_MAX_SESSION_MB", default_value_t = 256.0)]
     pub record_max_session_mb: f64,
 
     /// Largest total of all recordings, in MiB: the oldest finished ones are deleted beyond it.
@@ -128,25 +129,27 @@ pub struct Recorder {
 }
 
 impl Recorder {
-    /// Creates the directory, sweeps it (age, total size) and starts the writer thread.
+    /// Creates the directory, sweeps it (age, total size) and starts the writer thread, which
+    /// ends once this handle and every recording are dropped.
     pub fn spawn(
         config: RecordConfig,
         model: Arc<ModelInfo>,
         body_sha256: String,
         metrics: Arc<Metrics>,
-    ) -> std::io::Result<Recorder> {
+    ) -> std::io::Result<(Recorder, WriterThread)> {
         std::fs::create_dir_all(&config.dir)?;
         let (tx, rx) = std::sync::mpsc::sync_channel(QUEUE_CAPACITY);
         let consent_required = config.consent_required;
         let writer = writer::Writer::new(config, model, body_sha256, Arc::clone(&metrics));
-        std::thread::Builder::new()
+        let thread = std::thread::Builder::new()
             .name("hmdposer-recorder".into())
             .spawn(move || writer.run(rx))?;
-        Ok(Recorder {
+        let recorder = Recorder {
             tx,
             consent_required,
             metrics,
-        })
+        };
+        Ok((recorder, WriterThread(thread)))
     }
 
     /// A recording for this session, if it is to be recorded: not a resumed one (its state
@@ -181,6 +184,21 @@ impl Recorder {
             metrics: Arc::clone(&self.metrics),
         };
         recording.send(event).then_some(recording)
+    }
+}
+
+/// The writer thread, for a shutdown to wait until the last recordings are on disk.
+pub struct WriterThread(std::thread::JoinHandle<()>);
+
+impl WriterThread {
+    /// Waits (at most `within`) for the thread to flush and close every recording; it does
+    /// once the store, which holds the senders, is gone.
+    pub async fn finished(self, within: Duration) {
+        let thread = self.0;
+        let joined = tokio::task::spawn_blocking(move || thread.join());
+        if tokio::time::timeout(within, joined).await.is_err() {
+            tracing::warn!("the recorder did not finish writing in time");
+        }
     }
 }
 
