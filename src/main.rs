@@ -215,12 +215,11 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
                 recording.meta.gaps, recording.meta.truncated, recording.meta.close_reason
             );
         }
-        let taken = recording.taken();
         let result = replay::replay_chunked(
             &mut worker,
             &body,
             recording.session_config(),
-            &taken,
+            &recording.messages,
             &recording.chunks,
         )?;
         let times: Vec<f64> = result.poses.iter().map(|p| p.time_s).collect();
@@ -229,7 +228,7 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
         eprintln!(
             "replayed session {} ({} messages, {} model calls) -> {} ticks -> {}",
             recording.meta.session_id,
-            taken.len(),
+            recording.messages.len(),
             recording.chunks.len(),
             poses.len(),
             args.out.display()

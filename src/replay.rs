@@ -107,19 +107,35 @@ pub fn replay_into(
             continue;
         }
         while session.pending_ticks() > 0 {
-            features.clear();
-            let metas = session.take_ticks(1, &mut features);
-            let step = worker.step(
-                1,
-                &mut [StepRequest {
-                    features: &features,
-                    state: session.state_mut(),
-                }],
-            )?;
-            out.poses.extend(session.apply(&metas, &step[0], body)?);
+            step_ticks(worker, body, session, 1, &mut features, &mut out)?;
         }
     }
     Ok(out)
+}
+
+/// Steps the session's oldest `ticks` pending ticks (fewer if fewer are pending) in one model
+/// call, as the server steps a chunk, and adds their poses to `out`.
+fn step_ticks(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    session: &mut Session,
+    ticks: usize,
+    features: &mut Vec<f32>,
+    out: &mut FrameReplay,
+) -> Result<(), ReplayError> {
+    let ticks = ticks.min(session.pending_ticks());
+    if ticks == 0 {
+        return Ok(());
+    }
+    features.clear();
+    let metas = session.take_ticks(ticks, features);
+    let request = StepRequest {
+        features,
+        state: session.state_mut(),
+    };
+    let step = worker.step(ticks, &mut [request])?;
+    out.poses.extend(session.apply(&metas, &step[0], body)?);
+    Ok(())
 }
 
 /// What a recorded session took, in order (a recording's messages as core values).
@@ -144,25 +160,10 @@ pub fn replay_chunked(
     let mut session = Session::new(config, worker.model().state_len());
     let mut out = FrameReplay::default();
     let mut features = Vec::with_capacity(FEATURE_LEN);
-    let mut step = |session: &mut Session, ticks: usize, out: &mut FrameReplay| {
-        let ticks = ticks.min(session.pending_ticks());
-        if ticks == 0 {
-            return Ok::<(), ReplayError>(());
-        }
-        features.clear();
-        let metas = session.take_ticks(ticks, &mut features);
-        let request = StepRequest {
-            features: &features,
-            state: session.state_mut(),
-        };
-        let output = worker.step(ticks, &mut [request])?;
-        out.poses.extend(session.apply(&metas, &output[0], body)?);
-        Ok(())
-    };
     let mut next = 0;
     for i in 0..=taken.len() {
         while let Some(&(_, ticks)) = chunks.get(next).filter(|(after, _)| *after == i) {
-            step(&mut session, ticks, &mut out)?;
+            step_ticks(worker, body, &mut session, ticks, &mut features, &mut out)?;
             next += 1;
         }
         match taken.get(i) {
@@ -182,7 +183,7 @@ pub fn replay_chunked(
         }
     }
     while session.pending_ticks() > 0 {
-        step(&mut session, 1, &mut out)?;
+        step_ticks(worker, body, &mut session, 1, &mut features, &mut out)?;
     }
     Ok(out)
 }

@@ -11,6 +11,7 @@ use hmdposer::client::transport::{self, Received};
 use hmdposer::model::Model;
 use hmdposer::protocol::recording::{self, Meta, MESSAGES_FILE, META_FILE};
 use hmdposer::protocol::{Encoding, Inbound, JsonPose, JsonServerMessage, StartParams};
+use hmdposer::replay::Taken;
 use hmdposer::service::recorder::RecordConfig;
 
 use crate::server_support::{
@@ -150,7 +151,7 @@ async fn a_recorded_session_replays_bit_for_bit() {
     assert!(recorded
         .messages
         .iter()
-        .any(|m| matches!(m, Inbound::Calibrate(Calibration::Standing))));
+        .any(|m| matches!(m, Taken::Calibrate(Calibration::Standing))));
     let first_line = std::fs::read_to_string(path.join(MESSAGES_FILE)).unwrap();
     let first_line = first_line.lines().next().unwrap();
     assert!(first_line.starts_with("{\"start\":") && !first_line.contains("resume"));
@@ -162,7 +163,7 @@ async fn a_recorded_session_replays_bit_for_bit() {
         &mut worker,
         &body,
         recorded.session_config(),
-        &recorded.taken(),
+        &recorded.messages,
         &recorded.chunks,
     )
     .unwrap();

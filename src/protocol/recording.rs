@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::{inbound_from_json, Inbound, ModelInfo, StartParams};
+use crate::replay::Taken;
 
 /// The recording format, named in every meta.json.
 pub const FORMAT: &str = "hmdposer-recording/1";
@@ -78,8 +79,8 @@ impl RecordedModel {
 pub struct Recording {
     pub meta: Meta,
     pub start: StartParams,
-    /// `Frame` and `Calibrate` messages, in the order the session took them.
-    pub messages: Vec<Inbound>,
+    /// The frames and calibrations, in the order the session took them.
+    pub messages: Vec<Taken>,
     /// `(after, ticks)` per model call, in order.
     pub chunks: Vec<(usize, usize)>,
 }
@@ -138,8 +139,9 @@ pub fn read(dir: &Path) -> Result<Recording, RecordingError> {
                     "start must come first, once".into(),
                 ));
             }
-            (message @ (Inbound::Frame(_) | Inbound::Calibrate(_)), Some(_)) => {
-                messages.push(message)
+            (Inbound::Frame(frame), Some(_)) => messages.push(Taken::Frame(frame)),
+            (Inbound::Calibrate(calibration), Some(_)) => {
+                messages.push(Taken::Calibrate(calibration))
             }
             (Inbound::End | Inbound::Checkpoint, _) => {
                 return Err(malformed(
@@ -169,19 +171,6 @@ pub fn read(dir: &Path) -> Result<Recording, RecordingError> {
 }
 
 impl Recording {
-    /// The messages as what the session took.
-    pub fn taken(&self) -> Vec<crate::replay::Taken> {
-        use crate::replay::Taken;
-        self.messages
-            .iter()
-            .filter_map(|message| match message {
-                Inbound::Frame(frame) => Some(Taken::Frame(frame.clone())),
-                Inbound::Calibrate(calibration) => Some(Taken::Calibrate(*calibration)),
-                _ => None,
-            })
-            .collect()
-    }
-
     /// The session as the server ran it, with every pose part computed (in the session's
     /// output convention) and no backlog bound (the server's dropped frames were not recorded).
     pub fn session_config(&self) -> crate::session::SessionConfig {
