@@ -12,6 +12,7 @@ use crate::features::Scenario;
 use crate::model::{open_model_and_body, ModelAndBody, OpenError, Runtime};
 use crate::names::Named;
 use crate::protocol::Encoding;
+use crate::rig::Rig;
 use crate::session::OutputPart;
 
 crate::value_enum_from_names!(
@@ -22,7 +23,8 @@ crate::value_enum_from_names!(
     Encoding,
     OutputPart,
     DeviceProfile,
-    ControllerPose
+    ControllerPose,
+    Rig
 );
 
 /// A flag value: one of `T`'s names, or a word standing for the default ("auto", "all"),

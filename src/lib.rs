@@ -17,7 +17,8 @@
 //!                                portable kernels, or bf16 on AMX) or
 //!                                tract (ONNX) runtime, batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
-//!   -> pose                      what a client receives
+//!   -> pose                      what a client receives: SMPL joints, and optionally an
+//!                                avatar rig's bones (`rig`: VRM, Unity humanoid)
 //! ```
 //!
 //! `names` gives every core enum its one name per variant. `replay` drives that same path
@@ -31,6 +32,7 @@
 //!            with TLS, API-key tenants, rate limits and connection bounds (docs/security.md);
 //!            the avatar page (web/, built and committed) embedded and served at `/`;
 //!            session recording (`--record-dir`, `protocol::recording`, replayed by `replay`)
+//!            and the VMC sender (`--vmc-target`: poses as OSC over UDP for avatar apps)
 //! client     the other end of the protocol: a command-line client that follows its session
 //!            across a `migrate`, and the relay client
 //! ```
@@ -58,6 +60,7 @@ pub mod pose;
 pub mod protocol;
 pub mod replay;
 pub mod resample;
+pub mod rig;
 pub mod rotation;
 pub mod service;
 pub mod session;

@@ -8,6 +8,7 @@ use serde::{Serialize, Serializer};
 use crate::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use crate::convention::Convention;
 use crate::kinematics::{forward_kinematics, Skeleton, POSE6D_LEN};
+use crate::rig::{Rig, RigPose};
 use crate::rotation::{canonical, quat_from_mat};
 
 /// What a client receives per tick.
@@ -28,6 +29,35 @@ pub struct Pose {
     pub betas: [f32; NUM_BETAS],
     /// The pelvis position (joint 0).
     pub root_position: [f32; 3],
+    /// The selected avatar rig's bone rotations (x, y, z, w), bone i for SMPL joint i: each
+    /// relative to its parent bone, the hips' in the rig's world (`rig::Rig::bone_rotations`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rig_quats: Option<[[f32; 4]; NUM_JOINTS]>,
+    /// The Unity humanoid rig, posed, when `PoseOptions::unity_rig` asked (for VMC senders;
+    /// never sent to the client itself).
+    #[serde(skip)]
+    pub unity_rig: Option<Box<RigPose>>,
+}
+
+/// How a pose is written besides SMPL's local rotations.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct PoseOptions {
+    /// The world of joints, root position and global rotations.
+    pub convention: Convention,
+    /// The avatar rig whose bone rotations `rig_quats` carries (SMPL: none).
+    pub rig: Rig,
+    /// Also pose the Unity humanoid rig for a VMC sender (`Pose::unity_rig`).
+    pub unity_rig: bool,
+}
+
+impl PoseOptions {
+    /// The world-frame parts in `convention`, no rig.
+    pub fn in_convention(convention: Convention) -> Self {
+        PoseOptions {
+            convention,
+            ..PoseOptions::default()
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -52,18 +82,20 @@ impl Pose {
         betas: &[f32],
         head_anchor: Option<DVec3>,
     ) -> Result<Pose, PoseError> {
-        Self::from_model_output_in(body, pose6d, betas, head_anchor, Convention::ZUp)
+        let options = PoseOptions::in_convention(Convention::ZUp);
+        Self::from_model_output_in(body, pose6d, betas, head_anchor, options)
     }
 
     /// `from_model_output` with the world-frame parts (joints, root position, global
     /// rotations) expressed in `convention`; local rotations and `pose6d` are relative to the
-    /// parent joint and need no conversion. `head_anchor` is in the model's world.
+    /// parent joint and need no conversion. `head_anchor` is in the model's world. A rig other
+    /// than SMPL adds its bone rotations, in its own world whatever the convention is.
     pub fn from_model_output_in(
         body: &BodyModel,
         pose6d: &[f32],
         betas: &[f32],
         head_anchor: Option<DVec3>,
-        convention: Convention,
+        options: PoseOptions,
     ) -> Result<Pose, PoseError> {
         let pose6d: &[f32; POSE6D_LEN] = fixed("pose6d", pose6d)?;
         let betas: &[f32; NUM_BETAS] = fixed("betas", betas)?;
@@ -71,12 +103,16 @@ impl Pose {
             finite("head_anchor", head.to_array())?;
         }
         let skeleton = forward_kinematics(body, pose6d, betas, head_anchor);
-        Ok(Self::from_skeleton_in(
-            &skeleton,
-            Some(*pose6d),
-            *betas,
-            convention,
-        ))
+        let mut pose = Self::from_skeleton_in(&skeleton, Some(*pose6d), *betas, options.convention);
+        if options.rig != Rig::Smpl || options.unity_rig {
+            let rest = body.rest_joints(betas);
+            let bones = options.rig.bone_rotations(&skeleton, &rest);
+            pose.rig_quats = bones.map(|b| b.map(|q| q.as_quat().to_array()));
+            if options.unity_rig {
+                pose.unity_rig = Rig::UnityHumanoid.pose(&skeleton, &rest).map(Box::new);
+            }
+        }
+        Ok(pose)
     }
 
     /// Packs an already posed skeleton with its world-frame parts in `convention`, converting
@@ -99,6 +135,8 @@ impl Pose {
             joints: skeleton.joints.map(position),
             betas,
             root_position: position(skeleton.root_position()),
+            rig_quats: None,
+            unity_rig: None,
         }
     }
 }
@@ -141,6 +179,10 @@ fn serialize_pose6d<S: Serializer>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn in_convention(convention: Convention) -> PoseOptions {
+        PoseOptions::in_convention(convention)
+    }
     use crate::body::SMPL_PARENTS;
     use crate::rotation::IDENTITY_6D;
 
@@ -198,8 +240,14 @@ mod tests {
         let betas = [0.0; NUM_BETAS];
         let model = Pose::from_model_output(&body(), &pose6d, &betas, head).unwrap();
         for convention in [Convention::OpenXr, Convention::Unity] {
-            let pose =
-                Pose::from_model_output_in(&body(), &pose6d, &betas, head, convention).unwrap();
+            let pose = Pose::from_model_output_in(
+                &body(),
+                &pose6d,
+                &betas,
+                head,
+                in_convention(convention),
+            )
+            .unwrap();
             assert_eq!(pose.local_quats, model.local_quats);
             assert_eq!(pose.pose6d, model.pose6d);
             for (j, m) in pose.joints.iter().zip(&model.joints) {
@@ -220,7 +268,13 @@ mod tests {
             assert!(got[3] >= 0.0);
             assert!((glam::DQuat::from_array(got).dot(expected) - 1.0).abs() < 1e-6);
         }
-        let zup = Pose::from_model_output_in(&body(), &pose6d, &betas, head, Convention::ZUp);
+        let zup = Pose::from_model_output_in(
+            &body(),
+            &pose6d,
+            &betas,
+            head,
+            in_convention(Convention::ZUp),
+        );
         assert_eq!(zup.unwrap(), model);
     }
 

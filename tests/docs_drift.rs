@@ -19,6 +19,7 @@ use hmdposer::protocol::{
     close_code, error_code_name, JsonAccepted, JsonDeviceOffset, JsonDeviceOffsets, JsonNotice,
     JsonOutput, JsonPose, JsonStart, ModelInfo, NoticeKind, Timings,
 };
+use hmdposer::rig::Rig;
 use serde_json::Value;
 
 fn schema() -> Value {
@@ -44,7 +45,7 @@ fn names<T: Named>() -> Vec<String> {
 #[test]
 fn schema_enums_are_the_code_names() {
     let schema = schema();
-    let cases: [(&str, Vec<String>); 12] = [
+    let cases: [(&str, Vec<String>); 13] = [
         (
             "/$defs/SessionStart/properties/device_profile/enum",
             names::<DeviceProfile>(),
@@ -87,6 +88,7 @@ fn schema_enums_are_the_code_names() {
             names::<Scenario>(),
         ),
         ("/$defs/Notice/properties/kind/enum", names::<NoticeKind>()),
+        ("/$defs/OutputSelection/properties/rig/enum", names::<Rig>()),
     ];
     for (pointer, expected) in cases {
         assert_eq!(enum_at(&schema, pointer), expected, "{pointer}");
@@ -138,6 +140,8 @@ fn schema_objects_have_the_fields_the_server_writes() {
         acceleration_input: Some("world-linear".into()),
         output: JsonOutput {
             convention: Some("zup".into()),
+            rig: Some("vrm".into()),
+            vmc_target: Some("studio".into()),
             ..JsonOutput::default()
         },
         fixed_betas: vec![0.0; 16],
@@ -179,6 +183,7 @@ fn schema_objects_have_the_fields_the_server_writes() {
         global_quats: Some(vec![]),
         joints: Some(vec![]),
         betas: Some(vec![]),
+        rig_quats: Some(vec![]),
         timings: Timings::default(),
     };
     let pose = serde_json::to_value(&pose).unwrap();

@@ -44,6 +44,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
         metrics: Arc::clone(&metrics),
         readiness: Arc::new(Readiness::new(1, hmdposer::service::SessionWater::NEVER)),
         recorder: None,
+        vmc: None,
     })
     .expect("store starts");
     (handle, metrics)

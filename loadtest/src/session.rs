@@ -69,6 +69,7 @@ impl SessionPlan {
             resume_token: None,
             resume_id: None,
             record: None,
+            vmc_target: None,
         }
     }
 

@@ -18,6 +18,7 @@ use crate::device_profile::{ControllerPose, DeviceProfile, DeviceSetup};
 use crate::features::Scenario;
 use crate::frame::Frame;
 use crate::protocol::{self, Encoding, Inbound, JsonServerMessage, StartParams};
+use crate::rig::Rig;
 use crate::session::{OutputPart, OutputSelection};
 use transport::Received;
 
@@ -77,6 +78,16 @@ pub struct ClientArgs {
     /// Optional pose parts to request, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "joints")]
     pub include: Vec<OutputPart>,
+
+    /// Also request an avatar rig's bone rotations (`rig_quats`); a rig fixes the output
+    /// convention to its world (vrm: openxr, unity-humanoid: unity).
+    #[arg(long, value_enum, default_value = "smpl")]
+    pub rig: Rig,
+
+    /// Have the server also send the poses as VMC to its target of this name (one of its
+    /// `--vmc-target`s).
+    #[arg(long)]
+    pub vmc_target: Option<String>,
 
     /// What the head and hand poses are (docs/devices.md): the SMPL joints, or a headset's view
     /// and controller poses.
@@ -159,6 +170,7 @@ impl ClientArgs {
     fn start_params(&self) -> Result<StartParams, ClientError> {
         let mut output = OutputSelection {
             convention: self.output_convention,
+            rig: self.rig,
             ..OutputSelection::default()
         };
         for &part in &self.include {
@@ -178,6 +190,7 @@ impl ClientArgs {
             resume_token: None,
             resume_id: None,
             record: None,
+            vmc_target: self.vmc_target.clone(),
         })
     }
 

@@ -163,6 +163,10 @@ pub struct JsonOutput {
     pub global_rotations: bool,
     pub joint_positions: bool,
     pub betas: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rig: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vmc_target: Option<String>,
 }
 
 /// A named value of a start message, or `invalid_start` naming the field and the choices.
@@ -183,6 +187,8 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
         global_rotations: s.output.global_rotations,
         joint_positions: s.output.joint_positions,
         betas: s.output.betas,
+        rig: named(s.output.rig.as_deref(), "start.output.rig")?.unwrap_or_default(),
+        vmc: false,
     };
     validate_start(
         StartParams {
@@ -198,6 +204,7 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
             resume_token: (!s.resume_token.is_empty()).then_some(s.resume_token),
             resume_id: (!s.resume_id.is_empty()).then_some(s.resume_id),
             record: s.record,
+            vmc_target: s.output.vmc_target.filter(|name| !name.is_empty()),
         },
         s.fixed_betas,
         DeviceFields {
@@ -220,6 +227,8 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
             global_rotations: p.output.global_rotations,
             joint_positions: p.output.joint_positions,
             betas: p.output.betas,
+            rig: (p.output.rig != Rig::Smpl).then(|| p.output.rig.name().to_owned()),
+            vmc_target: p.vmc_target.clone(),
         },
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
@@ -309,6 +318,9 @@ pub struct JsonPose {
     pub joints: Option<Vec<[f32; 3]>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub betas: Option<Vec<f32>>,
+    /// The selected rig's bones (`ModelInfo.rigs`), x, y, z, w each.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rig_quats: Option<Vec<[f32; 4]>>,
     pub timings: Timings,
 }
 
@@ -351,6 +363,7 @@ pub fn pose_to_json(p: &PoseMessage) -> JsonPose {
         global_quats: parts.global_rotations.then(|| pose.global_quats.to_vec()),
         joints: parts.joint_positions.then(|| pose.joints.to_vec()),
         betas: parts.betas.then(|| pose.betas.to_vec()),
+        rig_quats: pose.rig_quats.map(|q| q.to_vec()),
         timings: p.timings,
     }
 }
@@ -432,6 +445,38 @@ mod tests {
             inbound_from_json(r#"{"end": {}}"#),
             Ok(Inbound::End)
         ));
+    }
+
+    #[test]
+    fn a_rig_fixes_the_output_convention_to_its_world() {
+        let start =
+            |output: &str| inbound_from_json(&format!(r#"{{"start": {{"output": {output}}}}}"#));
+        let Ok(Inbound::Start(vrm)) = start(r#"{"rig": "vrm"}"#) else {
+            panic!("vrm start does not decode");
+        };
+        assert_eq!(vrm.output.rig, Rig::Vrm);
+        assert_eq!(vrm.output.convention, Some(Convention::OpenXr));
+        let unity = r#"{"rig": "unity-humanoid", "convention": "unity"}"#;
+        let Ok(Inbound::Start(unity)) = start(unity) else {
+            panic!("unity start does not decode");
+        };
+        assert_eq!(unity.output.convention, Some(Convention::Unity));
+        let clash = r#"{"start": {"output": {"rig": "vrm", "convention": "zup"}}}"#;
+        assert_eq!(field_of(clash).as_deref(), Some("start.output.convention"));
+        let error = inbound_from_json(clash).unwrap_err().to_string();
+        assert!(
+            error.contains("rig vrm is posed in the openxr world"),
+            "{error}"
+        );
+        let unknown = r#"{"start": {"output": {"rig": "mixamo"}}}"#;
+        assert_eq!(field_of(unknown).as_deref(), Some("start.output.rig"));
+        // The JSON mirror round-trips the rig (and leaves it out for SMPL).
+        let back = start_to_json(&vrm);
+        assert_eq!(back.output.rig.as_deref(), Some("vrm"));
+        let Ok(Inbound::Start(plain)) = start("{}") else {
+            panic!("plain start does not decode");
+        };
+        assert_eq!(start_to_json(&plain).output.rig, None);
     }
 
     #[test]
@@ -522,6 +567,7 @@ mod tests {
             resume_token: Some("dG9rZW4".into()),
             resume_id: Some("0123456789abcdef0123456789abcdef".into()),
             record: Some(false),
+            vmc_target: None,
         };
         let text =
             serde_json::to_string(&JsonClientMessage::Start(start_to_json(&params))).unwrap();

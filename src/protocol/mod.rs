@@ -31,10 +31,23 @@ use crate::device_profile::{ControllerPose, DeviceOffsets, DeviceProfile, Device
 use crate::features::Scenario;
 use crate::frame::{Frame, InputSettings};
 use crate::model::Model;
+use crate::rig::Rig;
 use crate::session::{OutputSelection, PoseOut, ScenarioChoice, SessionConfig};
 
 /// Longest `client_session_id`; it is logged, so it is also limited to a safe alphabet.
 pub const MAX_CLIENT_SESSION_ID_BYTES: usize = 64;
+
+/// Longest VMC target name (`start.output.vmc_target`, `--vmc-target NAME=...`).
+pub const MAX_VMC_TARGET_NAME_BYTES: usize = 32;
+
+/// Whether `name` can name a VMC target: 1 to 32 of A-Z a-z 0-9 _ -. No dots or colons, so
+/// that no address or host name ever passes for one.
+pub fn is_vmc_target_name(name: &str) -> bool {
+    (1..=MAX_VMC_TARGET_NAME_BYTES).contains(&name.len())
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+}
 
 fn client_session_id_byte(b: u8) -> bool {
     b.is_ascii_alphanumeric() || matches!(b, b'.' | b'_' | b':' | b'@' | b'-')
@@ -69,6 +82,9 @@ pub struct StartParams {
     /// Whether the user agrees to the session being recorded (`--record-dir`): Some(false)
     /// opts out; with `--record-consent-required` only Some(true) is recorded.
     pub record: Option<bool>,
+    /// Also send the poses as VMC over OSC to this operator-configured target
+    /// (`--vmc-target NAME=HOST:PORT`): a name, never an address.
+    pub vmc_target: Option<String>,
 }
 
 impl StartParams {
@@ -85,7 +101,10 @@ impl StartParams {
                 ..InputSettings::default()
             },
             devices: self.devices,
-            output: self.output,
+            output: OutputSelection {
+                vmc: self.vmc_target.is_some(),
+                ..self.output
+            },
             fixed_betas: self.fixed_betas,
             max_pending_ticks,
             track_imu_headings: self.track_imu_headings,
@@ -208,6 +227,34 @@ pub struct ModelInfo {
     /// A native `Kernel` name (what runs on this CPU); empty, and absent in JSON, for tract.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub kernel: String,
+    /// The avatar rigs besides SMPL that `start.output.rig` accepts.
+    #[serde(default)]
+    pub rigs: Vec<RigInfo>,
+}
+
+/// One avatar rig as clients see it: its name, its world's convention, its bones in
+/// `rig_quats` order (bone i for SMPL joint i). Strings, so a client reads a newer server's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RigInfo {
+    pub name: String,
+    pub convention: String,
+    pub bones: Vec<String>,
+}
+
+impl RigInfo {
+    /// Every rig with bones, from `rig::Rig`'s tables.
+    pub fn all() -> Vec<RigInfo> {
+        Rig::ALL
+            .iter()
+            .filter_map(|&rig| {
+                Some(RigInfo {
+                    name: rig.name().to_owned(),
+                    convention: rig.convention()?.name().to_owned(),
+                    bones: rig.bones()?.iter().map(|b| b.to_string()).collect(),
+                })
+            })
+            .collect()
+    }
 }
 
 impl ModelInfo {
@@ -246,6 +293,7 @@ impl ModelInfo {
             kernel: model
                 .native_kernel()
                 .map_or(String::new(), |k| k.name().to_owned()),
+            rigs: RigInfo::all(),
         }
     }
 }
@@ -297,6 +345,37 @@ fn validate_start(
         };
         ServiceError::invalid_start(field, e.to_string())
     })?;
+    if let Some(world) = params.output.rig.convention() {
+        match params.output.convention {
+            None => params.output.convention = Some(world),
+            Some(asked) if asked == world => {}
+            Some(asked) => {
+                return Err(ServiceError::invalid_start(
+                    "start.output.convention",
+                    format!(
+                        "rig {} is posed in the {world} world; leave output.convention unset \
+                         or set it to {world}, not {asked}",
+                        params.output.rig
+                    ),
+                ))
+            }
+        }
+    }
+    if let Some(name) = params
+        .vmc_target
+        .as_deref()
+        .filter(|n| !is_vmc_target_name(n))
+    {
+        return Err(ServiceError::invalid_start(
+            "start.output.vmc_target",
+            format!(
+                "a VMC target is the name of one the server's operator configured \
+                 (--vmc-target NAME=HOST:PORT; 1 to {MAX_VMC_TARGET_NAME_BYTES} of A-Z a-z 0-9 _ -), \
+                 never an address; got {:?}",
+                name.chars().take(MAX_VMC_TARGET_NAME_BYTES + 8).collect::<String>()
+            ),
+        ));
+    }
     if let Some(id) = &params.resume_id {
         if !snapshot::is_resume_id(id) {
             return Err(ServiceError::invalid_start(

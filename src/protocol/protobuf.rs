@@ -52,6 +52,26 @@ pub fn convention_to_proto(convention: Option<Convention>) -> pb::Convention {
     }
 }
 
+fn rig_from_proto(value: i32) -> Result<Rig, ServiceError> {
+    match pb::Rig::try_from(value) {
+        Ok(pb::Rig::Unspecified | pb::Rig::Smpl) => Ok(Rig::Smpl),
+        Ok(pb::Rig::Vrm) => Ok(Rig::Vrm),
+        Ok(pb::Rig::UnityHumanoid) => Ok(Rig::UnityHumanoid),
+        Err(_) => Err(ServiceError::invalid_start(
+            "start.output.rig",
+            format!("unknown rig {value}"),
+        )),
+    }
+}
+
+fn rig_to_proto(rig: Rig) -> pb::Rig {
+    match rig {
+        Rig::Smpl => pb::Rig::Smpl,
+        Rig::Vrm => pb::Rig::Vrm,
+        Rig::UnityHumanoid => pb::Rig::UnityHumanoid,
+    }
+}
+
 fn acceleration_from_proto(value: i32) -> Result<AccelerationInput, ServiceError> {
     match pb::AccelerationInput::try_from(value) {
         Ok(pb::AccelerationInput::Unspecified | pb::AccelerationInput::SpecificForce) => {
@@ -80,12 +100,15 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
         )),
         Some(pb::client_message::Message::Start(start)) => {
             let output = start.output.unwrap_or_default();
+            let vmc_target = output.vmc_target;
             let output = OutputSelection {
                 convention: convention_from_proto(output.convention, "start.output.convention")?,
                 pose6d: output.pose6d,
                 global_rotations: output.global_rotations,
                 joint_positions: output.joint_positions,
                 betas: output.betas,
+                rig: rig_from_proto(output.rig)?,
+                vmc: false,
             };
             validate_start(
                 StartParams {
@@ -105,6 +128,7 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                     resume_token: (!start.resume_token.is_empty()).then_some(start.resume_token),
                     resume_id: (!start.resume_id.is_empty()).then_some(start.resume_id),
                     record: start.record,
+                    vmc_target: (!vmc_target.is_empty()).then_some(vmc_target),
                 },
                 start.fixed_betas,
                 DeviceFields {
@@ -316,6 +340,8 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
             global_rotations: p.output.global_rotations,
             joint_positions: p.output.joint_positions,
             betas: p.output.betas,
+            rig: rig_to_proto(p.output.rig) as i32,
+            vmc_target: p.vmc_target.clone().unwrap_or_default(),
         }),
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
@@ -354,6 +380,15 @@ pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
         device_profiles: m.device_profiles.clone(),
         auth: m.auth.clone(),
         kernel: m.kernel.clone(),
+        rigs: m
+            .rigs
+            .iter()
+            .map(|r| pb::RigInfo {
+                name: r.name.clone(),
+                convention: r.convention.clone(),
+                bones: r.bones.clone(),
+            })
+            .collect(),
     }
 }
 
@@ -395,6 +430,7 @@ pub fn pose_to_proto(p: &PoseMessage) -> pb::PoseUpdate {
         } else {
             Vec::new()
         },
+        rig_quats: pose.rig_quats.as_ref().map(|q| flat(q)).unwrap_or_default(),
         timings: Some(pb::Timings {
             queue_us: p.timings.queue_us,
             inference_us: p.timings.inference_us,
@@ -539,6 +575,7 @@ pub fn pose_json_from_proto(p: pb::PoseUpdate) -> JsonPose {
         global_quats: non_empty(&rows(&p.global_quats)),
         joints: non_empty(&rows(&p.joints)),
         betas: non_empty(&p.betas),
+        rig_quats: non_empty(&rows(&p.rig_quats)),
         timings: p
             .timings
             .map(|t| Timings {
@@ -579,6 +616,15 @@ pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
         device_profiles: m.device_profiles,
         auth: m.auth,
         kernel: m.kernel,
+        rigs: m
+            .rigs
+            .into_iter()
+            .map(|r| RigInfo {
+                name: r.name,
+                convention: r.convention,
+                bones: r.bones,
+            })
+            .collect(),
     }
 }
 

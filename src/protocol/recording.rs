@@ -175,13 +175,10 @@ impl Recording {
     /// output convention) and no backlog bound (the server's dropped frames were not recorded).
     pub fn session_config(&self) -> crate::session::SessionConfig {
         let mut config = self.start.session_config(usize::MAX);
-        let convention = config.output.convention;
         config.output = crate::session::OutputSelection {
-            convention,
-            pose6d: true,
-            global_rotations: true,
-            joint_positions: true,
-            betas: true,
+            convention: config.output.convention,
+            rig: config.output.rig,
+            ..crate::session::OutputSelection::everything_in_model_world()
         };
         config
     }

@@ -221,6 +221,16 @@ pub struct ServeArgs {
     #[command(flatten)]
     pub record: crate::service::recorder::RecordArgs,
 
+    /// A VMC receiver (VSeeFace, VMC-compatible apps) sessions may send their poses to, as
+    /// NAME=HOST:PORT; repeatable. A session names it in `start.output.vmc_target`; clients
+    /// never give addresses. docs/avatar-outputs.md.
+    #[arg(
+        long = "vmc-target",
+        env = "HMDPOSER_VMC_TARGETS",
+        value_delimiter = ','
+    )]
+    pub vmc_targets: Vec<String>,
+
     /// Log line format.
     #[arg(long, env = "HMDPOSER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,
@@ -250,6 +260,8 @@ pub struct Config {
     pub web_page: bool,
     /// `--record-dir` and its limits; None: sessions are not recorded.
     pub record: Option<crate::service::recorder::RecordConfig>,
+    /// `--vmc-target`s, resolved.
+    pub vmc_targets: crate::service::vmc::Targets,
     pub drain_timeout: Duration,
     /// `--session-key-file` (read by `run`); None: a random key of this process.
     pub session_key_file: Option<PathBuf>,
@@ -443,6 +455,12 @@ impl ServeArgs {
                 .record
                 .config()
                 .map_err(|(flag, message)| ConfigError::Invalid { flag, message })?,
+            vmc_targets: crate::service::vmc::parse_targets(&self.vmc_targets).map_err(
+                |message| ConfigError::Invalid {
+                    flag: "vmc-target",
+                    message,
+                },
+            )?,
             drain_timeout: duration("drain-timeout-s", self.drain_timeout_s, 0.0)?,
             session_key_file: self.session_key_file.clone(),
             resume_ttl: duration("resume-ttl-s", self.resume_ttl_s, 1.0)?,

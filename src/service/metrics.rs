@@ -64,6 +64,10 @@ pub struct Metrics {
     pub recording_bytes: Counter,
     pub recording_events_dropped: Counter,
     pub recordings_deleted: Family<Reason, Counter>,
+    /// `--vmc-target`: datagrams sent, frames the sender's queue dropped, failed sends.
+    pub vmc_datagrams_sent: Counter,
+    pub vmc_frames_dropped: Counter,
+    pub vmc_send_errors: Counter,
     pub sessions_refused: Family<Reason, Counter>,
     pub sessions_closed: Family<Reason, Counter>,
     pub frames_received: Counter,
@@ -144,6 +148,9 @@ impl Metrics {
             recording_bytes: Counter::default(),
             recording_events_dropped: Counter::default(),
             recordings_deleted: Family::default(),
+            vmc_datagrams_sent: Counter::default(),
+            vmc_frames_dropped: Counter::default(),
+            vmc_send_errors: Counter::default(),
             connections_refused: Family::default(),
             worker_panics: Counter::default(),
             sessions_refused: Family::default(),
@@ -241,6 +248,21 @@ impl Metrics {
             "Recording events lost because the writer's queue was full (the recording is marked \
              incomplete)",
             m.recording_events_dropped.clone(),
+        );
+        registry.register(
+            "hmdposer_vmc_datagrams_sent",
+            "VMC (OSC over UDP) datagrams sent to --vmc-target receivers",
+            m.vmc_datagrams_sent.clone(),
+        );
+        registry.register(
+            "hmdposer_vmc_frames_dropped",
+            "VMC frames dropped because the sender's queue was full",
+            m.vmc_frames_dropped.clone(),
+        );
+        registry.register(
+            "hmdposer_vmc_send_errors",
+            "VMC datagrams the operating system refused to send",
+            m.vmc_send_errors.clone(),
         );
         registry.register(
             "hmdposer_recordings_deleted",

@@ -21,6 +21,7 @@ pub mod session_id;
 pub mod snapshots;
 pub mod store;
 pub mod tls;
+pub mod vmc;
 pub mod web;
 pub mod worker;
 pub mod ws;
@@ -389,6 +390,14 @@ pub async fn run_on(
         }
         None => (None, None),
     };
+    let vmc = match config.vmc_targets.is_empty() {
+        true => None,
+        false => {
+            info!(targets = ?config.vmc_targets, "VMC targets");
+            let targets = config.vmc_targets.clone();
+            Some(vmc::Vmc::spawn(targets, Arc::clone(&metrics)).await?)
+        }
+    };
     let (store, mut store_task) = store::spawn(store::StoreParts {
         sealer,
         snapshots,
@@ -399,6 +408,7 @@ pub async fn run_on(
         metrics: Arc::clone(&metrics),
         readiness: Arc::clone(&readiness),
         recorder,
+        vmc,
     })?;
 
     let (stop, stopped) = watch::channel(false);

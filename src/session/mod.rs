@@ -14,8 +14,9 @@ use crate::features::{FeatureBuilder, Scenario, FEATURE_LEN};
 use crate::frame::{self, Device, Frame, FrameError, InputSettings, ValidFrame};
 use crate::model::{LstmState, StepOutput};
 use crate::mounts::MountOffsets;
-use crate::pose::{Pose, PoseError};
+use crate::pose::{Pose, PoseError, PoseOptions};
 use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
+use crate::rig::Rig;
 
 mod state;
 pub use state::SessionState;
@@ -49,6 +50,10 @@ pub struct OutputSelection {
     pub global_rotations: bool,
     pub joint_positions: bool,
     pub betas: bool,
+    /// Avatar bone rotations to add; a rig other than SMPL fixes `convention` to its world.
+    pub rig: Rig,
+    /// Pose the Unity humanoid rig too, for the session's VMC sender (`Pose::unity_rig`).
+    pub vmc: bool,
 }
 
 crate::named_enum! {
@@ -80,6 +85,8 @@ impl OutputSelection {
             global_rotations: true,
             joint_positions: true,
             betas: true,
+            rig: Rig::Smpl,
+            vmc: false,
         }
     }
 }
@@ -456,7 +463,11 @@ impl Session {
                 betas: out.betas.len(),
             });
         }
-        let convention = (self.config.output.convention).unwrap_or(self.config.input.convention);
+        let options = PoseOptions {
+            convention: (self.config.output.convention).unwrap_or(self.config.input.convention),
+            rig: self.config.output.rig,
+            unity_rig: self.config.output.vmc,
+        };
         metas
             .iter()
             .enumerate()
@@ -471,7 +482,7 @@ impl Session {
                     pose6d,
                     &self.betas,
                     Some(meta.head_position),
-                    convention,
+                    options,
                 )?;
                 Ok(PoseOut {
                     tick: meta.index,

@@ -64,6 +64,7 @@ pub fn config(limits: Limits) -> Config {
         cors_origins: vec![],
         web_page: true,
         record: None,
+        vmc_targets: Default::default(),
         drain_timeout: Duration::from_secs(2),
         session_key_file: None,
         resume_ttl: Duration::from_secs(60),
@@ -227,6 +228,7 @@ pub fn start_params() -> StartParams {
         resume_token: None,
         resume_id: None,
         record: None,
+        vmc_target: None,
     }
 }
 
@@ -358,6 +360,12 @@ pub fn assert_matches_replay(server: &[JsonPose], replay: &[PoseOut]) {
             &s.betas.clone().unwrap_or_default(),
             &r.pose.betas,
             "betas",
+            r.tick,
+        );
+        close(
+            &flat(&s.rig_quats.clone().unwrap_or_default()),
+            &r.pose.rig_quats.map(|q| flat(&q)).unwrap_or_default(),
+            "rig_quats",
             r.tick,
         );
     }

@@ -9,6 +9,7 @@ import {
   Convention,
   ErrorCode,
   NoticeKind,
+  Rig,
   Scenario,
   ServerMessageSchema,
 } from "./gen/hmdposer/v1/pose_tracker_pb.js";
@@ -34,6 +35,12 @@ const CONVENTIONS = [
   ["openxr", Convention.OPENXR],
   ["unity", Convention.UNITY],
   ["zup", Convention.Z_UP],
+];
+/** @type {Array<[string, number]>} */
+const RIGS = [
+  ["smpl", Rig.SMPL],
+  ["vrm", Rig.VRM],
+  ["unity-humanoid", Rig.UNITY_HUMANOID],
 ];
 /** @type {Array<[string, number]>} */
 const ACCELERATIONS = [
@@ -135,6 +142,8 @@ function protoStart(s) {
       globalRotations: out.global_rotations ?? false,
       jointPositions: out.joint_positions ?? false,
       betas: out.betas ?? false,
+      rig: toEnum(RIGS, out.rig, "rig"),
+      vmcTarget: out.vmc_target ?? "",
     },
     fixedBetas: s.fixed_betas ?? [],
     clientSessionId: s.client_session_id ?? "",
@@ -220,6 +229,7 @@ function jsonModel(m) {
     device_profiles: m.deviceProfiles,
     auth: m.auth,
     ...(m.kernel ? { kernel: m.kernel } : {}),
+    rigs: m.rigs.map((/** @type {any} */ r) => ({ name: r.name, convention: r.convention, bones: r.bones })),
   };
 }
 
@@ -242,6 +252,7 @@ function jsonPose(p) {
   if (p.globalQuats.length) pose.global_quats = rows(p.globalQuats, 4);
   if (p.joints.length) pose.joints = rows(p.joints, 3);
   if (p.betas.length) pose.betas = p.betas;
+  if (p.rigQuats.length) pose.rig_quats = rows(p.rigQuats, 4);
   return pose;
 }
 

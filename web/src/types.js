@@ -32,6 +32,8 @@
  * @property {boolean} [global_rotations]
  * @property {boolean} [joint_positions]
  * @property {boolean} [betas]
+ * @property {"smpl" | "vrm" | "unity-humanoid"} [rig] also send that avatar rig's bones (`rig_quats`)
+ * @property {string} [vmc_target] the name of one of the server's `--vmc-target`s
  *
  * @typedef {object} DeviceOffset
  * @property {Vec3 | number[]} position
@@ -77,6 +79,12 @@
  * @property {string[]} device_profiles
  * @property {string} auth
  * @property {string} [kernel]
+ * @property {RigInfo[]} rigs
+ *
+ * @typedef {object} RigInfo
+ * @property {"vrm" | "unity-humanoid"} name
+ * @property {"openxr" | "unity"} convention the world of the rig's hips and of every position
+ * @property {string[]} bones 22 names: bone i stands for SMPL joint i
  *
  * @typedef {object} SessionAccepted
  * @property {string} session_id
@@ -103,6 +111,7 @@
  * @property {number[][]} [global_quats]
  * @property {number[][]} [joints] 22 x [x, y, z] metres
  * @property {number[]} [betas]
+ * @property {number[][]} [rig_quats] 22 x [x, y, z, w]: the selected rig's bones (`ModelInfo.rigs`)
  * @property {Timings} timings
  *
  * @typedef {"invalid_frame" | "invalid_message" | "invalid_start" | "resource_exhausted" | "internal" | "slow_consumer" | "rate_limited" | "timeout" | "permission_denied" | "resume_refused"} ErrorCode

@@ -22,6 +22,7 @@ use crate::service::auth::Tenant;
 use crate::service::batcher::{BatchPolicy, ReadyQueue};
 use crate::service::metrics::Reason;
 use crate::service::rate::{self, TokenBucket};
+use crate::service::vmc::VmcStream;
 use crate::service::worker::{Event, Job, JobDone, JobItem, WorkerPool};
 use crate::session::SessionError;
 
@@ -229,6 +230,20 @@ impl Store {
         }
     }
 
+    /// The session's VMC stream, or the refusal of a target this server does not have.
+    fn vmc_stream(&self, params: &StartParams) -> Result<Option<VmcStream>, ServiceError> {
+        let Some(name) = &params.vmc_target else {
+            return Ok(None);
+        };
+        match &self.parts.vmc {
+            Some(vmc) => vmc.stream(name).map(Some),
+            None => Err(crate::service::vmc::unknown_target(
+                name,
+                std::iter::empty(),
+            )),
+        }
+    }
+
     fn open(
         &mut self,
         params: StartParams,
@@ -240,12 +255,17 @@ impl Store {
             Some(refusal) => Err(refusal),
             None => self.admit(params, tenant.as_deref()),
         };
-        let resume::Admitted {
-            params,
-            session,
-            resumed_from,
-            resume_id,
-        } = match admitted {
+        // A resumed session's target is the one its snapshot names.
+        let admitted = admitted.and_then(|a| Ok((self.vmc_stream(&a.params)?, a)));
+        let (
+            vmc,
+            resume::Admitted {
+                params,
+                session,
+                resumed_from,
+                resume_id,
+            },
+        ) = match admitted {
             Ok(admitted) => admitted,
             Err(refusal) => {
                 self.parts
@@ -321,6 +341,7 @@ impl Store {
             snapshot_frames: None,
             snapshot_wanted: false,
             recording,
+            vmc,
         };
         live.span.in_scope(|| match &resumed_from {
             None => info!(scenario = ?live.params.scenario, "session opened"),

@@ -223,6 +223,8 @@ pub struct StoreParts {
     pub readiness: Arc<Readiness>,
     /// `--record-dir`: the session recorder.
     pub recorder: Option<crate::service::recorder::Recorder>,
+    /// `--vmc-target`: the VMC sender; None: the server has no targets.
+    pub vmc: Option<crate::service::vmc::Vmc>,
 }
 
 mod actor;

@@ -12,6 +12,7 @@ use crate::service::auth::Tenant;
 use crate::service::rate::TokenBucket;
 use crate::service::recorder::Recording;
 use crate::service::store::{Outlet, Undeliverable};
+use crate::service::vmc::VmcStream;
 use crate::session::Session;
 
 /// A live session as the store keeps it.
@@ -54,6 +55,8 @@ pub(super) struct Live {
     pub(super) snapshot_wanted: bool,
     /// `--record-dir`: what the session takes and how it is stepped, for replay.
     pub(super) recording: Option<Recording>,
+    /// `start.output.vmc_target`: where its poses also go as VMC.
+    pub(super) vmc: Option<VmcStream>,
 }
 
 impl Live {

@@ -179,7 +179,10 @@ impl Store {
             }
         };
         let now = Instant::now();
-        for (pose, ready_at) in poses.into_iter().zip(item.ready_at) {
+        for (mut pose, ready_at) in poses.into_iter().zip(item.ready_at) {
+            if let (Some(vmc), Some(rig)) = (&live.vmc, pose.pose.unity_rig.take()) {
+                vmc.send(pose.time_s, rig);
+            }
             let total = now.duration_since(ready_at);
             let timings = Timings {
                 queue_us: dispatched.duration_since(ready_at).as_micros() as u64,

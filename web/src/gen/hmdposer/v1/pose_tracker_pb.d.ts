@@ -487,6 +487,24 @@ export declare type OutputSelection = Message<"hmdposer.v1.OutputSelection"> & {
    * @generated from field: bool betas = 5;
    */
   betas: boolean;
+
+  /**
+   * Also send an avatar rig's bone rotations (`PoseUpdate.rig_quats`). A rig other than SMPL
+   * fixes the output convention to its world: VRM -> OpenXR, Unity humanoid -> Unity; asking
+   * for another `convention` beside it is refused. docs/avatar-outputs.md.
+   *
+   * @generated from field: hmdposer.v1.Rig rig = 6;
+   */
+  rig: Rig;
+
+  /**
+   * Also send every pose as VMC (OSC over UDP, Unity humanoid bones) to the target of this
+   * name, one the server's operator configured (`--vmc-target NAME=HOST:PORT`); empty: none.
+   * A name, never an address: refused when unknown.
+   *
+   * @generated from field: string vmc_target = 7;
+   */
+  vmcTarget: string;
 };
 
 /**
@@ -949,6 +967,15 @@ export declare type PoseUpdate = Message<"hmdposer.v1.PoseUpdate"> & {
    * @generated from field: hmdposer.v1.Timings timings = 10;
    */
   timings?: Timings | undefined;
+
+  /**
+   * The selected rig's bone rotations, quaternions x, y, z, w (88 values) in the order of
+   * `RigInfo.bones`: each relative to its parent bone's T-pose frame, the hips' (first) in the
+   * rig's world. Empty for SMPL.
+   *
+   * @generated from field: repeated float rig_quats = 11;
+   */
+  rigQuats: number[];
 };
 
 /**
@@ -1186,6 +1213,13 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
    * @generated from field: string kernel = 12;
    */
   kernel: string;
+
+  /**
+   * The rigs `OutputSelection.rig` accepts besides SMPL, with their bones.
+   *
+   * @generated from field: repeated hmdposer.v1.RigInfo rigs = 13;
+   */
+  rigs: RigInfo[];
 };
 
 /**
@@ -1193,6 +1227,35 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
  * Use `create(ModelInfoSchema)` to create a new message.
  */
 export declare const ModelInfoSchema: GenMessage<ModelInfo>;
+
+/**
+ * An avatar rig: its name (`OutputSelection.rig` in the JSON mirror), the convention of its
+ * world and its bones in `PoseUpdate.rig_quats` order (bone i stands for SMPL joint i).
+ *
+ * @generated from message hmdposer.v1.RigInfo
+ */
+export declare type RigInfo = Message<"hmdposer.v1.RigInfo"> & {
+  /**
+   * @generated from field: string name = 1;
+   */
+  name: string;
+
+  /**
+   * @generated from field: string convention = 2;
+   */
+  convention: string;
+
+  /**
+   * @generated from field: repeated string bones = 3;
+   */
+  bones: string[];
+};
+
+/**
+ * Describes the message hmdposer.v1.RigInfo.
+ * Use `create(RigInfoSchema)` to create a new message.
+ */
+export declare const RigInfoSchema: GenMessage<RigInfo>;
 
 /**
  * The body model used for forward kinematics.
@@ -1356,6 +1419,44 @@ export enum Convention {
  * Describes the enum hmdposer.v1.Convention.
  */
 export declare const ConventionSchema: GenEnum<Convention>;
+
+/**
+ * Avatar skeletons a pose can be written for (`ModelInfo.rigs` lists their bones).
+ *
+ * @generated from enum hmdposer.v1.Rig
+ */
+export enum Rig {
+  /**
+   * SMPL's own joints: no bone rotations are added.
+   *
+   * @generated from enum value: RIG_UNSPECIFIED = 0;
+   */
+  UNSPECIFIED = 0,
+
+  /**
+   * @generated from enum value: RIG_SMPL = 1;
+   */
+  SMPL = 1,
+
+  /**
+   * VRM 1.0 humanoid bones, relative to the normalized T-pose; right-handed, y up, OpenXR world.
+   *
+   * @generated from enum value: RIG_VRM = 2;
+   */
+  VRM = 2,
+
+  /**
+   * Unity HumanBodyBones, relative to the T-pose; left-handed, y up, Unity world.
+   *
+   * @generated from enum value: RIG_UNITY_HUMANOID = 3;
+   */
+  UNITY_HUMANOID = 3,
+}
+
+/**
+ * Describes the enum hmdposer.v1.Rig.
+ */
+export declare const RigSchema: GenEnum<Rig>;
 
 /**
  * Error categories.
