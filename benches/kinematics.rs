@@ -1,5 +1,5 @@
 //! Per-frame cost of turning one network output into a client pose (FK + quaternions), on the
-//! synthetic SMPL-H fixture body.
+//! synthetic SMPL-H fixture body; and what a VRM rig and One Euro smoothing add to it.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -7,9 +7,12 @@ use std::path::Path;
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
 use hmdposer::body::BodyModel;
+use hmdposer::convention::Convention;
 use hmdposer::kinematics::{forward_kinematics, POSE6D_LEN};
 use hmdposer::npy::{NdArray, Npz};
-use hmdposer::pose::Pose;
+use hmdposer::pose::{Pose, PoseOptions};
+use hmdposer::rig::Rig;
+use hmdposer::smoothing::{Smoother, Smoothing};
 
 fn fixture_frame() -> (BodyModel, Vec<f32>, Vec<f32>) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/kinematics");
@@ -35,6 +38,32 @@ fn bench_pose(c: &mut Criterion) {
                 black_box(&pose6d),
                 black_box(&betas),
                 Some(head),
+            )
+        })
+    });
+    let vrm = PoseOptions {
+        rig: Rig::Vrm,
+        ..PoseOptions::in_convention(Convention::OpenXr)
+    };
+    c.bench_function("Pose::from_model_output_in, rig vrm", |b| {
+        b.iter(|| {
+            Pose::from_model_output_in(&body, black_box(&pose6d), &betas, Some(head), vrm, None)
+        })
+    });
+    let mut smoother = Smoother::new(Smoothing::new(1.0, 0.5).unwrap());
+    let mut time_s = 0.0;
+    let plain = PoseOptions::in_convention(Convention::OpenXr);
+    c.bench_function("Pose::from_model_output_in, smoothed", |b| {
+        b.iter(|| {
+            time_s += 1.0 / 60.0;
+            let smoother = Some((&mut smoother, time_s));
+            Pose::from_model_output_in(
+                &body,
+                black_box(&pose6d),
+                &betas,
+                Some(head),
+                plain,
+                smoother,
             )
         })
     });

@@ -17,8 +17,9 @@
 //!                                portable kernels, or bf16 on AMX) or
 //!                                tract (ONNX) runtime, batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
-//!   -> pose                      what a client receives: SMPL joints, and optionally an
-//!                                avatar rig's bones (`rig`: VRM, Unity humanoid)
+//!   -> pose                      what a client receives: SMPL joints, optionally smoothed
+//!                                (`smoothing`: One Euro) and with an avatar rig's bones
+//!                                (`rig`: VRM, Unity humanoid)
 //! ```
 //!
 //! `names` gives every core enum its one name per variant. `replay` drives that same path
@@ -64,3 +65,4 @@ pub mod rig;
 pub mod rotation;
 pub mod service;
 pub mod session;
+pub mod smoothing;

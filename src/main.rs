@@ -118,6 +118,10 @@ struct EvalArgs {
     /// with and without their profile (docs/models.md, device-level table).
     #[arg(long)]
     devices: bool,
+    /// Also score output smoothing (One Euro) with these knobs, MIN_CUTOFF_HZ,BETA (repeatable):
+    /// jitter and velocity error against accuracy and the lag it adds (docs/avatar-outputs.md).
+    #[arg(long)]
+    smoothing: Vec<hmdposer::smoothing::Smoothing>,
 }
 
 fn main() -> Result<()> {
@@ -301,6 +305,22 @@ fn run_eval(args: EvalArgs) -> Result<()> {
         println!("\ndevice level (PE cm; world: without head alignment; head-rot deg)");
         print!("{}", eval::device_table(&device_reports));
     }
+    let mut smoothing_reports = Vec::new();
+    if !args.smoothing.is_empty() {
+        for report in &reports {
+            smoothing_reports.extend(eval::evaluate_smoothing(
+                &mut worker,
+                &body,
+                &clips,
+                report.scenario,
+                &args.smoothing,
+            )?);
+        }
+        println!(
+            "\nsmoothing (One Euro; PE cm, MPJRE deg, MPJVE cm/s, jitter 10^2 m/s^3, added lag ms)"
+        );
+        print!("{}", eval::smoothing_table(&smoothing_reports));
+    }
     if let Some(path) = &args.json {
         let metrics: serde_json::Map<String, serde_json::Value> = reports
             .iter()
@@ -318,6 +338,7 @@ fn run_eval(args: EvalArgs) -> Result<()> {
             "clips": clips.len(),
             "frames": frames,
             "metrics": metrics,
+            "smoothing": smoothing_reports,
         });
         std::fs::write(path, serde_json::to_string_pretty(&out)? + "\n")
             .with_context(|| format!("writing {}", path.display()))?;

@@ -7,9 +7,10 @@ use serde::{Serialize, Serializer};
 
 use crate::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use crate::convention::Convention;
-use crate::kinematics::{forward_kinematics, Skeleton, POSE6D_LEN};
+use crate::kinematics::{local_rotations, Skeleton, POSE6D_LEN};
 use crate::rig::{Rig, RigPose};
 use crate::rotation::{canonical, quat_from_mat};
+use crate::smoothing::Smoother;
 
 /// What a client receives per tick.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -83,29 +84,38 @@ impl Pose {
         head_anchor: Option<DVec3>,
     ) -> Result<Pose, PoseError> {
         let options = PoseOptions::in_convention(Convention::ZUp);
-        Self::from_model_output_in(body, pose6d, betas, head_anchor, options)
+        Self::from_model_output_in(body, pose6d, betas, head_anchor, options, None)
     }
 
     /// `from_model_output` with the world-frame parts (joints, root position, global
     /// rotations) expressed in `convention`; local rotations and `pose6d` are relative to the
     /// parent joint and need no conversion. `head_anchor` is in the model's world. A rig other
-    /// than SMPL adds its bone rotations, in its own world whatever the convention is.
+    /// than SMPL adds its bone rotations, in its own world whatever the convention is. A
+    /// `smoother` (with the pose's time) filters the posed body before anything is packed but
+    /// `pose6d`, which stays the network's own output.
     pub fn from_model_output_in(
         body: &BodyModel,
         pose6d: &[f32],
         betas: &[f32],
         head_anchor: Option<DVec3>,
         options: PoseOptions,
+        smoother: Option<(&mut Smoother, f64)>,
     ) -> Result<Pose, PoseError> {
         let pose6d: &[f32; POSE6D_LEN] = fixed("pose6d", pose6d)?;
         let betas: &[f32; NUM_BETAS] = fixed("betas", betas)?;
         if let Some(head) = head_anchor {
             finite("head_anchor", head.to_array())?;
         }
-        let skeleton = forward_kinematics(body, pose6d, betas, head_anchor);
+        let rest = body.rest_joints(betas);
+        let mut skeleton = Skeleton::from_local(local_rotations(pose6d), &rest);
+        if let Some(head) = head_anchor {
+            skeleton.anchor_head(head);
+        }
+        if let Some((smoother, time_s)) = smoother {
+            smoother.apply(time_s, &mut skeleton, &rest);
+        }
         let mut pose = Self::from_skeleton_in(&skeleton, Some(*pose6d), *betas, options.convention);
         if options.rig != Rig::Smpl || options.unity_rig {
-            let rest = body.rest_joints(betas);
             let bones = options.rig.bone_rotations(&skeleton, &rest);
             pose.rig_quats = bones.map(|b| b.map(|q| q.as_quat().to_array()));
             if options.unity_rig {
@@ -246,6 +256,7 @@ mod tests {
                 &betas,
                 head,
                 in_convention(convention),
+                None,
             )
             .unwrap();
             assert_eq!(pose.local_quats, model.local_quats);
@@ -274,6 +285,7 @@ mod tests {
             &betas,
             head,
             in_convention(Convention::ZUp),
+            None,
         );
         assert_eq!(zup.unwrap(), model);
     }

@@ -142,6 +142,10 @@ fn schema_objects_have_the_fields_the_server_writes() {
             convention: Some("zup".into()),
             rig: Some("vrm".into()),
             vmc_target: Some("studio".into()),
+            smoothing: Some(hmdposer::protocol::JsonSmoothing {
+                min_cutoff: 1.0,
+                beta: 0.5,
+            }),
             ..JsonOutput::default()
         },
         fixed_betas: vec![0.0; 16],

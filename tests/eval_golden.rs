@@ -162,3 +162,42 @@ fn malformed_files_are_refused_naming_the_problem() {
         "{err}"
     );
 }
+
+#[test]
+fn smoothing_trades_jitter_for_lag_and_raw_is_the_plain_evaluation() {
+    use hmdposer::smoothing::Smoothing;
+    let model = default_model().unwrap();
+    let body = default_body().unwrap();
+    let mut worker = model.worker();
+    let clips = eval::read_clips(fixture("heldout.npz")).unwrap();
+    let scenario = Scenario::Hmd;
+    let settings = [
+        Smoothing::new(1.0, 0.0).unwrap(),
+        Smoothing::new(4.0, 1.0).unwrap(),
+    ];
+    let reports =
+        eval::evaluate_smoothing(&mut worker, &body, &clips, scenario, &settings).unwrap();
+    print!("{}", eval::smoothing_table(&reports));
+    let plain = eval::evaluate(&mut worker, &body, &clips, scenario).unwrap();
+    let [raw, heavy, light] = &reports[..] else {
+        panic!("raw and two settings: {reports:?}");
+    };
+    assert_eq!(raw.min_cutoff_hz, None);
+    assert_eq!(raw.lag_ms, 0.0);
+    // The raw row scores local rotations read back from the packed f32 quaternions rather than
+    // the network's 6D: equal within 1e-6 in the table's units.
+    for ((name, ours), (_, theirs)) in raw.metrics.named().into_iter().zip(plain.metrics.named()) {
+        assert!(
+            (ours - theirs).abs() < 1e-6,
+            "raw {name}: {ours} vs {theirs}"
+        );
+    }
+    // Heavier smoothing: less jitter and velocity error, more lag.
+    assert!(heavy.metrics.jitter < light.metrics.jitter);
+    assert!(light.metrics.jitter < raw.metrics.jitter);
+    assert!(heavy.metrics.mpjve_cm_s < raw.metrics.mpjve_cm_s);
+    assert!(
+        heavy.lag_ms > light.lag_ms && light.lag_ms > 0.0,
+        "{heavy:?} {light:?}"
+    );
+}

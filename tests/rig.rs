@@ -188,8 +188,8 @@ fn bones_pose_a_t_pose_humanoid_into_smpl_bone_directions() {
                     rig,
                     ..PoseOptions::in_convention(convention)
                 };
-                let pose =
-                    Pose::from_model_output_in(&body, &pose6d, &betas, head, options).unwrap();
+                let pose = Pose::from_model_output_in(&body, &pose6d, &betas, head, options, None)
+                    .unwrap();
                 let rest = body.rest_joints(&betas);
                 let offsets = t_pose_offsets(&rest);
                 // What VMC sends as bone positions: the same skeleton, in the rig's axes.
@@ -231,7 +231,7 @@ fn vrm_and_unity_bones_are_mirror_images_of_one_pose() {
                 rig,
                 ..PoseOptions::in_convention(c)
             };
-            Pose::from_model_output_in(&body, &pose6d, &betas, head, options)
+            Pose::from_model_output_in(&body, &pose6d, &betas, head, options, None)
         };
         let vrm = pose(Convention::OpenXr, Rig::Vrm).unwrap();
         let unity = pose(Convention::Unity, Rig::UnityHumanoid).unwrap();
@@ -276,7 +276,7 @@ fn a_user_facing_forward_has_upright_hips_facing_each_worlds_forward() {
             rig,
             ..PoseOptions::in_convention(c)
         };
-        Pose::from_model_output_in(&body, &pose6d, &betas, head, options)
+        Pose::from_model_output_in(&body, &pose6d, &betas, head, options, None)
     };
     let hips = |p: Pose| DQuat::from_array(p.rig_quats.unwrap()[0].map(f64::from));
     let unity = hips(pose(Convention::Unity, Rig::UnityHumanoid).unwrap());

@@ -29,6 +29,29 @@ async fn json_and_binary_sessions_match_replay() {
     server.stop().await;
 }
 
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn smoothed_sessions_match_replay_on_every_transport() {
+    let server = TestServer::start(limits()).await;
+    let frames = frames_90hz(120);
+    let mut params = start_params();
+    params.output.smoothing = Some(hmdposer::smoothing::Smoothing::new(1.0, 0.5).unwrap());
+    let expected = replay(&frames, &params);
+    assert_ne!(
+        expected,
+        replay(&frames, &start_params()),
+        "smoothing changes the poses"
+    );
+    for (url, encoding) in [
+        (server.ws_url(), Encoding::Json),
+        (server.ws_url(), Encoding::Protobuf),
+        (server.grpc_url(), Encoding::Protobuf),
+    ] {
+        let (poses, _, _) = stream_session(&url, encoding, params.clone(), &frames).await;
+        assert_matches_replay(&poses, &expected);
+    }
+    server.stop().await;
+}
+
 async fn next_json(
     socket: &mut (impl StreamExt<Item = Result<Message, tokio_tungstenite::tungstenite::Error>> + Unpin),
 ) -> Option<JsonServerMessage> {

@@ -116,55 +116,84 @@ fn a_restored_session_continues_bit_for_bit_on_every_runtime() {
     // The embedded default too: a trained network, and the token size users see.
     let default = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
     for (model, name) in fixtures.chain([(default, "default")]) {
-        let runtime = model.runtime();
-        let all = script.frames.len();
-        let mut reference = script.session(&model);
-        let expected = script.run(&model, &body, &mut reference, 0..all);
-
-        // Cut after 97 frames, with the 98th accepted but not stepped: the token carries a
-        // queued tick too, and the calibration made before it.
-        let cut = 97;
-        let mut first = script.session(&model);
-        let mut got = script.run(&model, &body, &mut first, 0..cut);
-        let queued = first.push(&script.frames[cut]).unwrap();
-        assert!(queued > 0, "frame {cut} completes a tick");
-        let state = first.snapshot().expect("no call holds the state");
-        assert_eq!(state.queue.len(), queued);
-        let sealer = sealer(identity(&model, &body));
-        let origin = Origin {
-            session_id: "s-1",
-            tenant: "",
-            params: &script.params,
-            resume_id: None,
-        };
-        let token = sealer.seal(&origin, &state, NOW_MS);
-        assert_eq!(token.tick_index, got.last().unwrap().tick + 1);
-        assert_eq!(token.input_time_s, Some(script.frames[cut].time_s));
-        println!(
-            "{name} model, {runtime}: resume token of {} bytes ({} LSTM values, {} queued)",
-            token.token.len(),
-            2 * model.state_len(),
-            state.queue.len()
-        );
-        // Small next to a second of poses: the LSTM state at 4 bytes a value, base64'd, plus
-        // a few KB of everything else.
-        assert!(token.token.len() < 4 * 2 * model.state_len() * 4 / 3 + 6000);
-
-        let restored = sealer.open(&token.token, "", NOW_MS + 1).unwrap();
-        assert_eq!(restored.params, script.params, "start parameters survive");
-        assert_eq!(restored.state, state, "the state survives the wire exactly");
-        assert_eq!(restored.origin_session_id, "s-1");
-        let config = restored.params.session_config(600);
-        let mut resumed = Session::restore(config, model.state_len(), restored.state).unwrap();
-        got.extend(script.run(&model, &body, &mut resumed, cut + 1..all));
-        assert_eq!(got.len(), expected.len(), "{runtime}: one pose per tick");
-        assert_eq!(
-            bits(&got),
-            bits(&expected),
-            "{runtime}: poses differ after resume"
-        );
-        assert_eq!(got, expected);
+        assert_resumes_exactly(&script, &model, &body, name);
     }
+}
+
+/// One session cut mid-stream, sealed, opened and restored sends exactly the poses of the
+/// same session run through.
+fn assert_resumes_exactly(script: &Script, model: &Model, body: &BodyModel, name: &str) {
+    let runtime = model.runtime();
+    let all = script.frames.len();
+    let mut reference = script.session(model);
+    let expected = script.run(model, body, &mut reference, 0..all);
+
+    // Cut after 97 frames, with the 98th accepted but not stepped: the token carries a
+    // queued tick too, and the calibration made before it.
+    let cut = 97;
+    let mut first = script.session(model);
+    let mut got = script.run(model, body, &mut first, 0..cut);
+    let queued = first.push(&script.frames[cut]).unwrap();
+    assert!(queued > 0, "frame {cut} completes a tick");
+    let state = first.snapshot().expect("no call holds the state");
+    assert_eq!(state.queue.len(), queued);
+    let sealer = sealer(identity(model, body));
+    let origin = Origin {
+        session_id: "s-1",
+        tenant: "",
+        params: &script.params,
+        resume_id: None,
+    };
+    let token = sealer.seal(&origin, &state, NOW_MS);
+    assert_eq!(token.tick_index, got.last().unwrap().tick + 1);
+    assert_eq!(token.input_time_s, Some(script.frames[cut].time_s));
+    println!(
+        "{name} model, {runtime}: resume token of {} bytes ({} LSTM values, {} queued)",
+        token.token.len(),
+        2 * model.state_len(),
+        state.queue.len()
+    );
+    // Small next to a second of poses: the LSTM state at 4 bytes a value, base64'd, plus
+    // a few KB of everything else.
+    assert!(token.token.len() < 4 * 2 * model.state_len() * 4 / 3 + 6000);
+
+    let restored = sealer.open(&token.token, "", NOW_MS + 1).unwrap();
+    assert_eq!(restored.params, script.params, "start parameters survive");
+    assert_eq!(restored.state, state, "the state survives the wire exactly");
+    assert_eq!(restored.origin_session_id, "s-1");
+    let config = restored.params.session_config(600);
+    let mut resumed = Session::restore(config, model.state_len(), restored.state).unwrap();
+    got.extend(script.run(model, body, &mut resumed, cut + 1..all));
+    assert_eq!(got.len(), expected.len(), "{runtime}: one pose per tick");
+    assert_eq!(
+        bits(&got),
+        bits(&expected),
+        "{runtime}: poses differ after resume"
+    );
+    assert_eq!(got, expected);
+}
+
+#[test]
+fn a_smoothed_session_resumes_with_its_filter() {
+    // The One Euro filter's memory is session state: without it in the token the first poses
+    // after the resume would jump.
+    let mut script = Script::new();
+    script.params.output.smoothing = Some(hmdposer::smoothing::Smoothing::new(1.0, 0.5).unwrap());
+    let body = BodyModel::load(body_model()).unwrap();
+    let model = Model::from_dir_with(default_model_dir().unwrap(), Runtime::Native).unwrap();
+    let raw = Script::new();
+    let (mut a, mut b) = (script.session(&model), raw.session(&model));
+    let all = script.frames.len();
+    let smoothed = script.run(&model, &body, &mut a, 0..all);
+    let unsmoothed = raw.run(&model, &body, &mut b, 0..all);
+    assert_ne!(
+        bits(&smoothed),
+        bits(&unsmoothed),
+        "smoothing changes the poses"
+    );
+    // The network's own output is left as it was.
+    assert_eq!(smoothed[9].pose.pose6d, unsmoothed[9].pose.pose6d);
+    assert_resumes_exactly(&script, &model, &body, "default, smoothed");
 }
 
 /// A sealed token of the script's session after 50 frames.

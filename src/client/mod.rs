@@ -84,6 +84,10 @@ pub struct ClientArgs {
     #[arg(long, value_enum, default_value = "smpl")]
     pub rig: Rig,
 
+    /// Smooth the poses (One Euro filter), MIN_CUTOFF_HZ,BETA, e.g. 1,0.5.
+    #[arg(long)]
+    pub smoothing: Option<crate::smoothing::Smoothing>,
+
     /// Have the server also send the poses as VMC to its target of this name (one of its
     /// `--vmc-target`s).
     #[arg(long)]
@@ -171,6 +175,7 @@ impl ClientArgs {
         let mut output = OutputSelection {
             convention: self.output_convention,
             rig: self.rig,
+            smoothing: self.smoothing,
             ..OutputSelection::default()
         };
         for &part in &self.include {

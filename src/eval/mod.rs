@@ -4,6 +4,7 @@
 
 mod devices;
 mod metrics;
+mod smoothing;
 
 use std::path::{Path, PathBuf};
 
@@ -22,6 +23,7 @@ pub use metrics::{
     average, axis_angle, clip_metrics, Metrics, Motion, HAND_JOINTS, LOWER_JOINTS, MIN_FRAMES,
     UPPER_JOINTS,
 };
+pub use smoothing::{evaluate_smoothing, lag_frames, smoothing_table, SmoothingReport};
 
 /// The `format` an evaluation file must carry (the training data's format).
 pub const DATASET_FORMAT: &str = "hmdposer-dataset/1";
@@ -55,6 +57,8 @@ pub enum EvalError {
         frames: usize,
         ticks: usize,
     },
+    #[error(transparent)]
+    Pose(#[from] crate::pose::PoseError),
     #[error("{clip}: {source}")]
     Replay {
         clip: String,
@@ -205,6 +209,51 @@ pub fn predict(
     Ok((pose6d, joints))
 }
 
+/// One tick of the network's output: 6D local rotations and betas.
+pub type RawOutput = ([f32; POSE6D_LEN], [f32; crate::body::NUM_BETAS]);
+
+/// The network's raw outputs for `clip` in `scenario` (6D local rotations and betas per tick),
+/// stepped as `predict` does.
+pub fn predict_outputs(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    clip: &EvalClip,
+    scenario: Scenario,
+) -> Result<Vec<RawOutput>, EvalError> {
+    let poses = replay::replay_features(worker, body, &clip.features, Some(scenario)).map_err(
+        |source| EvalError::Replay {
+            clip: clip.label.clone(),
+            source,
+        },
+    )?;
+    // replay_features always returns the network's 6D output.
+    Ok(poses
+        .iter()
+        .map(|p| (p.pose6d.unwrap_or([0.0; POSE6D_LEN]), p.betas))
+        .collect())
+}
+
+/// A clip the metrics can score: consistent lengths, at least `MIN_FRAMES` frames.
+fn check_clip(clip: &EvalClip) -> Result<(), EvalError> {
+    let frames = clip.frames();
+    if clip.features.len() != frames * FEATURE_LEN || clip.local_pose6d.len() != frames * POSE6D_LEN
+    {
+        return Err(EvalError::ClipShape {
+            clip: clip.label.clone(),
+            frames,
+            features: clip.features.len(),
+            pose6d: clip.local_pose6d.len(),
+        });
+    }
+    if frames < MIN_FRAMES {
+        return Err(EvalError::ClipTooShort {
+            clip: clip.label.clone(),
+            frames,
+        });
+    }
+    Ok(())
+}
+
 /// Scores every clip in `scenario` and averages the clips, each counting once.
 pub fn evaluate(
     worker: &mut ModelWorker,
@@ -214,23 +263,7 @@ pub fn evaluate(
 ) -> Result<ScenarioReport, EvalError> {
     let mut per_clip = Vec::with_capacity(clips.len());
     for clip in clips {
-        let frames = clip.frames();
-        if clip.features.len() != frames * FEATURE_LEN
-            || clip.local_pose6d.len() != frames * POSE6D_LEN
-        {
-            return Err(EvalError::ClipShape {
-                clip: clip.label.clone(),
-                frames,
-                features: clip.features.len(),
-                pose6d: clip.local_pose6d.len(),
-            });
-        }
-        if frames < MIN_FRAMES {
-            return Err(EvalError::ClipTooShort {
-                clip: clip.label.clone(),
-                frames: clip.frames(),
-            });
-        }
+        check_clip(clip)?;
         let (pose6d, joints) = predict(worker, body, clip, scenario)?;
         let predicted = Motion {
             local_pose6d: &pose6d,

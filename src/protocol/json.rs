@@ -167,6 +167,16 @@ pub struct JsonOutput {
     pub rig: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub vmc_target: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothing: Option<JsonSmoothing>,
+}
+
+/// `start.output.smoothing`: the One Euro filter's knobs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JsonSmoothing {
+    pub min_cutoff: f64,
+    pub beta: f64,
 }
 
 /// A named value of a start message, or `invalid_start` naming the field and the choices.
@@ -189,6 +199,11 @@ pub fn start_from_json(s: JsonStart) -> Result<StartParams, ServiceError> {
         betas: s.output.betas,
         rig: named(s.output.rig.as_deref(), "start.output.rig")?.unwrap_or_default(),
         vmc: false,
+        smoothing: s
+            .output
+            .smoothing
+            .map(|k| smoothing(k.min_cutoff, k.beta))
+            .transpose()?,
     };
     validate_start(
         StartParams {
@@ -229,6 +244,10 @@ pub fn start_to_json(p: &StartParams) -> Box<JsonStart> {
             betas: p.output.betas,
             rig: (p.output.rig != Rig::Smpl).then(|| p.output.rig.name().to_owned()),
             vmc_target: p.vmc_target.clone(),
+            smoothing: p.output.smoothing.map(|k| JsonSmoothing {
+                min_cutoff: k.min_cutoff_hz,
+                beta: k.beta,
+            }),
         },
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),
@@ -477,6 +496,39 @@ mod tests {
             panic!("plain start does not decode");
         };
         assert_eq!(start_to_json(&plain).output.rig, None);
+    }
+
+    #[test]
+    fn smoothing_knobs_decode_round_trip_and_are_bounded() {
+        let start = r#"{"start": {"output": {"smoothing": {"min_cutoff": 1.5, "beta": 0.25}}}}"#;
+        let Ok(Inbound::Start(params)) = inbound_from_json(start) else {
+            panic!("smoothing start does not decode");
+        };
+        let knobs = params.output.smoothing.expect("smoothing");
+        assert_eq!((knobs.min_cutoff_hz, knobs.beta), (1.5, 0.25));
+        let json = start_to_json(&params).output.smoothing.unwrap();
+        assert_eq!((json.min_cutoff, json.beta), (1.5, 0.25));
+        let proto = pb::ClientMessage {
+            message: Some(pb::client_message::Message::Start(start_to_proto(&params))),
+        };
+        let Ok(Inbound::Start(back)) = inbound_from_proto(proto) else {
+            panic!("the protobuf start does not decode");
+        };
+        assert_eq!(back.output.smoothing, params.output.smoothing);
+        for bad in [
+            r#"{"min_cutoff": 0, "beta": 0}"#,
+            r#"{"min_cutoff": 1, "beta": -1}"#,
+            r#"{"min_cutoff": 100, "beta": 0}"#,
+        ] {
+            let start = format!(r#"{{"start": {{"output": {{"smoothing": {bad}}}}}}}"#);
+            assert_eq!(
+                field_of(&start).as_deref(),
+                Some("start.output.smoothing"),
+                "{bad}"
+            );
+        }
+        let partial = r#"{"start": {"output": {"smoothing": {"beta": 1}}}}"#;
+        assert!(inbound_from_json(partial).is_err(), "both knobs are needed");
     }
 
     #[test]

@@ -33,9 +33,16 @@ use crate::frame::{Frame, InputSettings};
 use crate::model::Model;
 use crate::rig::Rig;
 use crate::session::{OutputSelection, PoseOut, ScenarioChoice, SessionConfig};
+use crate::smoothing::Smoothing;
 
 /// Longest `client_session_id`; it is logged, so it is also limited to a safe alphabet.
 pub const MAX_CLIENT_SESSION_ID_BYTES: usize = 64;
+
+/// `start.output.smoothing`'s knobs, or `invalid_start` naming what is wrong.
+fn smoothing(min_cutoff: f64, beta: f64) -> Result<Smoothing, ServiceError> {
+    Smoothing::new(min_cutoff, beta)
+        .map_err(|message| ServiceError::invalid_start("start.output.smoothing", message))
+}
 
 /// Longest VMC target name (`start.output.vmc_target`, `--vmc-target NAME=...`).
 pub const MAX_VMC_TARGET_NAME_BYTES: usize = 32;

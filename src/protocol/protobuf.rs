@@ -109,6 +109,10 @@ pub fn inbound_from_proto(message: pb::ClientMessage) -> Result<Inbound, Service
                 betas: output.betas,
                 rig: rig_from_proto(output.rig)?,
                 vmc: false,
+                smoothing: output
+                    .smoothing
+                    .map(|k| smoothing(k.min_cutoff, k.beta))
+                    .transpose()?,
             };
             validate_start(
                 StartParams {
@@ -342,6 +346,10 @@ pub fn start_to_proto(p: &StartParams) -> pb::SessionStart {
             betas: p.output.betas,
             rig: rig_to_proto(p.output.rig) as i32,
             vmc_target: p.vmc_target.clone().unwrap_or_default(),
+            smoothing: p.output.smoothing.map(|k| pb::Smoothing {
+                min_cutoff: k.min_cutoff_hz,
+                beta: k.beta,
+            }),
         }),
         fixed_betas: p.fixed_betas.map(|b| b.to_vec()).unwrap_or_default(),
         client_session_id: p.client_session_id.clone(),

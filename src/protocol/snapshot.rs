@@ -15,6 +15,7 @@ use crate::mounts::{MountOffsets, RigidOffset};
 use crate::resample::ResamplerState;
 use crate::session::flat::{self, POSE_VALUES};
 use crate::session::{SessionState, TickMeta};
+use crate::smoothing::Filtered;
 
 /// The snapshot format this build writes and reads.
 pub const FORMAT: &str = "hmdposer-session/1";
@@ -323,6 +324,11 @@ fn to_proto(
         betas: state.betas.to_vec(),
         accepted_frames: state.accepted_frames,
         last_frame: state.last_frame.as_ref().map(frame_to_proto),
+        smoothing: state
+            .smoothing
+            .as_ref()
+            .map(Filtered::to_flat)
+            .unwrap_or_default(),
         queue: state
             .queue
             .iter()
@@ -450,6 +456,10 @@ fn from_proto(s: pb::SessionSnapshot) -> Result<Restored, ResumeError> {
         betas: exactly(&s.betas, "betas")?,
         accepted_frames: s.accepted_frames,
         last_frame,
+        smoothing: match s.smoothing.is_empty() {
+            true => None,
+            false => Some(Filtered::from_flat(&s.smoothing).ok_or_else(|| unusable("smoothing"))?),
+        },
     };
     Ok(Restored {
         params,

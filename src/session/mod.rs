@@ -17,6 +17,7 @@ use crate::mounts::MountOffsets;
 use crate::pose::{Pose, PoseError, PoseOptions};
 use crate::resample::{Resampler, DEFAULT_MAX_GAP_S};
 use crate::rig::Rig;
+use crate::smoothing::{Smoother, Smoothing};
 
 mod state;
 pub use state::SessionState;
@@ -42,7 +43,7 @@ pub enum ScenarioChoice {
 
 /// Which optional parts each pose carries, and in which convention (local quaternions and the
 /// root position always): the start message's selection, the one the encoders read.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct OutputSelection {
     /// Convention of joints, root position and global rotations; `None` = the input's.
     pub convention: Option<Convention>,
@@ -54,6 +55,8 @@ pub struct OutputSelection {
     pub rig: Rig,
     /// Pose the Unity humanoid rig too, for the session's VMC sender (`Pose::unity_rig`).
     pub vmc: bool,
+    /// Filter the posed body (One Euro) before it is packed; `pose6d` stays the network's.
+    pub smoothing: Option<Smoothing>,
 }
 
 crate::named_enum! {
@@ -87,6 +90,7 @@ impl OutputSelection {
             betas: true,
             rig: Rig::Smpl,
             vmc: false,
+            smoothing: None,
         }
     }
 }
@@ -208,6 +212,8 @@ pub struct Session {
     /// IMUs whose mounting the client gave: a standing calibration then measures only their
     /// heading.
     explicit_mounts: [bool; 3],
+    /// `output.smoothing`'s filter, carried from pose to pose.
+    smoother: Option<Smoother>,
 }
 
 impl Session {
@@ -231,6 +237,7 @@ impl Session {
             accepted_frames: 0,
             last_frame: None,
             explicit_mounts: [false; 3],
+            smoother: config.output.smoothing.map(Smoother::new),
             scenario,
             config,
         }
@@ -483,6 +490,7 @@ impl Session {
                     &self.betas,
                     Some(meta.head_position),
                     options,
+                    self.smoother.as_mut().map(|s| (s, meta.time_s)),
                 )?;
                 Ok(PoseOut {
                     tick: meta.index,

@@ -11,6 +11,7 @@ use crate::model::LstmState;
 use crate::mounts::MountOffsets;
 use crate::resample::{DevicePoses, Resampler, ResamplerState};
 use crate::session::ScenarioChoice;
+use crate::smoothing::{Filtered, Smoother};
 
 /// Everything a [`Session`] holds beyond its start parameters.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,6 +31,8 @@ pub struct SessionState {
     pub betas: [f32; BETAS_LEN],
     pub accepted_frames: u64,
     pub last_frame: Option<ValidFrame>,
+    /// The smoothing filter's memory of the last pose sent (with `output.smoothing`).
+    pub smoothing: Option<Filtered>,
 }
 
 impl SessionState {
@@ -60,6 +63,7 @@ impl Session {
             betas: self.betas,
             accepted_frames: self.accepted_frames,
             last_frame: self.last_frame,
+            smoothing: self.smoother.and_then(|s| s.state),
         })
     }
 
@@ -84,6 +88,14 @@ impl Session {
             }
         }
         check_finite(&state)?;
+        let smoother = match (config.output.smoothing, state.smoothing) {
+            (None, Some(_)) => return Err(SessionError::Snapshot("smoothing")),
+            (None, None) => None,
+            (Some(smoothing), filtered) => Some(Smoother {
+                smoothing,
+                state: filtered,
+            }),
+        };
         config.input.mounts = state.mounts;
         config.fixed_betas = state.fixed_betas;
         Ok(Session {
@@ -100,6 +112,7 @@ impl Session {
             accepted_frames: state.accepted_frames,
             last_frame: state.last_frame,
             explicit_mounts: state.explicit_mounts,
+            smoother,
             scenario: state.scenario,
             config,
         })

@@ -144,6 +144,7 @@ function protoStart(s) {
       betas: out.betas ?? false,
       rig: toEnum(RIGS, out.rig, "rig"),
       vmcTarget: out.vmc_target ?? "",
+      smoothing: out.smoothing && { minCutoff: out.smoothing.min_cutoff, beta: out.smoothing.beta },
     },
     fixedBetas: s.fixed_betas ?? [],
     clientSessionId: s.client_session_id ?? "",

@@ -34,6 +34,7 @@
  * @property {boolean} [betas]
  * @property {"smpl" | "vrm" | "unity-humanoid"} [rig] also send that avatar rig's bones (`rig_quats`)
  * @property {string} [vmc_target] the name of one of the server's `--vmc-target`s
+ * @property {{min_cutoff: number, beta: number}} [smoothing] One Euro filter knobs (Hz; per rad/s)
  *
  * @typedef {object} DeviceOffset
  * @property {Vec3 | number[]} position

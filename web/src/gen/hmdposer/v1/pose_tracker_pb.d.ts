@@ -505,6 +505,13 @@ export declare type OutputSelection = Message<"hmdposer.v1.OutputSelection"> & {
    * @generated from field: string vmc_target = 7;
    */
   vmcTarget: string;
+
+  /**
+   * Smooth the poses (One Euro filter on joint rotations and the root); absent: raw.
+   *
+   * @generated from field: hmdposer.v1.Smoothing smoothing = 8;
+   */
+  smoothing?: Smoothing | undefined;
 };
 
 /**
@@ -512,6 +519,33 @@ export declare type OutputSelection = Message<"hmdposer.v1.OutputSelection"> & {
  * Use `create(OutputSelectionSchema)` to create a new message.
  */
 export declare const OutputSelectionSchema: GenMessage<OutputSelection>;
+
+/**
+ * The One Euro filter's knobs (Casiez et al. 2012), docs/avatar-outputs.md.
+ *
+ * @generated from message hmdposer.v1.Smoothing
+ */
+export declare type Smoothing = Message<"hmdposer.v1.Smoothing"> & {
+  /**
+   * Cut-off at rest, Hz, in (0, 30]: lower removes more jitter and adds more lag.
+   *
+   * @generated from field: double min_cutoff = 1;
+   */
+  minCutoff: number;
+
+  /**
+   * How fast the cut-off rises with speed (per rad/s, per m/s for the root), in [0, 100].
+   *
+   * @generated from field: double beta = 2;
+   */
+  beta: number;
+};
+
+/**
+ * Describes the message hmdposer.v1.Smoothing.
+ * Use `create(SmoothingSchema)` to create a new message.
+ */
+export declare const SmoothingSchema: GenMessage<Smoothing>;
 
 /**
  * A 3-vector in the session's input convention.
