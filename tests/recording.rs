@@ -124,7 +124,12 @@ async fn a_recorded_session_replays_bit_for_bit() {
     messages.push(Inbound::Frame(Box::new(invalid)));
     messages.push(Inbound::Calibrate(Calibration::Standing));
     messages.extend(frames(all));
-    let served = session(&server, start_params(), messages).await;
+    // Smoothed and rigged: both are part of the recorded start, and the filter's memory must
+    // evolve in the replay exactly as it did on the server.
+    let mut start = start_params();
+    start.output.smoothing = Some(hmdposer::smoothing::Smoothing::new(2.0, 0.5).unwrap());
+    start.output.rig = hmdposer::rig::Rig::Vrm;
+    let served = session(&server, start, messages).await;
     server.stop().await;
     // A stopped server has waited for its writer: the recording is closed on disk already.
     let closed_at_stop = std::fs::read_dir(dir.path())
@@ -191,6 +196,12 @@ async fn a_recorded_session_replays_bit_for_bit() {
         assert_eq!(
             s.betas.as_deref(),
             Some(&r.pose.betas[..]),
+            "tick {}",
+            r.tick
+        );
+        assert_eq!(
+            s.rig_quats.as_deref(),
+            r.pose.rig_quats.as_ref().map(|q| &q[..]),
             "tick {}",
             r.tick
         );

@@ -178,6 +178,7 @@ impl Recording {
         config.output = crate::session::OutputSelection {
             convention: config.output.convention,
             rig: config.output.rig,
+            smoothing: config.output.smoothing,
             ..crate::session::OutputSelection::everything_in_model_world()
         };
         config
