@@ -126,6 +126,18 @@ pub struct StreamArgs {
     /// 1: a `Track` stream per session.
     #[arg(long, default_value_t = 1)]
     pub sessions_per_stream: usize,
+
+    /// Every session also asks for this avatar rig's bones (`start.output.rig`).
+    #[arg(long, value_enum, default_value = "smpl")]
+    pub rig: hmdposer::rig::Rig,
+
+    /// Every session asks for smoothed poses, MIN_CUTOFF_HZ,BETA (`start.output.smoothing`).
+    #[arg(long)]
+    pub smoothing: Option<hmdposer::smoothing::Smoothing>,
+
+    /// Every session also has its poses sent to this VMC target of the server's.
+    #[arg(long)]
+    pub vmc_target: Option<String>,
 }
 
 #[derive(Debug, Clone, clap::Args)]
@@ -354,6 +366,11 @@ impl StreamArgs {
             budget: Duration::from_secs_f64(budget_ms / 1e3),
             motion: Arc::new(load_motion(self.frames.as_deref(), rate_hz)?),
             per_stream,
+            extras: crate::session::Extras {
+                rig: self.rig,
+                smoothing: self.smoothing.map(|s| [s.min_cutoff_hz, s.beta]),
+                vmc_target: self.vmc_target.clone(),
+            },
             metrics: target.metrics,
         })
     }

@@ -144,6 +144,7 @@ mod tests {
             rate_hz: 90.0,
             duration_s: 5.0,
             budget_ms: 33.0,
+            extras: Default::default(),
             server_cpu: None,
             aggregate: Aggregate {
                 sessions_refused: refused,
@@ -179,6 +180,7 @@ mod tests {
                 budget: Duration::from_millis(33),
                 motion: Default::default(),
                 per_stream: 1,
+                extras: Default::default(),
                 metrics: None,
             },
             start: 8,

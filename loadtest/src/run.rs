@@ -54,6 +54,8 @@ pub struct LoadSpec {
     pub motion: Arc<Vec<Frame>>,
     /// Sessions carried by one gRPC `TrackMany` relay stream; 1: a `Track` stream each.
     pub per_stream: usize,
+    /// Rig, smoothing and VMC target every session asks for.
+    pub extras: crate::session::Extras,
     /// The server's HTTP address, to read its CPU split from `/metrics`, and whether it runs
     /// in this process.
     pub metrics: Option<MetricsSource>,
@@ -77,6 +79,7 @@ impl LoadSpec {
         let period = Duration::from_secs_f64(1.0 / self.rate_hz);
         SessionPlan {
             index,
+            extras: self.extras.clone(),
             target: self.target.clone(),
             encoding: self.encoding,
             rate_hz: self.rate_hz,
@@ -135,6 +138,8 @@ pub struct RunReport {
     pub rate_hz: f64,
     pub duration_s: f64,
     pub budget_ms: f64,
+    /// The rig, smoothing and VMC target every session asked for.
+    pub extras: crate::session::Extras,
     pub aggregate: Aggregate,
     /// From the server's `/metrics` at the common start and after the last session.
     pub server_cpu: Option<ServerCpu>,
@@ -200,6 +205,7 @@ pub async fn run_load(spec: &LoadSpec) -> RunReport {
         rate_hz: spec.rate_hz,
         duration_s: spec.duration.as_secs_f64(),
         budget_ms: spec.budget.as_secs_f64() * 1e3,
+        extras: spec.extras.clone(),
         aggregate: aggregate(&outcomes),
         server_cpu,
         per_session: outcomes.into_iter().map(|o| o.report).collect(),
@@ -432,6 +438,7 @@ mod tests {
             budget: Duration::from_millis(33),
             motion: Arc::new(demo_frames(DEMO_PERIOD_S, 90.0)),
             per_stream: 1,
+            extras: Default::default(),
             metrics: None,
         };
         let plans: Vec<SessionPlan> = (0..4).map(|i| spec.plan(i)).collect();

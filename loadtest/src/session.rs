@@ -14,6 +14,7 @@ use hmdposer::frame::Frame;
 use hmdposer::protocol::Encoding;
 use hmdposer::protocol::{Inbound, JsonPose, JsonServerMessage, StartParams};
 use hmdposer::session::OutputSelection;
+use hmdposer::smoothing::Smoothing;
 use serde::Serialize;
 use tokio::time::Instant;
 
@@ -34,6 +35,8 @@ const UNSENT: u64 = u64::MAX;
 #[derive(Debug, Clone)]
 pub struct SessionPlan {
     pub index: usize,
+    /// What every session asks for besides joint positions.
+    pub extras: Extras,
     pub target: Target,
     pub encoding: Encoding,
     pub rate_hz: f64,
@@ -48,6 +51,16 @@ pub struct SessionPlan {
     pub budget: Duration,
 }
 
+/// Pose options the load test can turn on, to measure their cost on the server.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Extras {
+    pub rig: hmdposer::rig::Rig,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothing: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vmc_target: Option<String>,
+}
+
 impl SessionPlan {
     fn start_params(&self) -> StartParams {
         StartParams {
@@ -59,6 +72,14 @@ impl SessionPlan {
             // rotations would only inflate the messages.
             output: OutputSelection {
                 joint_positions: true,
+                rig: self.extras.rig,
+                smoothing: self
+                    .extras
+                    .smoothing
+                    .map(|[min_cutoff_hz, beta]| Smoothing {
+                        min_cutoff_hz,
+                        beta,
+                    }),
                 ..OutputSelection::default()
             },
             fixed_betas: None,
@@ -69,7 +90,7 @@ impl SessionPlan {
             resume_token: None,
             resume_id: None,
             record: None,
-            vmc_target: None,
+            vmc_target: self.extras.vmc_target.clone(),
         }
     }
 
@@ -373,5 +394,37 @@ impl Tally {
             latencies_us: self.latencies_us,
             timing_sums: self.timing_sums,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hmdposer::rig::Rig;
+
+    #[test]
+    fn extras_reach_the_start_message() {
+        let plan = SessionPlan {
+            index: 3,
+            extras: Extras {
+                rig: Rig::Vrm,
+                smoothing: Some([4.0, 1.0]),
+                vmc_target: Some("sink".into()),
+            },
+            target: Target::new("grpc://127.0.0.1:1"),
+            encoding: Encoding::Protobuf,
+            rate_hz: 90.0,
+            frames: 1,
+            motion: Arc::new(Vec::new()),
+            motion_offset: 0,
+            phase: Duration::ZERO,
+            budget: Duration::from_millis(33),
+        };
+        let start = plan.start_params();
+        assert_eq!(start.output.rig, Rig::Vrm);
+        let smoothing = start.output.smoothing.expect("smoothing");
+        assert_eq!((smoothing.min_cutoff_hz, smoothing.beta), (4.0, 1.0));
+        assert_eq!(start.vmc_target.as_deref(), Some("sink"));
+        assert!(start.output.joint_positions);
     }
 }

@@ -38,6 +38,7 @@ fn spec(url: String, encoding: Encoding, sessions: usize, seconds: f64) -> LoadS
         budget: Duration::from_millis(250),
         motion: Arc::new(load_motion(None, 90.0).unwrap()),
         per_stream: 1,
+        extras: Default::default(),
         metrics: None,
     }
 }
