@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::net::SocketAddr;
 use std::sync::Arc;
 
-use rosc::{OscBundle, OscMessage, OscPacket, OscTime, OscType};
+use rosc::{OscMessage, OscPacket, OscType};
 use tokio::net::UdpSocket;
 use tokio::sync::mpsc;
 use tracing::warn;
@@ -215,30 +215,29 @@ pub fn frame_messages(time_s: f64, rig: &RigPose) -> Vec<OscPacket> {
 }
 
 /// `frame_messages` packed into as few OSC bundles as fit `MAX_DATAGRAM_BYTES` each, in order
-/// (the time and OK in the last), encoded.
+/// (the time and OK in the last), encoded. A bundle is "#bundle\0", a time tag (1:
+/// "immediately") and each element's big-endian size and bytes (OSC 1.0): assembled here, so
+/// that each message is encoded once.
 pub fn encode_frame(time_s: f64, rig: &RigPose) -> Vec<Vec<u8>> {
-    // "#bundle\0" and the time tag; each element adds its 4-byte size.
-    const BUNDLE_HEADER: usize = 16;
-    let encode = |packet: &OscPacket| rosc::encoder::encode(packet).expect("OSC encodes");
-    let bundle = |content: Vec<OscPacket>| {
-        encode(&OscPacket::Bundle(OscBundle {
-            timetag: OscTime::from((0, 1)), // "immediately"
-            content,
-        }))
+    let bundle = || {
+        let mut bytes = Vec::with_capacity(MAX_DATAGRAM_BYTES);
+        bytes.extend_from_slice(b"#bundle\0");
+        bytes.extend_from_slice(&1u64.to_be_bytes());
+        bytes
     };
     let mut datagrams = Vec::new();
-    let mut content = Vec::new();
-    let mut size = BUNDLE_HEADER;
+    let mut current = bundle();
+    let mut empty = true;
     for packet in frame_messages(time_s, rig) {
-        let grows = 4 + encode(&packet).len();
-        if size + grows > MAX_DATAGRAM_BYTES && !content.is_empty() {
-            datagrams.push(bundle(std::mem::take(&mut content)));
-            size = BUNDLE_HEADER;
+        let message = rosc::encoder::encode(&packet).expect("OSC encodes");
+        if current.len() + 4 + message.len() > MAX_DATAGRAM_BYTES && !empty {
+            datagrams.push(std::mem::replace(&mut current, bundle()));
         }
-        content.push(packet);
-        size += grows;
+        current.extend_from_slice(&(message.len() as u32).to_be_bytes());
+        current.extend_from_slice(&message);
+        empty = false;
     }
-    datagrams.push(bundle(content));
+    datagrams.push(current);
     datagrams
 }
 
@@ -290,6 +289,7 @@ mod tests {
             let OscPacket::Bundle(bundle) = packet else {
                 panic!("not a bundle");
             };
+            assert_eq!(bundle.timetag, rosc::OscTime::from((0, 1)), "immediately");
             for packet in bundle.content {
                 let OscPacket::Message(m) = packet else {
                     panic!("nested bundle");
