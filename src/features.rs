@@ -18,6 +18,13 @@ pub const GLOBAL_ROTATIONS: Range<usize> = 0..36;
 pub const ROTATION_DELTAS: Range<usize> = 36..72;
 /// World positions of head, left hand, right hand.
 pub const POSITIONS: Range<usize> = 72..81;
+/// The head's world position in one feature row (the first of `POSITIONS`): where the
+/// official evaluation, and replay, anchor the predicted head.
+pub fn head_position(row: &[f32]) -> DVec3 {
+    let p = &row[POSITIONS.start..POSITIONS.start + 3];
+    DVec3::new(p[0].into(), p[1].into(), p[2].into())
+}
+
 /// `p(t) - p(t-1)` of those three.
 pub const POSITION_DELTAS: Range<usize> = 81..90;
 /// 6D of `R_head^T R_hand`, left then right.

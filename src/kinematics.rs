@@ -90,12 +90,22 @@ pub fn forward_kinematics(
     betas: &[f32; NUM_BETAS],
     head_anchor: Option<DVec3>,
 ) -> Skeleton {
+    forward_kinematics_with_rest(body, pose6d, betas, head_anchor).0
+}
+
+/// `forward_kinematics`, and the shaped rest joints it posed (what rigs and smoothing need).
+pub fn forward_kinematics_with_rest(
+    body: &BodyModel,
+    pose6d: &[f32; POSE6D_LEN],
+    betas: &[f32; NUM_BETAS],
+    head_anchor: Option<DVec3>,
+) -> (Skeleton, [DVec3; NUM_JOINTS]) {
     let rest = body.rest_joints(betas);
     let mut skeleton = Skeleton::from_local(local_rotations(pose6d), &rest);
     if let Some(head) = head_anchor {
         skeleton.anchor_head(head);
     }
-    skeleton
+    (skeleton, rest)
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@ use serde::{Serialize, Serializer};
 
 use crate::body::{BodyModel, NUM_BETAS, NUM_JOINTS};
 use crate::convention::Convention;
-use crate::kinematics::{local_rotations, Skeleton, POSE6D_LEN};
+use crate::kinematics::{forward_kinematics_with_rest, Skeleton, POSE6D_LEN};
 use crate::rig::{Rig, RigPose};
 use crate::rotation::{canonical, quat_from_mat};
 use crate::smoothing::Smoother;
@@ -106,22 +106,22 @@ impl Pose {
         if let Some(head) = head_anchor {
             finite("head_anchor", head.to_array())?;
         }
-        let rest = body.rest_joints(betas);
-        let mut skeleton = Skeleton::from_local(local_rotations(pose6d), &rest);
-        if let Some(head) = head_anchor {
-            skeleton.anchor_head(head);
-        }
+        let (mut skeleton, rest) = forward_kinematics_with_rest(body, pose6d, betas, head_anchor);
         if let Some((smoother, time_s)) = smoother {
             smoother.apply(time_s, &mut skeleton, &rest);
         }
         let mut pose = Self::from_skeleton_in(&skeleton, Some(*pose6d), *betas, options.convention);
-        if options.rig != Rig::Smpl || options.unity_rig {
-            let bones = options.rig.bone_rotations(&skeleton, &rest);
-            pose.rig_quats = bones.map(|b| b.map(|q| q.as_quat().to_array()));
-            if options.unity_rig {
-                pose.unity_rig = Rig::UnityHumanoid.pose(&skeleton, &rest).map(Box::new);
-            }
-        }
+        let unity = options
+            .unity_rig
+            .then(|| Rig::UnityHumanoid.pose(&skeleton, &rest))
+            .flatten();
+        // A session that asks for Unity bones and VMC poses the Unity rig once.
+        let bones = match (&unity, options.rig) {
+            (Some(unity), Rig::UnityHumanoid) => Some(unity.bones),
+            _ => options.rig.bone_rotations(&skeleton, &rest),
+        };
+        pose.rig_quats = bones.map(|b| b.map(|q| q.as_quat().to_array()));
+        pose.unity_rig = unity.map(Box::new);
         Ok(pose)
     }
 
@@ -189,10 +189,6 @@ fn serialize_pose6d<S: Serializer>(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn in_convention(convention: Convention) -> PoseOptions {
-        PoseOptions::in_convention(convention)
-    }
     use crate::body::SMPL_PARENTS;
     use crate::rotation::IDENTITY_6D;
 
@@ -255,7 +251,7 @@ mod tests {
                 &pose6d,
                 &betas,
                 head,
-                in_convention(convention),
+                PoseOptions::in_convention(convention),
                 None,
             )
             .unwrap();
@@ -284,7 +280,7 @@ mod tests {
             &pose6d,
             &betas,
             head,
-            in_convention(Convention::ZUp),
+            PoseOptions::in_convention(Convention::ZUp),
             None,
         );
         assert_eq!(zup.unwrap(), model);

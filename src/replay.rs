@@ -5,8 +5,6 @@
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
-use glam::DVec3;
-
 use crate::body::BodyModel;
 use crate::calibration::Calibration;
 use crate::features::{Scenario, FEATURE_LEN};
@@ -219,7 +217,7 @@ pub fn replay_features(
                 state: &mut state,
             }],
         )?;
-        let head = DVec3::new(row[72] as f64, row[73] as f64, row[74] as f64);
+        let head = crate::features::head_position(&row);
         poses.push(Pose::from_model_output(
             body,
             &step[0].pose6d,

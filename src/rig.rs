@@ -173,9 +173,13 @@ impl Rig {
         }
     }
 
-    /// Whether the rig's bone axes are the mirror image of SMPL's (+x the body's right).
-    fn left_handed(self) -> bool {
-        self == Rig::UnityHumanoid
+    /// Each axis's sign in the rig's bone axes against SMPL's: Unity's are mirrored in x (+x the
+    /// body's right).
+    fn axis_signs(self) -> DVec3 {
+        match self {
+            Rig::UnityHumanoid => DVec3::new(-1.0, 1.0, 1.0),
+            Rig::Smpl | Rig::Vrm => DVec3::ONE,
+        }
     }
 
     /// The rig's T-pose skeleton for a body with these rest joints: each bone's offset from its
@@ -183,25 +187,31 @@ impl Rig {
     /// lengths kept). `None` for SMPL.
     pub fn t_pose_offsets(self, rest: &[DVec3; NUM_JOINTS]) -> Option<[DVec3; NUM_JOINTS]> {
         self.convention()?;
-        let align = rest_alignment(rest);
-        let mirror = if self.left_handed() { -1.0 } else { 1.0 };
+        Some(self.offsets_aligned(rest, &rest_alignment(rest)))
+    }
+
+    fn offsets_aligned(
+        self,
+        rest: &[DVec3; NUM_JOINTS],
+        align: &[DQuat; NUM_JOINTS],
+    ) -> [DVec3; NUM_JOINTS] {
         let mut offsets = [DVec3::ZERO; NUM_JOINTS];
         for (joint, offset) in offsets.iter_mut().enumerate().skip(1) {
             let parent = SMPL_PARENTS[joint] as usize;
             let straight = align[parent].inverse() * (rest[joint] - rest[parent]);
-            *offset = straight * DVec3::new(mirror, 1.0, 1.0);
+            *offset = straight * self.axis_signs();
         }
-        Some(offsets)
+        offsets
     }
 
     /// The whole posed rig for a skeleton posed from `rest`; `None` for SMPL.
     pub fn pose(self, skeleton: &Skeleton, rest: &[DVec3; NUM_JOINTS]) -> Option<RigPose> {
+        let convention = self.convention()?;
+        let align = rest_alignment(rest);
         Some(RigPose {
-            hips_position: self
-                .convention()?
-                .vector_from_model(skeleton.root_position()),
-            bones: self.bone_rotations(skeleton, rest)?,
-            offsets: self.t_pose_offsets(rest)?,
+            hips_position: convention.vector_from_model(skeleton.root_position()),
+            bones: self.bones_aligned(convention, skeleton, &align),
+            offsets: self.offsets_aligned(rest, &align),
         })
     }
 
@@ -214,20 +224,30 @@ impl Rig {
         rest: &[DVec3; NUM_JOINTS],
     ) -> Option<[DQuat; NUM_JOINTS]> {
         let convention = self.convention()?;
-        let align = rest_alignment(rest);
-        // S R S for the mirror S = diag(-1, 1, 1): what a rotation is in mirrored bone axes.
-        let mirror = |q: DQuat| match self.left_handed() {
-            true => DQuat::from_xyzw(q.x, -q.y, -q.z, q.w),
-            false => q,
+        Some(self.bones_aligned(convention, skeleton, &rest_alignment(rest)))
+    }
+
+    fn bones_aligned(
+        self,
+        convention: Convention,
+        skeleton: &Skeleton,
+        align: &[DQuat; NUM_JOINTS],
+    ) -> [DQuat; NUM_JOINTS] {
+        let signs = self.axis_signs();
+        // S R S for the mirror S = diag(signs): what a rotation is in the rig's bone axes. The
+        // quaternion's vector part is an axial vector, so it becomes det(S) S v (for Unity's x
+        // mirror: (x, -y, -z, w)).
+        let mirror = |q: DQuat| {
+            let v = signs.x * signs.y * signs.z * signs * q.xyz();
+            DQuat::from_xyzw(v.x, v.y, v.z, q.w)
         };
         let mut bones = [DQuat::IDENTITY; NUM_JOINTS];
         // The hips: the rig's axes, each a model-world vector, expressed in the rig's world.
         let hips = DMat3::from_quat(quat_from_mat(&skeleton.global[0]) * align[0]);
-        let x_sign = if self.left_handed() { -1.0 } else { 1.0 };
         let axes = DMat3::from_cols(
-            convention.vector_from_model(x_sign * hips.x_axis),
-            convention.vector_from_model(hips.y_axis),
-            convention.vector_from_model(hips.z_axis),
+            convention.vector_from_model(signs.x * hips.x_axis),
+            convention.vector_from_model(signs.y * hips.y_axis),
+            convention.vector_from_model(signs.z * hips.z_axis),
         );
         bones[0] = canonical(quat_from_mat(&axes));
         for joint in 1..NUM_JOINTS {
@@ -236,7 +256,7 @@ impl Rig {
             let q = align[parent].inverse() * local * align[joint];
             bones[joint] = canonical(mirror(q.normalize()));
         }
-        Some(bones)
+        bones
     }
 }
 

@@ -19,7 +19,7 @@ pub const MAX_BETA: f64 = 100.0;
 pub const RESTART_GAP_S: f64 = 0.5;
 
 /// The filter's two knobs, as a session's `start.output.smoothing` gives them.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Smoothing {
     /// Cut-off at rest, Hz: lower removes more jitter from slow motion and adds more lag.
     pub min_cutoff_hz: f64,
@@ -156,25 +156,12 @@ impl Smoother {
         }
     }
 
-    /// `Smoothing::apply` with this filter's state.
-    pub fn apply(&mut self, time_s: f64, skeleton: &mut Skeleton, rest: &[DVec3; NUM_JOINTS]) {
-        self.smoothing
-            .apply(&mut self.state, time_s, skeleton, rest);
-    }
-}
-
-impl Smoothing {
     /// Filters a posed skeleton in place at `time_s`: its local rotations, then FK from `rest`,
     /// then every joint moved so that the root is the filtered root. `state` is the previous
     /// pose's filter and becomes this one's; the first pose (and one after a gap of more than
-    /// `RESTART_GAP_S`) passes unchanged.
-    pub fn apply(
-        self,
-        state: &mut Option<Filtered>,
-        time_s: f64,
-        skeleton: &mut Skeleton,
-        rest: &[DVec3; NUM_JOINTS],
-    ) {
+    /// `RESTART_GAP_S`, or with time going back) passes unchanged.
+    pub fn apply(&mut self, time_s: f64, skeleton: &mut Skeleton, rest: &[DVec3; NUM_JOINTS]) {
+        let Smoother { smoothing, state } = self;
         let raw_root = skeleton.root_position();
         let raw: [DQuat; NUM_JOINTS] = std::array::from_fn(|j| quat_from_mat(&skeleton.local[j]));
         let previous = state
@@ -191,7 +178,7 @@ impl Smoothing {
             return;
         };
         let derivative = alpha(dt_s, DERIVATIVE_CUTOFF_HZ);
-        let cutoff = |speed: f64| self.min_cutoff_hz + self.beta * speed;
+        let cutoff = |speed: f64| smoothing.min_cutoff_hz + smoothing.beta * speed;
         let mut next = previous;
         next.time_s = time_s;
         for (j, &new) in raw.iter().enumerate() {
@@ -259,15 +246,14 @@ mod tests {
 
     #[test]
     fn a_constant_pose_passes_and_jitter_is_damped_on_the_manifold() {
-        let filter = Smoothing::new(1.0, 0.0).unwrap();
-        let mut state = None;
+        let mut filter = Smoother::new(Smoothing::new(1.0, 0.0).unwrap());
         let dt = 1.0 / 60.0;
         // Alternating +-0.05 rad about a 0.3 rad elbow bend: a 30 Hz jitter.
         let mut out = Vec::new();
         for i in 0..120 {
             let jitter = if i % 2 == 0 { 0.05 } else { -0.05 };
             let mut s = skeleton(0.3 + jitter, DVec3::new(0.0, 0.0, 1.0));
-            filter.apply(&mut state, i as f64 * dt, &mut s, &rest());
+            filter.apply(i as f64 * dt, &mut s, &rest());
             out.push(angle_of(&s));
         }
         let tail = &out[60..];
@@ -277,7 +263,7 @@ mod tests {
         let mean = tail.iter().sum::<f64>() / tail.len() as f64;
         assert!((mean - 0.3).abs() < 0.005, "{mean}");
         // Rotations stay rotations and the root stays where it was.
-        let s = state.unwrap();
+        let s = filter.state.unwrap();
         assert!(s.rotations.iter().all(|q| (q.length() - 1.0).abs() < 1e-12));
         assert!((s.root - DVec3::new(0.0, 0.0, 1.0)).length() < 1e-12);
     }
@@ -286,13 +272,12 @@ mod tests {
     fn beta_follows_fast_motion_with_less_lag() {
         // A 2 rad/s ramp of the elbow: the filtered angle trails it by speed x lag.
         let trail = |beta: f64| {
-            let filter = Smoothing::new(1.0, beta).unwrap();
-            let mut state = None;
+            let mut filter = Smoother::new(Smoothing::new(1.0, beta).unwrap());
             let mut last = 0.0;
             for i in 0..60 {
                 let t = i as f64 / 60.0;
                 let mut s = skeleton(2.0 * t, DVec3::new(0.5 * t, 0.0, 1.0));
-                filter.apply(&mut state, t, &mut s, &rest());
+                filter.apply(t, &mut s, &rest());
                 last = 2.0 * t - angle_of(&s);
             }
             last
@@ -306,16 +291,22 @@ mod tests {
 
     #[test]
     fn a_gap_or_time_going_back_restarts_and_the_state_round_trips() {
-        let filter = Smoothing::new(0.5, 0.0).unwrap();
-        let mut state = None;
+        let mut filter = Smoother::new(Smoothing::new(0.5, 0.0).unwrap());
         let mut s = skeleton(0.0, DVec3::ZERO);
-        filter.apply(&mut state, 0.0, &mut s, &rest());
+        filter.apply(0.0, &mut s, &rest());
         let mut s = skeleton(1.0, DVec3::X);
-        filter.apply(&mut state, 1.0, &mut s, &rest());
+        filter.apply(1.0, &mut s, &rest());
         assert!((angle_of(&s) - 1.0).abs() < 1e-12, "a 1 s gap restarts");
-        let flat = state.unwrap().to_flat();
+        let mut s = skeleton(0.2, DVec3::Y);
+        filter.apply(0.5, &mut s, &rest());
+        assert!(
+            (angle_of(&s) - 0.2).abs() < 1e-12,
+            "time going back restarts"
+        );
+        assert_eq!(filter.state.unwrap().time_s, 0.5);
+        let flat = filter.state.unwrap().to_flat();
         assert_eq!(flat.len(), FILTERED_VALUES);
-        assert_eq!(Filtered::from_flat(&flat), state);
+        assert_eq!(Filtered::from_flat(&flat), filter.state);
         let mut bad = flat.clone();
         bad[5] = f64::NAN;
         assert_eq!(Filtered::from_flat(&bad), None);

@@ -368,7 +368,7 @@ impl StreamArgs {
             per_stream,
             extras: crate::session::Extras {
                 rig: self.rig,
-                smoothing: self.smoothing.map(|s| [s.min_cutoff_hz, s.beta]),
+                smoothing: self.smoothing,
                 vmc_target: self.vmc_target.clone(),
             },
             metrics: target.metrics,

@@ -56,7 +56,7 @@ pub struct SessionPlan {
 pub struct Extras {
     pub rig: hmdposer::rig::Rig,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub smoothing: Option<[f64; 2]>,
+    pub smoothing: Option<Smoothing>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub vmc_target: Option<String>,
 }
@@ -73,13 +73,7 @@ impl SessionPlan {
             output: OutputSelection {
                 joint_positions: true,
                 rig: self.extras.rig,
-                smoothing: self
-                    .extras
-                    .smoothing
-                    .map(|[min_cutoff_hz, beta]| Smoothing {
-                        min_cutoff_hz,
-                        beta,
-                    }),
+                smoothing: self.extras.smoothing,
                 ..OutputSelection::default()
             },
             fixed_betas: None,
@@ -408,7 +402,7 @@ mod tests {
             index: 3,
             extras: Extras {
                 rig: Rig::Vrm,
-                smoothing: Some([4.0, 1.0]),
+                smoothing: Some(Smoothing::new(4.0, 1.0).unwrap()),
                 vmc_target: Some("sink".into()),
             },
             target: Target::new("grpc://127.0.0.1:1"),

@@ -186,19 +186,30 @@ pub fn read_clips(path: impl AsRef<Path>) -> Result<Vec<EvalClip>, EvalError> {
 }
 
 /// Streams `clip` through the worker in `scenario` (T = 1 steps from the zero state, carried
-/// state, as `replay --features` and the server run) and returns the predicted motion.
+/// state, as `replay --features` and the server run): one pose per frame, with the network's
+/// 6D output.
+fn replayed(
+    worker: &mut ModelWorker,
+    body: &BodyModel,
+    clip: &EvalClip,
+    scenario: Scenario,
+) -> Result<Vec<crate::pose::Pose>, EvalError> {
+    replay::replay_features(worker, body, &clip.features, Some(scenario)).map_err(|source| {
+        EvalError::Replay {
+            clip: clip.label.clone(),
+            source,
+        }
+    })
+}
+
+/// The predicted motion of `clip` in `scenario` (`replayed`): 6D local rotations and joints.
 pub fn predict(
     worker: &mut ModelWorker,
     body: &BodyModel,
     clip: &EvalClip,
     scenario: Scenario,
 ) -> Result<(Vec<f32>, Vec<[DVec3; NUM_JOINTS]>), EvalError> {
-    let poses = replay::replay_features(worker, body, &clip.features, Some(scenario)).map_err(
-        |source| EvalError::Replay {
-            clip: clip.label.clone(),
-            source,
-        },
-    )?;
+    let poses = replayed(worker, body, clip, scenario)?;
     let mut pose6d = Vec::with_capacity(poses.len() * POSE6D_LEN);
     let mut joints = Vec::with_capacity(poses.len());
     for pose in &poses {
@@ -220,12 +231,7 @@ pub fn predict_outputs(
     clip: &EvalClip,
     scenario: Scenario,
 ) -> Result<Vec<RawOutput>, EvalError> {
-    let poses = replay::replay_features(worker, body, &clip.features, Some(scenario)).map_err(
-        |source| EvalError::Replay {
-            clip: clip.label.clone(),
-            source,
-        },
-    )?;
+    let poses = replayed(worker, body, clip, scenario)?;
     // replay_features always returns the network's 6D output.
     Ok(poses
         .iter()

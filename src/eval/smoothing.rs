@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::{predict_outputs, EvalClip, EvalError, Metrics, Motion};
 use crate::body::{BodyModel, NUM_JOINTS};
 use crate::convention::Convention;
-use crate::features::{Scenario, FEATURE_LEN};
+use crate::features::{head_position, Scenario, FEATURE_LEN};
 use crate::kinematics::POSE6D_LEN;
 use crate::model::ModelWorker;
 use crate::pose::{Pose, PoseOptions};
@@ -43,10 +43,7 @@ pub fn evaluate_smoothing(
     for clip in clips {
         super::check_clip(clip)?;
         let outputs = predict_outputs(worker, body, clip, scenario)?;
-        let head = |t: usize| {
-            let f = &clip.features[t * FEATURE_LEN..];
-            DVec3::new(f[72].into(), f[73].into(), f[74].into())
-        };
+        let head = |t: usize| head_position(&clip.features[t * FEATURE_LEN..]);
         let mut raw_joints = Vec::new();
         for (index, setting) in std::iter::once(None)
             .chain(settings.iter().map(Some))
