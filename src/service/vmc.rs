@@ -255,6 +255,23 @@ mod tests {
     }
 
     #[test]
+    fn a_full_queue_drops_frames_and_counts_them_without_waiting() {
+        let info = crate::protocol::model_info_from_proto(Default::default());
+        let metrics = Arc::new(Metrics::new(&info));
+        // A queue of one that nobody drains: a sender that fell behind.
+        let (tx, _rx) = mpsc::channel(1);
+        let stream = VmcStream {
+            target: "127.0.0.1:9".parse().unwrap(),
+            tx,
+            metrics: Arc::clone(&metrics),
+        };
+        for _ in 0..3 {
+            stream.send(0.0, Box::new(rig()));
+        }
+        assert_eq!(metrics.vmc_frames_dropped.get(), 2);
+    }
+
+    #[test]
     fn targets_are_operator_names_with_addresses() {
         let targets = parse_targets(&["studio=127.0.0.1:39539".into(), "b-2=[::1]:9000".into()]);
         let targets = targets.unwrap();
