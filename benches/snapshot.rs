@@ -41,10 +41,7 @@ fn bench_snapshot(c: &mut Criterion) {
     replay_into(&mut worker, &body, &mut session, &demo_frames(2.0, 90.0)).unwrap();
     let sealer = Sealer {
         keys: SessionKeys::from_file_contents(&[b'k'; 32]).unwrap(),
-        identity: Identity {
-            model_sha256: model.manifest().onnx_sha256.clone(),
-            body_sha256: body.sha256(),
-        },
+        identity: Identity::new(model.manifest(), &body),
         ttl_ms: 300_000,
     };
     let origin = Origin {

@@ -23,7 +23,8 @@
 //! ```
 //!
 //! `names` gives every core enum its one name per variant. `replay` drives that same path
-//! offline (recordings, feature matrices). Everything above is synchronous and knows nothing
+//! offline (recordings, feature matrices). `checkpoint` turns an official PyTorch checkpoint
+//! into a model directory without PyTorch (a restricted pickle reader: nothing is executed). Everything above is synchronous and knows nothing
 //! of threads, sockets or async runtimes. Above it:
 //!
 //! ```text
@@ -45,6 +46,7 @@
 
 pub mod body;
 pub mod calibration;
+pub mod checkpoint;
 pub mod cli;
 pub mod client;
 pub mod convention;

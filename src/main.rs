@@ -46,6 +46,22 @@ enum Command {
     /// Make a new API key: the key (for the tenant) on standard output, its `--api-keys` entry
     /// (which holds only the key's hash) on standard error.
     ApiKey(ApiKeyArgs),
+    /// Turn an official HMD-Poser checkpoint (pretrained_model_protocol1.pt) into a model
+    /// directory for the native runtimes, without PyTorch: weights.npz + manifest.json.
+    ImportOfficial(ImportOfficialArgs),
+}
+
+#[derive(clap::Args)]
+struct ImportOfficialArgs {
+    /// The checkpoint, as torch.save wrote it ({'state_dict': ...} or a bare state_dict). Read
+    /// by a restricted reader that executes nothing and accepts only what a state_dict holds.
+    checkpoint: PathBuf,
+    /// A new (or empty) directory for the model; serve it with `serve --model OUT_DIR` and the
+    /// SMPL-H body model its betas are for (`--body-model`).
+    out_dir: PathBuf,
+    /// Attention heads: the one hyper-parameter the shapes do not show (the official 8).
+    #[arg(long, default_value_t = hmdposer::checkpoint::OFFICIAL_NHEAD)]
+    nhead: usize,
 }
 
 #[derive(clap::Args)]
@@ -141,12 +157,46 @@ fn main() -> Result<()> {
             println!("{key}");
             Ok(())
         }
+        Command::ImportOfficial(args) => run_import_official(args),
         Command::Devices => {
             let table = hmdposer::device_profile::table_json();
             println!("{}", serde_json::to_string_pretty(&table)?);
             Ok(())
         }
     }
+}
+
+fn run_import_official(args: ImportOfficialArgs) -> Result<()> {
+    let imported =
+        hmdposer::checkpoint::import_official(&args.checkpoint, &args.out_dir, args.nhead)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", args.checkpoint.display()))?;
+    // Packed and stepped once, so a directory that would not serve fails here.
+    let model = hmdposer::model::Model::load(&imported.out_dir)
+        .with_context(|| format!("loading the imported {}", imported.out_dir.display()))?;
+    let mut state = hmdposer::model::LstmState::zeros(model.state_len());
+    let features = vec![0.0f32; FEATURE_LEN];
+    let mut batch = [hmdposer::model::StepRequest {
+        features: &features,
+        state: &mut state,
+    }];
+    model
+        .worker()
+        .step(1, &mut batch)
+        .context("stepping the imported model once")?;
+    let c = &imported.manifest.config;
+    println!(
+        "wrote {} ({} tensors, hidden {}, {} transformer layers, feed-forward {}, heads {}; \
+         weights sha256 {}); serve it with --model {} --body-model <your SMPL-H model.npz>",
+        imported.out_dir.display(),
+        imported.tensors,
+        c.hidden_size,
+        c.num_layers,
+        c.dim_feedforward,
+        c.nhead,
+        imported.manifest.model_sha256(),
+        imported.out_dir.display()
+    );
+    Ok(())
 }
 
 /// The async runtime exists only for the network commands; replay and kinematics stay synchronous.
@@ -200,15 +250,19 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
         );
     } else if let Some(dir) = &args.recording {
         let recording = hmdposer::protocol::recording::read(dir)?;
-        let served = &recording.meta.model.onnx_sha256;
-        let served_body = &recording.meta.model.body_sha256;
-        if served != &model.manifest().onnx_sha256 || served_body != &body.sha256() {
+        let served = &recording.meta.model;
+        if !served.is(model.manifest()) || served.body_sha256 != body.sha256() {
+            let recorded = if served.onnx_sha256.is_empty() {
+                &served.weights_sha256
+            } else {
+                &served.onnx_sha256
+            };
             bail!(
-                "{}: recorded on model {served} with body {}; this is model {} with body {} \
+                "{}: recorded on model {recorded} with body {}; this is model {} with body {} \
                  (pass the same --model-dir and --body-model for the same poses)",
                 dir.display(),
-                served_body,
-                model.manifest().onnx_sha256,
+                served.body_sha256,
+                model.manifest().model_sha256(),
                 body.sha256()
             );
         }
@@ -334,6 +388,7 @@ fn run_eval(args: EvalArgs) -> Result<()> {
         let out = serde_json::json!({
             "model": model.dir().label(),
             "onnx_sha256": model.manifest().onnx_sha256,
+            "weights_sha256": model.manifest().weights.as_ref().map(|w| &w.sha256),
             "data": args.data,
             "clips": clips.len(),
             "frames": frames,

@@ -27,7 +27,7 @@ fn metrics_match_evaluate_py() {
     let model = default_model().unwrap();
     assert_eq!(
         golden["onnx_sha256"],
-        model.manifest().onnx_sha256,
+        model.manifest().onnx_sha256.as_deref().unwrap(),
         "golden.json was made for another model.onnx: rerun tools/model/make_eval_fixture.py"
     );
     let body = default_body().unwrap();

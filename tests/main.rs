@@ -17,6 +17,7 @@ mod embedded_model;
 mod eval_golden;
 mod features_golden;
 mod front_door;
+mod import_official;
 mod jwt;
 mod kinematics_golden;
 mod model_fixture;

@@ -22,10 +22,7 @@ const NOW_MS: u64 = 1_800_000_000_000;
 const TTL_MS: u64 = 60_000;
 
 fn identity(model: &Model, body: &BodyModel) -> Identity {
-    Identity {
-        model_sha256: model.manifest().onnx_sha256.clone(),
-        body_sha256: body.sha256(),
-    }
+    Identity::new(model.manifest(), body)
 }
 
 fn sealer(identity: Identity) -> Sealer {

@@ -30,10 +30,7 @@ fn spawn_store(max_sessions: usize) -> (StoreHandle, Arc<Metrics>) {
     let (handle, _task) = store::spawn(StoreParts {
         sealer: Arc::new(Sealer {
             keys: SessionKeys::random(),
-            identity: Identity {
-                model_sha256: model_info.onnx_sha256.clone(),
-                body_sha256: body.sha256(),
-            },
+            identity: Identity::new(model.manifest(), &body),
             ttl_ms: 60_000,
         }),
         snapshots: None,

@@ -18,6 +18,8 @@ use super::{ModelError, FEATURE_LEN, FRAME_RATE_HZ, NUM_BETAS, NUM_LSTM, POSE6D_
 
 pub const FORMAT: &str = "hmdposer-model/1";
 pub const FEATURE_LAYOUT: &str = "hmdposer-135/1";
+pub const ARCHITECTURE: &str = "HMD_imu_HME_Universe";
+const STATE_LAYOUT: &str = "batch-first, k = block*8 + part";
 const MANIFEST_FILE: &str = "manifest.json";
 const ONNX_FILE: &str = "model.onnx";
 /// The only layout of `weights.npz` the native runtime reads (docs/model-contract.md).
@@ -39,7 +41,62 @@ pub struct Manifest {
     /// Plain weights for the native runtime; older directories have none (tract only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub weights: Option<WeightsSpec>,
-    pub onnx_sha256: String,
+    /// The graph for tract; absent in a directory made for the native runtimes only (by
+    /// `hmdposer import-official`), which must then carry `weights`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub onnx_sha256: Option<String>,
+}
+
+impl Manifest {
+    /// The manifest of a directory holding only `weights.npz` (and no body model file).
+    pub fn for_weights(
+        config: NetworkConfig,
+        provenance: Provenance,
+        body_model: BodyModelSpec,
+        weights: WeightsSpec,
+    ) -> Manifest {
+        let h = config.hidden_size;
+        Manifest {
+            format: FORMAT.to_owned(),
+            architecture: ARCHITECTURE.to_owned(),
+            feature_layout: FEATURE_LAYOUT.to_owned(),
+            frame_rate_hz: f64::from(FRAME_RATE_HZ),
+            scenarios: Scenario::ALL.iter().map(|s| s.name().to_owned()).collect(),
+            inputs: expected_inputs(h).to_vec(),
+            outputs: expected_outputs(h).to_vec(),
+            state: StateSpec {
+                num_lstm: NUM_LSTM,
+                hidden_size: h,
+                layout: STATE_LAYOUT.to_owned(),
+            },
+            config,
+            body_model,
+            provenance,
+            weights: Some(weights),
+            onnx_sha256: None,
+        }
+    }
+
+    /// What identifies the numbers served (snapshots, recordings): model.onnx's sha256, or
+    /// weights.npz's in a directory without ONNX.
+    pub fn model_sha256(&self) -> &str {
+        match (&self.onnx_sha256, &self.weights) {
+            (Some(onnx), _) => onnx,
+            (None, Some(weights)) => &weights.sha256,
+            // check_contract refuses a manifest with neither.
+            (None, None) => "",
+        }
+    }
+}
+
+impl WeightsSpec {
+    pub fn new(file: &str, sha256: String) -> WeightsSpec {
+        WeightsSpec {
+            file: file.to_owned(),
+            sha256,
+            layout: WEIGHTS_LAYOUT.to_owned(),
+        }
+    }
 }
 
 /// `weights.npz`: the folded state_dict the ONNX graph was exported from.
@@ -212,8 +269,22 @@ impl ModelDir {
         self.source.file_path(ONNX_FILE)
     }
 
-    /// The ONNX file's bytes: read from disk, or borrowed from memory.
+    /// Whether the directory carries `model.onnx` (what tract needs).
+    pub fn has_onnx(&self) -> bool {
+        self.manifest.onnx_sha256.is_some()
+    }
+
+    /// The ONNX file's bytes: read from disk, or borrowed from memory; an error naming the
+    /// remedy when the manifest lists none.
     pub fn onnx_bytes(&self) -> Result<Cow<'_, [u8]>, ModelError> {
+        if !self.has_onnx() {
+            return Err(self.invalid(
+                "onnx_sha256",
+                "is absent: the directory has no model.onnx, which the tract runtime needs \
+                 (run it on the native runtime, or export the graph with \
+                 tools/model/import_official.py)",
+            ));
+        }
         match &self.source {
             Source::Directory(_) => {
                 let path = self.onnx_path();
@@ -358,8 +429,17 @@ impl ModelDir {
         }
         self.check_specs("inputs", &m.inputs, &expected_inputs(h))?;
         self.check_specs("outputs", &m.outputs, &expected_outputs(h))?;
-        if !is_sha256_hex(&m.onnx_sha256) {
-            return Err(self.invalid("onnx_sha256", "is not 64 hexadecimal digits"));
+        match &m.onnx_sha256 {
+            Some(sha) if !is_sha256_hex(sha) => {
+                return Err(self.invalid("onnx_sha256", "is not 64 hexadecimal digits"));
+            }
+            None if m.weights.is_none() => {
+                return Err(self.invalid(
+                    "onnx_sha256",
+                    "is absent and so is weights: the directory has nothing to run",
+                ));
+            }
+            _ => {}
         }
         if let Some(weights) = &m.weights {
             if weights.layout != WEIGHTS_LAYOUT {
@@ -434,17 +514,18 @@ impl ModelDir {
     }
 
     fn check_files(&self) -> Result<(), ModelError> {
-        let bytes = self.onnx_bytes()?;
-        let actual = hex::encode(Sha256::digest(&bytes));
-        if !actual.eq_ignore_ascii_case(&self.manifest.onnx_sha256) {
-            return Err(self.invalid(
-                "onnx_sha256",
-                format!(
-                    "is {} but {} hashes to {actual}",
-                    self.manifest.onnx_sha256,
-                    self.onnx_path().display()
-                ),
-            ));
+        if let Some(expected) = &self.manifest.onnx_sha256 {
+            let bytes = self.onnx_bytes()?;
+            let actual = hex::encode(Sha256::digest(&bytes));
+            if !actual.eq_ignore_ascii_case(expected) {
+                return Err(self.invalid(
+                    "onnx_sha256",
+                    format!(
+                        "is {expected} but {} hashes to {actual}",
+                        self.onnx_path().display()
+                    ),
+                ));
+            }
         }
         if let Some(weights) = &self.manifest.weights {
             let bytes = self.weights_bytes()?;

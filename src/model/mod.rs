@@ -19,7 +19,8 @@ pub use embedded::{
 };
 pub use manifest::{
     BodyModelKind, BodyModelSpec, Dim, Manifest, ModelDir, ModelParts, NetworkConfig, Provenance,
-    ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, FEATURE_LAYOUT, FORMAT, WEIGHTS_LAYOUT,
+    ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, ARCHITECTURE, FEATURE_LAYOUT, FORMAT,
+    WEIGHTS_LAYOUT,
 };
 pub use runtime::{batch_bucket, Model, Runtime};
 pub use worker::ModelWorker;

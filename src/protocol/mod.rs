@@ -223,7 +223,11 @@ pub struct ModelInfo {
     pub hidden_size: u32,
     pub scenarios: Vec<Scenario>,
     pub provenance: String,
+    /// sha256 of model.onnx; empty for a directory without one (`hmdposer import-official`).
     pub onnx_sha256: String,
+    /// sha256 of weights.npz; empty, and absent in JSON, for a directory without one.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub weights_sha256: String,
     pub body: BodyInfo,
     /// A `Runtime` name; a string, so that a client can read a newer server's.
     pub runtime: String,
@@ -280,7 +284,12 @@ impl ModelInfo {
                 .filter_map(|name| Scenario::from_name(name))
                 .collect(),
             provenance: manifest.provenance.source.name().to_owned(),
-            onnx_sha256: manifest.onnx_sha256.clone(),
+            onnx_sha256: manifest.onnx_sha256.clone().unwrap_or_default(),
+            weights_sha256: manifest
+                .weights
+                .as_ref()
+                .map(|w| w.sha256.clone())
+                .unwrap_or_default(),
             body: BodyInfo {
                 file: Path::new(body_label)
                     .file_name()

@@ -51,6 +51,9 @@ pub struct RecordedModel {
     pub hidden_size: u32,
     pub provenance: String,
     pub onnx_sha256: String,
+    /// Empty in recordings made before weights-only model directories existed.
+    #[serde(default)]
+    pub weights_sha256: String,
     pub runtime: String,
     /// The native kernel (`avx512`, `avx2`, ...); empty for tract.
     #[serde(default)]
@@ -60,12 +63,22 @@ pub struct RecordedModel {
 }
 
 impl RecordedModel {
+    /// Whether `manifest` is the network this was recorded on: the same ONNX (what identified
+    /// a model before weights-only directories), or with none, the same weights.
+    pub fn is(&self, manifest: &crate::model::Manifest) -> bool {
+        match &manifest.onnx_sha256 {
+            Some(onnx) => *onnx == self.onnx_sha256,
+            None => self.onnx_sha256.is_empty() && manifest.model_sha256() == self.weights_sha256,
+        }
+    }
+
     pub fn new(model: &ModelInfo, body_sha256: String) -> RecordedModel {
         RecordedModel {
             architecture: model.architecture.clone(),
             hidden_size: model.hidden_size,
             provenance: model.provenance.clone(),
             onnx_sha256: model.onnx_sha256.clone(),
+            weights_sha256: model.weights_sha256.clone(),
             runtime: model.runtime.clone(),
             kernel: model.kernel.clone(),
             body_file: model.body.file.clone(),

@@ -107,12 +107,21 @@ impl SessionKeys {
     }
 }
 
-/// What a snapshot must match to be resumed: the network (its ONNX sha256, the same for every
-/// runtime) and the body model (`BodyModel::sha256`).
+/// What a snapshot must match to be resumed: the network (`Manifest::model_sha256`, the same
+/// for every runtime) and the body model (`BodyModel::sha256`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Identity {
     pub model_sha256: String,
     pub body_sha256: String,
+}
+
+impl Identity {
+    pub fn new(manifest: &crate::model::Manifest, body: &crate::body::BodyModel) -> Identity {
+        Identity {
+            model_sha256: manifest.model_sha256().to_owned(),
+            body_sha256: body.sha256(),
+        }
+    }
 }
 
 /// A resume token, as handed to a client.

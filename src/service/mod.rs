@@ -293,7 +293,7 @@ pub async fn run(
 /// What signs and checks this server's resume tokens.
 fn sealer(
     config: &Config,
-    model_info: &ModelInfo,
+    manifest: &crate::model::Manifest,
     body: &crate::body::BodyModel,
 ) -> Result<Sealer, ServeError> {
     let keys = match &config.session_key_file {
@@ -309,10 +309,7 @@ fn sealer(
     };
     Ok(Sealer {
         keys,
-        identity: Identity {
-            model_sha256: model_info.onnx_sha256.clone(),
-            body_sha256: body.sha256(),
-        },
+        identity: Identity::new(manifest, body),
         ttl_ms: config.resume_ttl.as_millis() as u64,
     })
 }
@@ -363,7 +360,7 @@ pub async fn run_on(
     );
     let metrics = Arc::new(metrics::Metrics::new(&model_info));
     let readiness = Arc::new(Readiness::new(config.limits.workers, config.session_water));
-    let sealer = Arc::new(sealer(&config, &model_info, &body)?);
+    let sealer = Arc::new(sealer(&config, model.manifest(), &body)?);
     let snapshots = match &config.snapshot_store {
         None => None,
         Some(url) => {

@@ -113,6 +113,15 @@ stamp "load ends"
 for name in grpc ws relay; do
     echo "== $name"
     grep -E "^all:|migrations|latency|late|server CPU" "$out/$name.txt" || cat "$out/$name.txt"
+    # Which errors, not only how many: the sessions' first error messages and how they closed.
+    python3 - "$out/$name.json" <<'PY' || true
+import json, sys
+report = json.load(open(sys.argv[1]))
+for s in report.get("per_session", []):
+    if s.get("errors") or not s.get("clean_close", True) or s.get("refused"):
+        print(f"  session {s['index']}: errors {s.get('errors')} {s.get('error_samples')}, "
+              f"closed {s.get('closed')!r}, refused {s.get('refused')}, notices {s.get('notices', [])[-3:]}")
+PY
 done
 echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); flags:" \
     "$(grep -m1 '^flags' /proc/cpuinfo | grep -oE 'avx512[a-z_]*|avx2|fma|amx[a-z_]*|avx_vnni' | sort -u | tr '\n' ' ')"

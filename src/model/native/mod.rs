@@ -14,6 +14,7 @@ use std::sync::Arc;
 
 pub use linear::Kernel;
 use linear::PackedLinear;
+pub use weights::weights_layout;
 
 use super::runtime::all_finite;
 use super::{ModelDir, ModelError, StepOutput, StepRequest, FEATURE_LEN, NUM_BETAS};

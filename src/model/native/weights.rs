@@ -42,6 +42,62 @@ fn embedding_widths(slices: usize, hidden: usize) -> Vec<usize> {
     }
 }
 
+/// Every tensor of `hmdposer-weights/1` for `config` with its shape, in state_dict order (what
+/// `load` reads; the checkpoint importer writes exactly these).
+pub fn weights_layout(config: &NetworkConfig) -> Vec<(String, Vec<usize>)> {
+    let (h, gates, f) = (
+        config.hidden_size,
+        4 * config.hidden_size,
+        config.dim_feedforward,
+    );
+    let mut out: Vec<(String, Vec<usize>)> = Vec::new();
+    let mut add = |name: String, shape: &[usize]| out.push((name, shape.to_vec()));
+    for (part, slices) in PART_SLICES.iter().enumerate() {
+        let widths = embedding_widths(slices.len(), h);
+        for (i, (&(start, end), width)) in slices.iter().zip(widths).enumerate() {
+            let prefix = format!("backbone.{}_linear_embeddings.{i}.0", PART_NAMES[part]);
+            add(format!("{prefix}.weight"), &[width, end - start]);
+            add(format!("{prefix}.bias"), &[width]);
+        }
+    }
+    add("backbone.norm.weight".into(), &[h]);
+    add("backbone.norm.bias".into(), &[h]);
+    for b in 0..config.block_num {
+        for p in 0..PARTS {
+            let prefix = format!("backbone.time_encoder.{b}.{p}");
+            add(format!("{prefix}.weight_ih_l0"), &[gates, h]);
+            add(format!("{prefix}.weight_hh_l0"), &[gates, h]);
+            add(format!("{prefix}.bias_ih_l0"), &[gates]);
+            add(format!("{prefix}.bias_hh_l0"), &[gates]);
+        }
+    }
+    for b in 0..config.block_num {
+        for l in 0..config.num_layers {
+            let prefix = format!("backbone.spatial_encoder.{b}.layers.{l}");
+            add(format!("{prefix}.self_attn.in_proj_weight"), &[3 * h, h]);
+            add(format!("{prefix}.self_attn.in_proj_bias"), &[3 * h]);
+            add(format!("{prefix}.self_attn.out_proj.weight"), &[h, h]);
+            add(format!("{prefix}.self_attn.out_proj.bias"), &[h]);
+            add(format!("{prefix}.linear1.weight"), &[f, h]);
+            add(format!("{prefix}.linear1.bias"), &[f]);
+            add(format!("{prefix}.linear2.weight"), &[h, f]);
+            add(format!("{prefix}.linear2.bias"), &[h]);
+            for norm in ["norm1", "norm2"] {
+                add(format!("{prefix}.{norm}.weight"), &[h]);
+                add(format!("{prefix}.{norm}.bias"), &[h]);
+            }
+        }
+    }
+    let flat = PARTS * h;
+    for (head, width) in [("pose_est", POSE6D_LEN), ("shape_est", NUM_BETAS)] {
+        add(format!("{head}.0.weight"), &[config.head_hidden, flat]);
+        add(format!("{head}.0.bias"), &[config.head_hidden]);
+        add(format!("{head}.2.weight"), &[width, config.head_hidden]);
+        add(format!("{head}.2.bias"), &[width]);
+    }
+    out
+}
+
 struct Reader<'a, 'b> {
     npz: Npz<'b>,
     dir: &'a ModelDir,

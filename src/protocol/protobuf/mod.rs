@@ -301,6 +301,7 @@ pub fn model_info_to_proto(m: &ModelInfo) -> pb::ModelInfo {
             .collect(),
         provenance: m.provenance.clone(),
         onnx_sha256: m.onnx_sha256.clone(),
+        weights_sha256: m.weights_sha256.clone(),
         body: Some(pb::BodyInfo {
             file: m.body.file.clone(),
             provenance: m.body.provenance.clone(),
@@ -537,6 +538,7 @@ pub fn model_info_from_proto(m: pb::ModelInfo) -> ModelInfo {
             .collect(),
         provenance: m.provenance,
         onnx_sha256: m.onnx_sha256,
+        weights_sha256: m.weights_sha256,
         body: BodyInfo {
             file: body.file,
             provenance: body.provenance,

@@ -161,9 +161,13 @@ def verify_model_dir(model_dir: Path, check_weights_file: bool = True) -> dict:
         raise ManifestError(f"manifest field 'body_model.file' names missing file {body['file']!r}")
     if manifest.get("provenance", {}).get("source") not in PROVENANCE_SOURCES:
         raise ManifestError(f"manifest field 'provenance.source' is {manifest.get('provenance', {}).get('source')!r}")
-    actual = sha256_file(model_dir / "model.onnx")
-    if manifest.get("onnx_sha256") != actual:
-        raise ManifestError(f"manifest field 'onnx_sha256' is {manifest.get('onnx_sha256')!r}, model.onnx hashes to {actual}")
+    if "onnx_sha256" in manifest:
+        actual = sha256_file(model_dir / "model.onnx")
+        if manifest["onnx_sha256"] != actual:
+            raise ManifestError(f"manifest field 'onnx_sha256' is {manifest['onnx_sha256']!r}, model.onnx hashes to {actual}")
+    elif "weights" not in manifest:
+        # `hmdposer import-official` writes directories for the native runtime without ONNX.
+        raise ManifestError("manifest has neither 'onnx_sha256' nor 'weights': nothing to run")
     if check_weights_file and "weights" in manifest:  # optional: directories written before hmdposer-weights/1 lack it
         _verify_weights(model_dir, manifest["weights"], config)
     return manifest

@@ -1203,7 +1203,8 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
   provenance: string;
 
   /**
-   * SHA-256 of model.onnx, hex.
+   * SHA-256 of model.onnx, hex; empty for a model directory without one (made by
+   * `hmdposer import-official` for the native runtimes).
    *
    * @generated from field: string onnx_sha256 = 7;
    */
@@ -1254,6 +1255,13 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
    * @generated from field: repeated hmdposer.v1.RigInfo rigs = 13;
    */
   rigs: RigInfo[];
+
+  /**
+   * SHA-256 of weights.npz, hex; empty for a model directory without one (tract only).
+   *
+   * @generated from field: string weights_sha256 = 14;
+   */
+  weightsSha256: string;
 };
 
 /**
