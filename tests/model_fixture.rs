@@ -20,18 +20,23 @@ const GOLDEN_TOLERANCE: f32 = 1e-4;
 /// reaches 14.4).
 const BF16_GOLDEN_RELATIVE: f32 = 2.5e-2;
 
+/// native-int8 quantises the same layers' weights to 7 bits per output column and their
+/// activations to 8 bits per row, so its bound is relative too: measured 6.1 % (pose6d) on
+/// this fixture's random weights.
+const INT8_GOLDEN_RELATIVE: f32 = 1e-1;
+
 fn golden_tolerance(runtime: Runtime, golden: &[f32]) -> f32 {
+    let largest = golden.iter().fold(1.0f32, |m, v| m.max(v.abs()));
     match runtime {
-        Runtime::NativeBf16 => {
-            BF16_GOLDEN_RELATIVE * golden.iter().fold(1.0f32, |m, v| m.max(v.abs()))
-        }
+        Runtime::NativeBf16 => BF16_GOLDEN_RELATIVE * largest,
+        Runtime::NativeInt8 => INT8_GOLDEN_RELATIVE * largest,
         _ => GOLDEN_TOLERANCE,
     }
 }
 
 /// Every behaviour below holds on every runtime; each test runs on each. tract joins in builds
 /// with the `tract` feature (`cargo test --workspace` has it), native-bf16 where the CPU has
-/// AMX-BF16.
+/// AMX-BF16, native-int8 where it has AVX2.
 fn runtimes() -> Vec<Runtime> {
     let mut all = vec![Runtime::Native];
     if cfg!(feature = "tract") {
@@ -39,10 +44,12 @@ fn runtimes() -> Vec<Runtime> {
     } else {
         println!("tract not tested: built without the `tract` feature");
     }
-    match Model::load_with(fixture_dir(), Runtime::NativeBf16) {
-        Ok(_) => all.push(Runtime::NativeBf16),
-        Err(e @ ModelError::Unsupported { .. }) => println!("native-bf16 not tested here: {e}"),
-        Err(e) => panic!("native-bf16 failed to load the fixture: {e}"),
+    for runtime in [Runtime::NativeBf16, Runtime::NativeInt8] {
+        match Model::load_with(fixture_dir(), runtime) {
+            Ok(_) => all.push(runtime),
+            Err(e @ ModelError::Unsupported { .. }) => println!("{runtime} not tested here: {e}"),
+            Err(e) => panic!("{runtime} failed to load the fixture: {e}"),
+        }
     }
     all
 }
@@ -208,7 +215,7 @@ fn batched_sessions_equal_each_session_alone_on(runtime: Runtime) {
     }
     let plans = match runtime {
         Runtime::Tract => vec![(1, frames), (2, frames), (4, frames)],
-        Runtime::Native | Runtime::NativeBf16 => vec![],
+        Runtime::Native | Runtime::NativeBf16 | Runtime::NativeInt8 => vec![],
     };
     assert_eq!(model.cached_plans(), plans);
 }

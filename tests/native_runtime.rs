@@ -21,6 +21,9 @@ const RUNTIME_TOLERANCE: f32 = 1e-4;
 /// Max abs difference allowed between native-bf16 and native fp32 on the default model's
 /// outputs (6D rotation entries and betas); measured 3.4e-2.
 const BF16_TOLERANCE: f32 = 6e-2;
+/// The same for native-int8 (7-bit weights, 8-bit activations): measured 0.25 (the held-out
+/// accuracy table in docs/performance.md is what it costs in joints).
+const INT8_TOLERANCE: f32 = 3.5e-1;
 
 /// The tiny fixture's 2 x 24 golden feature frames: realistic inputs for any hidden size.
 fn golden_features() -> Vec<Vec<f32>> {
@@ -134,6 +137,31 @@ fn native_bf16_stays_near_fp32_on_the_embedded_default_model() {
     assert!(
         worst <= BF16_TOLERANCE,
         "native-bf16 drifts {worst} from fp32"
+    );
+}
+
+/// native-int8 is opt-in for the same reason; this pins its drift on the default model.
+#[test]
+fn native_int8_stays_near_fp32_on_the_embedded_default_model() {
+    if let Err(reason) = Kernel::Int8Avx2.runnable() {
+        println!("native-int8 not tested here: {reason}");
+        return;
+    }
+    let dir = default_model_dir().unwrap();
+    let int8 = Model::from_dir_with(dir.clone(), Runtime::NativeInt8).unwrap();
+    assert_eq!(int8.runtime(), Runtime::NativeInt8);
+    assert_eq!(int8.native_kernel(), Some(Kernel::Int8Avx2));
+    let fp32 = Model::from_dir_with(dir, Runtime::Native).unwrap();
+    let (a, b) = (stream_model(&int8), stream_model(&fp32));
+    let worst = worst_frame_diff(&a, &b);
+    println!("default model: native-int8 vs native max abs diff {worst:e}");
+    assert!(
+        worst > 0.0,
+        "quantisation left no trace: was the int8 kernel used?"
+    );
+    assert!(
+        worst <= INT8_TOLERANCE,
+        "native-int8 drifts {worst} from fp32"
     );
 }
 

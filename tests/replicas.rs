@@ -284,13 +284,17 @@ async fn processes_behind_haproxy_survive_a_drain_a_kill_and_a_rolling_restart()
 
     // A rolling restart: each replica in turn drains and comes back while the sessions stream.
     let mut rolling = Duration::ZERO;
-    for (n, range) in [(0, 360..420), (1, 420..480), (2, 480..540)] {
+    for (n, range) in [(0, 360..420), (1, 420..480), (2, 480..520)] {
         replicas[n].signal(libc::SIGTERM);
         rolling = rolling.max(phase(&mut sessions, range, Instant::now()).await);
         assert!(replicas[n].exited().await.success());
         replicas[n] = replicas[n].restart(key, store);
         balancer_sees(&replicas[n]).await;
     }
+    // On a loaded machine a session can receive its phase's last pose before its replica's
+    // `migrate` reaches it; the notice then waits in the stream and this last phase, with no
+    // signal, is where the session follows it.
+    rolling = rolling.max(phase(&mut sessions, 520..540, Instant::now()).await);
     eprintln!(
         "longest time a session was away (migrate notice or kill to resumed accepted): drain \
          {drain:?} ({drained} sessions), kill -9 {crash:?} ({victims} sessions), rolling restart \

@@ -37,7 +37,8 @@ pub enum Command {
     Run(RunArgs),
     /// Growing session counts until one misses the rate or latency criteria (the knee).
     Ramp(RampArgs),
-    /// The network on the project's runtimes (native, native-bf16 where the CPU has AMX, tract)
+    /// The network on the project's runtimes (native, native-bf16 where the CPU has AMX,
+    /// native-int8 where it has AVX2, tract)
     /// and on onnxruntime over the same ONNX, side by side.
     Model(ModelArgs),
 }

@@ -57,6 +57,9 @@ pub struct ModelBenchReport {
     pub native_bf16: Vec<BenchRow>,
     /// Why native-bf16 was not measured (no weights.npz, no AMX-BF16).
     pub native_bf16_skipped: Option<String>,
+    /// `native-int8` (AVX2 `vpmaddubsw`); empty where the CPU has no AVX2 or no weights.npz.
+    pub native_int8: Vec<BenchRow>,
+    pub native_int8_skipped: Option<String>,
     pub tract: Vec<BenchRow>,
     pub ort: Vec<BenchRow>,
     /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
@@ -202,20 +205,24 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
     } else {
         Vec::new()
     };
-    let (native_bf16, native_bf16_skipped) = if !has_weights {
-        (
-            Vec::new(),
-            Some("the directory has no weights.npz".to_owned()),
-        )
-    } else {
-        match bench_runtime(spec, Runtime::NativeBf16) {
-            Ok(rows) => (rows, None),
+    // The opt-in native runtimes, each skipped (with the reason) where this CPU lacks it.
+    let optional = |runtime: Runtime| -> Result<(Vec<BenchRow>, Option<String>), LoadtestError> {
+        if !has_weights {
+            return Ok((
+                Vec::new(),
+                Some("the directory has no weights.npz".to_owned()),
+            ));
+        }
+        match bench_runtime(spec, runtime) {
+            Ok(rows) => Ok((rows, None)),
             Err(LoadtestError::Model(e @ hmdposer::model::ModelError::Unsupported { .. })) => {
-                (Vec::new(), Some(e.to_string()))
+                Ok((Vec::new(), Some(e.to_string())))
             }
-            Err(e) => return Err(e),
+            Err(e) => Err(e),
         }
     };
+    let (native_bf16, native_bf16_skipped) = optional(Runtime::NativeBf16)?;
+    let (native_int8, native_int8_skipped) = optional(Runtime::NativeInt8)?;
     let tract = bench_runtime(spec, Runtime::Tract)?;
     let (ort, ort_skipped) = match bench_ort(spec, false) {
         Ok(rows) => (rows, None),
@@ -238,6 +245,8 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         native,
         native_bf16,
         native_bf16_skipped,
+        native_int8,
+        native_int8_skipped,
         tract,
         ort,
         ort_skipped,
@@ -278,18 +287,20 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     )?;
     writeln!(
         out,
-        "{}: {} frame(s) per call; native, native-bf16 and tract 1 thread, onnxruntime {} thread(s)",
+        "{}: {} frame(s) per call; the native runtimes and tract 1 thread, onnxruntime {} thread(s)",
         report.model_dir.display(),
         report.frames_per_call,
         report.ort_threads
     )?;
     writeln!(
         out,
-        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>9} {:>10} {:>12}",
+        "{:>6} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9} {:>11} {:>9} {:>9} {:>10} {:>12}",
         "batch",
         "native ms",
         "fr/s",
         "bf16 ms",
+        "fr/s",
+        "int8 ms",
         "fr/s",
         "tract ms",
         "fr/s",
@@ -299,6 +310,7 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
         "fr/s",
         "native/ORT",
         "bf16/ORT",
+        "int8/ORT",
         "tract/ORT",
         "best/bestORT"
     )?;
@@ -317,32 +329,35 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     for t in &report.tract {
         let native = find(&report.native, t.batch);
         let bf16 = find(&report.native_bf16, t.batch);
+        let int8 = find(&report.native_int8, t.batch);
         let tract = Some(t.clone());
         let ort = find(&report.ort, t.batch);
         let ort8 = find(&report.ort_int8, t.batch);
         let (n_ms, n_fps) = cells(&native);
         let (b_ms, b_fps) = cells(&bf16);
+        let (i_ms, i_fps) = cells(&int8);
         let (t_ms, t_fps) = cells(&tract);
         let (o_ms, o_fps) = cells(&ort);
         let (q_ms, q_fps) = cells(&ort8);
         // The yardstick: the project's fastest runtime against onnxruntime's fastest
         // configuration, at this batch size.
-        let fastest = |rows: [&Option<BenchRow>; 3]| {
+        let fastest = |rows: [&Option<BenchRow>; 4]| {
             rows.into_iter()
                 .flatten()
                 .max_by(|a, b| a.frames_per_s.total_cmp(&b.frames_per_s))
                 .cloned()
         };
         let best = ratio(
-            &fastest([&native, &bf16, &tract]),
-            &fastest([&ort, &ort8, &None]),
+            &fastest([&native, &bf16, &int8, &tract]),
+            &fastest([&ort, &ort8, &None, &None]),
         );
         writeln!(
             out,
-            "{:>6} {n_ms:>10} {n_fps:>9} {b_ms:>10} {b_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {q_ms:>10} {q_fps:>9} {:>11} {:>9} {:>10} {best:>12}",
+            "{:>6} {n_ms:>10} {n_fps:>9} {b_ms:>10} {b_fps:>9} {i_ms:>10} {i_fps:>9} {t_ms:>10} {t_fps:>9} {o_ms:>10} {o_fps:>9} {q_ms:>10} {q_fps:>9} {:>11} {:>9} {:>9} {:>10} {best:>12}",
             t.batch,
             ratio(&native, &ort),
             ratio(&bf16, &ort),
+            ratio(&int8, &ort),
             ratio(&tract, &ort),
         )?;
     }
@@ -351,6 +366,9 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     }
     if let Some(reason) = &report.native_bf16_skipped {
         writeln!(out, "native-bf16 skipped: {reason}")?;
+    }
+    if let Some(reason) = &report.native_int8_skipped {
+        writeln!(out, "native-int8 skipped: {reason}")?;
     }
     if let Some(reason) = &report.ort_skipped {
         writeln!(out, "onnxruntime skipped: {reason}")?;
@@ -383,6 +401,8 @@ mod tests {
             native: vec![row(1, 1, 5, Duration::from_millis(10))],
             native_bf16: vec![],
             native_bf16_skipped: Some("no AMX".into()),
+            native_int8: vec![],
+            native_int8_skipped: Some("no AVX2".into()),
             tract: vec![row(1, 1, 10, Duration::from_millis(10))],
             ort: vec![],
             ort_skipped: Some("no onnxruntime".into()),
@@ -422,6 +442,8 @@ mod tests {
             native: vec![row(1, 1, 1, ms(10))],
             native_bf16: vec![],
             native_bf16_skipped: Some("no AMX".into()),
+            native_int8: vec![],
+            native_int8_skipped: Some("no AVX2".into()),
             tract: vec![row(1, 1, 1, ms(20))],
             ort: vec![row(1, 1, 1, Duration::from_micros(12_500))],
             ort_skipped: None,

@@ -51,6 +51,11 @@ crate::named_enum! {
         /// tract-onnx over `model.onnx`: the reference runtime, and the one for directories
         /// without `weights.npz` (built with the `tract` cargo feature).
         Tract = "tract",
+        /// The native step with the LSTM gate and transformer linear layers in int8 (weights
+        /// quantised per output column, activations per row; exact integer sums with AVX2
+        /// `vpmaddubsw`), embedding and heads fp32, opt-in: for CPUs without AMX, at a
+        /// measured accuracy cost (docs/performance.md). Needs AVX2.
+        NativeInt8 = "native-int8",
     }
 }
 
@@ -117,6 +122,9 @@ impl Model {
             Runtime::NativeBf16 => {
                 Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::AmxBf16)?))
             }
+            Runtime::NativeInt8 => {
+                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::Int8Avx2)?))
+            }
             #[cfg(feature = "tract")]
             Runtime::Tract => Backend::Tract(Box::new(TractGraph::load(&dir)?)),
             #[cfg(not(feature = "tract"))]
@@ -135,6 +143,7 @@ impl Model {
     pub fn runtime(&self) -> Runtime {
         match &self.inner.backend {
             Backend::Native(net) if net.kernel() == Kernel::AmxBf16 => Runtime::NativeBf16,
+            Backend::Native(net) if net.kernel() == Kernel::Int8Avx2 => Runtime::NativeInt8,
             Backend::Native(_) => Runtime::Native,
             #[cfg(feature = "tract")]
             Backend::Tract(_) => Runtime::Tract,

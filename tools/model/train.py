@@ -4,10 +4,18 @@
       --max-minutes 60 [--resume]
   python3 tools/model/train.py export data/generated/run1/last.pt models/default
   python3 tools/model/train.py probe --data data/generated/v1 --hidden 64 --batch 64
+  nice -n 19 python3 tools/model/train.py distill --teacher pretrained_model_protocol1.pt \
+      --data data/generated/v1 --run data/generated/distill1 --max-minutes 60 [--resume]
 
 Official recipe (HMD-Poser options/train_config.yaml): 40-frame windows in all three scenarios, Adam
 (lr 1e-3, eps 1e-6, x0.1 at 75 % of training), L1 losses (model/loss.py weights), dropout 0.05.
 The budget replaces the epoch count: the decay happens at 75 % of --max-minutes.
+
+`distill` trains a student (by default the embedded model's size) to reproduce a teacher
+checkpoint in the official layout (e.g. the official weights): the teacher labels every window of
+generated motion, so no motion-capture data is needed; the loss is L1 between the two networks'
+6D rotations and (x0.1) betas. The student keeps the teacher's body model (SMPL-H neutral);
+`export` writes it without a body file, for `--body-model` at serve time.
 """
 
 from __future__ import annotations
@@ -26,6 +34,7 @@ import torch
 from torch import nn
 
 from hmdposer_model import HMDPoserNet, ModelConfig, export_model_dir
+from hmdposer_model.checkpoint import load_checkpoint
 from hmdposer_model.dataset import SCENARIOS, Split, WindowSampler, load_split, mask_scenario
 from hmdposer_model.kinematics import OpenBody, anchor_to_head
 from hmdposer_model.loss import LossWeights, pose_loss
@@ -113,7 +122,7 @@ def validate(model: HMDPoserNet, body: OpenBody, split: Split) -> dict[str, floa
     return result
 
 
-def save_checkpoint(path: Path, model, optimizer, state: dict, args, generator) -> None:
+def save_checkpoint(path: Path, model, optimizer, state: dict, args, generator, extra: dict | None = None) -> None:
     payload = {
         "state_dict": model.state_dict(),
         "optimizer": optimizer.state_dict(),
@@ -122,10 +131,27 @@ def save_checkpoint(path: Path, model, optimizer, state: dict, args, generator) 
         "config": model.config.to_json(),
         "torch_rng": torch.get_rng_state(),
         "numpy_rng": generator.bit_generator.state,
+        **(extra or {}),
     }
     tmp = path.with_suffix(".tmp")
     torch.save(payload, tmp)
     os.replace(tmp, path)  # a crash mid-write never leaves a truncated checkpoint
+
+
+def resume(last: Path, model, optimizer, generator, teacher_sha: str | None = None) -> dict:
+    """Loads `last` into the model, optimizer and random generators; returns the run state."""
+    payload = torch.load(last, map_location="cpu", weights_only=False)
+    if payload["config"] != model.config.to_json():
+        sys.exit(f"--resume: {last} has config {payload['config']}, arguments give {model.config.to_json()}")
+    if payload.get("teacher", {}).get("sha256") != teacher_sha:
+        sys.exit(f"--resume: {last} was distilled from another teacher (or is not a distillation run)")
+    model.load_state_dict(payload["state_dict"])
+    optimizer.load_state_dict(payload["optimizer"])
+    torch.set_rng_state(payload["torch_rng"])
+    generator.bit_generator.state = payload["numpy_rng"]
+    state = payload["state"]
+    print(f"resumed at step {state['step']}, {state['elapsed_s'] / 60:.1f} min", flush=True)
+    return state
 
 
 def fit(args) -> None:
@@ -144,15 +170,7 @@ def fit(args) -> None:
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr, eps=1e-6)
     state = {"step": 0, "elapsed_s": 0.0, "windows": 0, "best_val": None, "history": []}
     if args.resume and last.exists():
-        payload = torch.load(last, map_location="cpu", weights_only=False)
-        if payload["config"] != model.config.to_json():
-            sys.exit(f"--resume: {last} has config {payload['config']}, arguments give {model.config.to_json()}")
-        model.load_state_dict(payload["state_dict"])
-        optimizer.load_state_dict(payload["optimizer"])
-        state = payload["state"]
-        torch.set_rng_state(payload["torch_rng"])
-        generator.bit_generator.state = payload["numpy_rng"]
-        print(f"resumed at step {state['step']}, {state['elapsed_s'] / 60:.1f} min", flush=True)
+        state = resume(last, model, optimizer, generator)
     params = sum(p.numel() for p in model.parameters())
     log({"event": "start", "params": params, "config": model.config.to_json(), "args": vars(args),
          "train_samples": train.num_samples, "test_samples": test.num_samples, "resumed_step": state["step"]})
@@ -212,6 +230,99 @@ def fit(args) -> None:
     print(f"\ndone: step {state['step']}, {state['elapsed_s'] / 60:.1f} min, val MPJPE cm {val}", flush=True)
 
 
+@torch.no_grad()
+def agreement(student: HMDPoserNet, teacher: HMDPoserNet, split: Split) -> dict[str, float]:
+    """Mean |student - teacher| of the 6D rotation entries per scenario, on held-out clips."""
+    student.eval()
+    result = {}
+    for scenario in SCENARIOS:
+        diffs = []
+        for index in range(len(split.names)):
+            features = split.clip(index)["input_feat"][:VAL_FRAMES_PER_CLIP]
+            x = mask_scenario(features, scenario)[None]
+            diffs.append(float((student.forward_sequence(x)[0] - teacher.forward_sequence(x)[0]).abs().mean()))
+        result[scenario] = float(np.mean(diffs))
+    student.train()
+    return result
+
+
+def distill(args) -> None:
+    torch.set_num_threads(args.threads)
+    run = Path(args.run)
+    run.mkdir(parents=True, exist_ok=True)
+    last = run / "last.pt"
+    log = Log(run / "train.log.jsonl")
+    torch.manual_seed(args.seed)
+    generator = np.random.default_rng(args.seed)
+    teacher, teacher_sha = load_checkpoint(Path(args.teacher), nhead=args.teacher_nhead)
+    teacher.requires_grad_(False)
+    train = load_split(Path(args.data) / "train.npz")
+    test = load_split(Path(args.data) / "test.npz")
+    sampler = WindowSampler(train, args.window, generator)
+    model = build_model(model_config(args), args.dropout)
+    optimizer = torch.optim.Adam(model.parameters(), lr=args.lr, eps=1e-6)
+    state = {"step": 0, "elapsed_s": 0.0, "windows": 0, "history": []}
+    if args.resume and last.exists():
+        state = resume(last, model, optimizer, generator, teacher_sha)
+    teacher_info = {"file": Path(args.teacher).name, "sha256": teacher_sha, "config": teacher.config.to_json()}
+
+    def checkpoint() -> None:
+        save_checkpoint(last, model, optimizer, state, args, generator, {"teacher": teacher_info})
+
+    def evaluate() -> None:
+        record = {"step": state["step"], "elapsed_s": round(state["elapsed_s"], 1),
+                  "teacher_gap_6d": agreement(model, teacher, test)}
+        state["history"].append(record)
+        log({"event": "val", **record})
+        print(f"\nstep {state['step']}: |student - teacher| 6D {json.dumps({k: round(v, 4) for k, v in record['teacher_gap_6d'].items()})}", flush=True)
+
+    log({"event": "start", "mode": "distill", "teacher": teacher_info, "config": model.config.to_json(),
+         "args": vars(args), "resumed_step": state["step"]})
+    if state["step"] == 0:
+        evaluate()  # the untrained student: what the agreement is measured against
+    budget_s = args.max_minutes * 60
+    progress = Progress(budget_s)
+    next_ckpt = state["elapsed_s"] + args.ckpt_every_min * 60
+    next_val = state["elapsed_s"] + args.val_every_min * 60
+    running = None
+    session_start, elapsed_before = time.monotonic(), state["elapsed_s"]
+    state["windows_per_epoch"] = sampler.windows_per_epoch
+    model.train()
+    while state["elapsed_s"] < budget_s and (args.max_steps is None or state["step"] < args.max_steps):
+        lr = learning_rate(args, state["step"], state["elapsed_s"])
+        for group in optimizer.param_groups:
+            group["lr"] = lr
+        x = sampler.batch(args.batch)["input_feat"]
+        with torch.no_grad():
+            want_pose, want_betas = teacher.forward_sequence(x)
+        pose6d, betas = model.forward_sequence(x)
+        loss = (pose6d - want_pose).abs().mean() + 0.1 * (betas - want_betas).abs().mean()
+        if not torch.isfinite(loss):
+            sys.exit(f"non-finite loss at step {state['step']}")
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        optimizer.step()
+        state["step"] += 1
+        state["windows"] += args.batch
+        state["elapsed_s"] = elapsed_before + time.monotonic() - session_start
+        running = float(loss) if running is None else 0.98 * running + 0.02 * float(loss)
+        progress.update(state["elapsed_s"], f"step {state['step']} lr {lr:.0e} loss {running:.4f}")
+        if state["step"] % args.log_every == 0:
+            log({"event": "train", "step": state["step"], "elapsed_s": round(state["elapsed_s"], 1), "lr": lr,
+                 "loss": round(running, 5)})
+        if state["elapsed_s"] >= next_val:
+            evaluate()
+            next_val = state["elapsed_s"] + args.val_every_min * 60
+        if state["elapsed_s"] >= next_ckpt:
+            checkpoint()
+            next_ckpt = state["elapsed_s"] + args.ckpt_every_min * 60
+    evaluate()
+    state["finished"] = True
+    checkpoint()
+    log({"event": "end", "step": state["step"], "elapsed_s": round(state["elapsed_s"], 1)})
+    print(f"\ndone: step {state['step']}, {state['elapsed_s'] / 60:.1f} min", flush=True)
+
+
 def probe(args) -> None:
     """Parameters, forward FLOPs per frame and training throughput of one configuration."""
     torch.set_num_threads(args.threads)
@@ -251,10 +362,13 @@ def export(args) -> None:
     model.eval()
     out = Path(args.out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    from hmdposer_model.manifest import sha256_file
+
+    if "teacher" in payload:
+        return export_distilled(args, payload, model, out, sha256_file)
     body_src = Path(payload["args"]["body"])
     if (out / "body.npz").resolve() != body_src.resolve():
         shutil.copyfile(body_src, out / "body.npz")
-    from hmdposer_model.manifest import sha256_file
 
     train_args = payload["args"]
     with np.load(Path(train_args["data"]) / "train.npz") as data:
@@ -287,10 +401,30 @@ def export(args) -> None:
     print(f"wrote {out} (onnx sha256 {manifest['onnx_sha256']}, {(out / 'model.onnx').stat().st_size} bytes)")
 
 
+def export_distilled(args, payload, model, out, sha256_file) -> None:
+    """A distilled student: the teacher's body model (SMPL-H, never shipped), its provenance."""
+    state = payload["state"]
+    provenance = {
+        "source": "trained-by-hmdposer",
+        "tool": "tools/model/train.py distill",
+        "checkpoint": Path(args.checkpoint).name,
+        "checkpoint_sha256": sha256_file(Path(args.checkpoint)),
+        "distilled_from": payload["teacher"],
+        "training": {
+            "recipe": "distillation: L1 to the teacher's 6D rotations + 0.1 x betas on generated motion windows",
+            "steps": state["step"],
+            "wall_time_min": round(state["elapsed_s"] / 60, 1),
+            "last_teacher_gap_6d": state["history"][-1]["teacher_gap_6d"] if state["history"] else None,
+        },
+    }
+    manifest = export_model_dir(model, out, provenance, "smplh-neutral")
+    print(f"wrote {out} (onnx sha256 {manifest['onnx_sha256']}; serve it with --body-model <SMPL-H model.npz>)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
-    for name in ("fit", "probe"):
+    for name in ("fit", "probe", "distill"):
         p = sub.add_parser(name)
         p.add_argument("--data", required=True, help="directory with train.npz and test.npz")
         p.add_argument("--body", default=str(DEFAULT_BODY))
@@ -306,7 +440,11 @@ def main() -> None:
         p.add_argument("--lr", type=float, default=1e-3)
         p.add_argument("--seed", type=int, default=0)
         p.add_argument("--threads", type=int, default=1, help="1 beats 2 on a shared, oversubscribed machine (OpenMP spin-waits)")
-        if name == "fit":
+        if name == "distill":
+            p.add_argument("--teacher", required=True, help="checkpoint in the official layout (e.g. pretrained_model_protocol1.pt)")
+            p.add_argument("--teacher-nhead", type=int, default=8, help="the teacher's attention heads (official 8)")
+            p.add_argument("--max-steps", type=int, help="stop after this many steps even within the budget")
+        if name in ("fit", "distill"):
             p.add_argument("--run", required=True)
             p.add_argument("--max-minutes", type=float, required=True)
             p.add_argument("--decay-at", type=float, default=0.75, help="fraction of the budget")
@@ -320,7 +458,7 @@ def main() -> None:
     p.add_argument("checkpoint")
     p.add_argument("out_dir")
     args = parser.parse_args()
-    {"fit": fit, "probe": probe, "export": export}[args.command](args)
+    {"fit": fit, "probe": probe, "distill": distill, "export": export}[args.command](args)
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 //! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, else AVX2 + FMA,
 //! portable otherwise; AMX bf16 tiles when asked for (`amx`).
 
+use super::int8::Int8Weights;
 #[cfg(target_arch = "x86_64")]
 use super::{amx, simd};
 
@@ -29,6 +30,10 @@ crate::named_enum! {
         /// Intel AMX tiles over bf16 weights and activations with fp32 sums (`amx`): opt-in, as
         /// it rounds the factors of every product to 8 significant bits.
         AmxBf16 = "amx-bf16",
+        /// AVX2 `vpmaddubsw` over int8 weights (7 bits per output column) and 8-bit activations
+        /// (per row and call), exact integer sums (`int8`): opt-in, for CPUs without AMX, as it
+        /// quantises every factor.
+        Int8Avx2 = "int8-avx2",
     }
 }
 
@@ -82,13 +87,15 @@ impl Kernel {
             Kernel::Avx2 if matches!(Kernel::detect(), Kernel::Avx512 | Kernel::Avx2) => Ok(()),
             Kernel::Avx2 => Err("this CPU has no AVX2 and FMA".into()),
             Kernel::AmxBf16 => Kernel::amx_bf16().map(|_| ()),
+            Kernel::Int8Avx2 => Kernel::Avx2.runnable(),
         }
     }
 
-    /// The fp32 kernel of the same CPU, for the layers a bf16 network keeps exact.
+    /// The fp32 kernel of the same CPU, for the layers a bf16 or int8 network keeps exact.
     pub fn fp32(self) -> Self {
         match self {
             Kernel::AmxBf16 => Kernel::Avx512,
+            Kernel::Int8Avx2 => Kernel::Avx2,
             other => other,
         }
     }
@@ -100,7 +107,7 @@ impl Kernel {
 
     /// Whether the element-wise ops may be built for AVX2 and FMA.
     pub fn avx2(self) -> bool {
-        self == Kernel::Avx2
+        matches!(self, Kernel::Avx2 | Kernel::Int8Avx2)
     }
 }
 
@@ -131,6 +138,7 @@ enum Body {
     Panels(Vec<Aligned>),
     #[cfg(target_arch = "x86_64")]
     Amx(amx::AmxWeights),
+    Int8(Int8Weights),
 }
 
 #[derive(Clone, Copy)]
@@ -150,6 +158,20 @@ impl std::fmt::Debug for PackedLinear {
 impl PackedLinear {
     /// `weight` is `[n, k]` row-major (PyTorch's `[out, in]`), `bias` has `n` values.
     pub fn new(weight: &[f32], bias: &[f32], n: usize, k: usize, kernel: Kernel) -> Self {
+        Self::new_segmented(weight, bias, n, k, kernel, &[])
+    }
+
+    /// The same for an input made of parts with different ranges (an LSTM's `[x | h]`):
+    /// `splits` are where each later part starts (multiples of 4). Only the int8 kernel uses
+    /// them, quantising each part with its own scale; the float kernels compute the same.
+    pub fn new_segmented(
+        weight: &[f32],
+        bias: &[f32],
+        n: usize,
+        k: usize,
+        kernel: Kernel,
+        splits: &[usize],
+    ) -> Self {
         assert_eq!(weight.len(), n * k, "weight shape");
         assert_eq!(bias.len(), n, "bias length");
         // Safety net for the unsafe dispatch in `forward`: the network loader reports this
@@ -165,6 +187,15 @@ impl PackedLinear {
                 k,
                 n,
                 body: Body::Amx(amx::AmxWeights::new(weight, n, k)),
+                bias: padded_bias,
+                kernel,
+            };
+        }
+        if kernel == Kernel::Int8Avx2 {
+            return Self {
+                k,
+                n,
+                body: Body::Int8(Int8Weights::new(weight, n, k, splits)),
                 bias: padded_bias,
                 kernel,
             };
@@ -218,6 +249,13 @@ impl PackedLinear {
             Body::Amx(tiles) => {
                 return unsafe {
                     tiles.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch)
+                }
+            }
+            // Safety: an `Int8` body is only built for `Kernel::Int8Avx2` after `runnable()`
+            // (AVX2 reported); the asserts above bound the slices.
+            Body::Int8(weights) => {
+                return unsafe {
+                    weights.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch, true)
                 }
             }
         };
@@ -377,10 +415,11 @@ unsafe fn portable_tile(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    fn values(n: usize, seed: u64) -> Vec<f32> {
+    /// Deterministic values in [-0.5, 0.5) for the kernel tests (`int8` uses them too).
+    pub(in crate::model::native) fn values(n: usize, seed: u64) -> Vec<f32> {
         // A small LCG: deterministic, no dependency.
         let mut s = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
         (0..n)

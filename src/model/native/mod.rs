@@ -4,6 +4,7 @@
 
 #[cfg(target_arch = "x86_64")]
 mod amx;
+mod int8;
 mod linear;
 mod ops;
 #[cfg(target_arch = "x86_64")]
@@ -86,6 +87,7 @@ impl NativeNetwork {
             .map_err(|reason| ModelError::Unsupported {
                 runtime: match kernel {
                     Kernel::AmxBf16 => Runtime::NativeBf16.name(),
+                    Kernel::Int8Avx2 => Runtime::NativeInt8.name(),
                     _ => Runtime::Native.name(),
                 },
                 reason,

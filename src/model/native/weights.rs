@@ -223,7 +223,7 @@ pub(super) fn load(
             }
             let bias: Vec<f32> = b_ih.iter().zip(&b_hh).map(|(a, b)| a + b).collect();
             lstms.push(Lstm {
-                gates: PackedLinear::new(&w, &bias, 4 * h, 2 * h, kernel),
+                gates: PackedLinear::new_segmented(&w, &bias, 4 * h, 2 * h, kernel, &[h]),
             });
         }
         let mut layers = Vec::with_capacity(config.num_layers);

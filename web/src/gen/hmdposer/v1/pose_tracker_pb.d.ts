@@ -1219,8 +1219,8 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
 
   /**
    * The engine stepping the network: "native" (weights.npz, hand-written fp32 kernels),
-   * "native-bf16" (the same with AMX bf16 products, opt-in) or "tract" (model.onnx through
-   * tract-onnx).
+   * "native-bf16" (the same with AMX bf16 products, opt-in), "native-int8" (the same with
+   * AVX2 int8 products, opt-in) or "tract" (model.onnx through tract-onnx).
    *
    * @generated from field: string runtime = 9;
    */
@@ -1242,8 +1242,8 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
   auth: string;
 
   /**
-   * The native runtimes' inner loop on this CPU: "avx512", "avx2", "portable" or "amx-bf16"
-   * (chosen at load from the CPU's features); empty for tract.
+   * The native runtimes' inner loop on this CPU: "avx512", "avx2", "portable", "amx-bf16" or
+   * "int8-avx2" (chosen at load from the CPU's features and the runtime); empty for tract.
    *
    * @generated from field: string kernel = 12;
    */
