@@ -120,7 +120,7 @@ impl Int8Weights {
             return self.forward_avx2(io, scratch);
         }
         let _ = avx2;
-        self.forward_body(io, scratch, reference_tile);
+        self.forward_body(io, scratch, reference_tile, reference_pack);
     }
 
     /// The body built with AVX2 and FMA, so the quantisation and the scaling (`mul_add`)
@@ -128,10 +128,16 @@ impl Int8Weights {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn forward_avx2(&self, io: Io<'_>, scratch: &mut Vec<f32>) {
-        self.forward_body(io, scratch, |a, w, groups, rows, sums| {
-            // Safety: this function runs only on CPUs with AVX2; the slices hold the groups.
-            unsafe { avx2_tile(a, w, groups, rows, sums) }
-        })
+        self.forward_body(
+            io,
+            scratch,
+            // Safety (both): this function runs only on CPUs with AVX2; the slices hold the
+            // groups.
+            |a, w, groups, rows, sums| unsafe { avx2_tile(a, w, groups, rows, sums) },
+            |values, inverse, zero_point, dst| unsafe {
+                avx2_pack(values, inverse, zero_point, dst)
+            },
+        )
     }
 
     #[inline(always)]
@@ -140,6 +146,7 @@ impl Int8Weights {
         io: Io<'_>,
         scratch: &mut Vec<f32>,
         tile: impl Fn(&[u8], &[i8], usize, usize, &mut Sums),
+        pack: impl Fn(&[f32], f32, i32, &mut [u8]),
     ) {
         let Io {
             x,
@@ -163,7 +170,16 @@ impl Int8Weights {
         // Safety: `words` f32 slots are at least `bytes` bytes, and u8 has no alignment.
         let packed =
             unsafe { std::slice::from_raw_parts_mut(packed.as_mut_ptr().cast::<u8>(), bytes) };
-        quantise_rows(x, x_stride, rows, &self.segments, groups, packed, quants);
+        quantise_rows(
+            x,
+            x_stride,
+            rows,
+            &self.segments,
+            groups,
+            packed,
+            quants,
+            pack,
+        );
         let padded_n = self.scale.len();
         let mut sums: Sums = [[0i32; COLS]; ROWS];
         for p in 0..self.n.div_ceil(COLS) {
@@ -216,7 +232,9 @@ struct Io<'a> {
 
 /// Quantises each row to 0..=255 with its own scale and zero point (the range always includes
 /// 0, so zero stays exact) into `packed`; `quants[2 r]` gets the scale, `quants[2 r + 1]` the
-/// zero point (an integer, exact in f32).
+/// zero point (an integer, exact in f32). `pack` writes one segment of one row.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn quantise_rows(
     x: &[f32],
     stride: usize,
@@ -225,6 +243,7 @@ fn quantise_rows(
     groups: usize,
     packed: &mut [u8],
     quants: &mut [f32],
+    pack: impl Fn(&[f32], f32, i32, &mut [u8]),
 ) {
     for r in 0..rows {
         let (rb, rr) = (r / ROWS, r % ROWS);
@@ -238,23 +257,61 @@ fn quantise_rows(
             } else {
                 1.0
             };
-            let zero_point = (-lo / scale).round().clamp(0.0, ACTIVATION_MAX as f32) as i32;
-            for g in start / 4..depth4(end).min(groups) {
-                for b in 0..4 {
-                    let kk = 4 * g + b;
-                    let q = if kk < end {
-                        ((x[r * stride + kk] / scale).round() as i32 + zero_point)
-                            .clamp(0, ACTIVATION_MAX)
-                    } else {
-                        zero_point // times a zero weight
-                    };
-                    packed[((rb * groups + g) * ROWS + rr) * 4 + b] = q as u8;
-                }
-            }
+            let inverse = 1.0 / scale;
+            let zero_point = (-lo * inverse)
+                .round_ties_even()
+                .clamp(0.0, ACTIVATION_MAX as f32) as i32;
+            let first = ((rb * groups + start / 4) * ROWS + rr) * 4;
+            pack(part, inverse, zero_point, &mut packed[first..]);
             let at = (r * segments.len() + seg) * 2;
             quants[at] = scale;
             quants[at + 1] = zero_point as f32;
         }
+    }
+}
+
+/// One activation: nearest (ties to even, as `cvtps2dq` rounds), shifted, clamped.
+#[inline(always)]
+fn quantise(v: f32, inverse: f32, zero_point: i32) -> u8 {
+    ((v * inverse).round_ties_even() as i32 + zero_point).clamp(0, ACTIVATION_MAX) as u8
+}
+
+/// Writes `values` as groups of 4 bytes `ROWS * 4` apart; the last group's padding holds the
+/// zero point (it meets zero weights).
+fn reference_pack(values: &[f32], inverse: f32, zero_point: i32, dst: &mut [u8]) {
+    for (g, chunk) in values.chunks(4).enumerate() {
+        for b in 0..4 {
+            dst[g * ROWS * 4 + b] = chunk
+                .get(b)
+                .map_or(zero_point as u8, |&v| quantise(v, inverse, zero_point));
+        }
+    }
+}
+
+/// The same 8 values at a time: multiply, `cvtps2dq`, add, then the saturating packs clamp to
+/// 0..=255 exactly as `quantise` does.
+///
+/// Safety: the CPU supports AVX2; `dst` holds the segment's groups.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn avx2_pack(values: &[f32], inverse: f32, zero_point: i32, dst: &mut [u8]) {
+    use std::arch::x86_64::*;
+    let whole = values.len() / 8 * 8;
+    let (scale, zp) = (_mm256_set1_ps(inverse), _mm256_set1_epi32(zero_point));
+    for (i, chunk) in values[..whole].chunks_exact(8).enumerate() {
+        let v = _mm256_loadu_ps(chunk.as_ptr());
+        let q = _mm256_add_epi32(_mm256_cvtps_epi32(_mm256_mul_ps(v, scale)), zp);
+        let words = _mm256_packus_epi32(q, q);
+        let bytes = _mm256_packus_epi16(words, words);
+        let g = 2 * i;
+        let low = _mm_cvtsi128_si32(_mm256_castsi256_si128(bytes));
+        let high = _mm_cvtsi128_si32(_mm256_extracti128_si256::<1>(bytes));
+        dst[g * ROWS * 4..][..4].copy_from_slice(&low.to_le_bytes());
+        dst[(g + 1) * ROWS * 4..][..4].copy_from_slice(&high.to_le_bytes());
+    }
+    if whole < values.len() {
+        let tail = &mut dst[whole / 4 * ROWS * 4..];
+        reference_pack(&values[whole..], inverse, zero_point, tail);
     }
 }
 
