@@ -170,9 +170,11 @@ fn run_import_official(args: ImportOfficialArgs) -> Result<()> {
     let imported =
         hmdposer::checkpoint::import_official(&args.checkpoint, &args.out_dir, args.nhead)
             .map_err(|e| anyhow::anyhow!("{}: {e}", args.checkpoint.display()))?;
+    let out = args.out_dir.display();
+    let manifest = imported.dir.manifest().clone();
     // Packed and stepped once, so a directory that would not serve fails here.
-    let model = hmdposer::model::Model::load(&imported.out_dir)
-        .with_context(|| format!("loading the imported {}", imported.out_dir.display()))?;
+    let model = hmdposer::model::Model::from_dir(imported.dir)
+        .with_context(|| format!("loading the imported {out}"))?;
     let mut state = hmdposer::model::LstmState::zeros(model.state_len());
     let features = vec![0.0f32; FEATURE_LEN];
     let mut batch = [hmdposer::model::StepRequest {
@@ -183,18 +185,16 @@ fn run_import_official(args: ImportOfficialArgs) -> Result<()> {
         .worker()
         .step(1, &mut batch)
         .context("stepping the imported model once")?;
-    let c = &imported.manifest.config;
+    let c = &manifest.config;
     println!(
-        "wrote {} ({} tensors, hidden {}, {} transformer layers, feed-forward {}, heads {}; \
-         weights sha256 {}); serve it with --model {} --body-model <your SMPL-H model.npz>",
-        imported.out_dir.display(),
+        "wrote {out} ({} tensors, hidden {}, {} transformer layers, feed-forward {}, heads {}; \
+         weights sha256 {}); serve it with --model {out} --body-model <your SMPL-H model.npz>",
         imported.tensors,
         c.hidden_size,
         c.num_layers,
         c.dim_feedforward,
         c.nhead,
-        imported.manifest.model_sha256(),
-        imported.out_dir.display()
+        manifest.model_sha256(),
     );
     Ok(())
 }
@@ -252,15 +252,11 @@ fn run_replay(args: ReplayArgs) -> Result<()> {
         let recording = hmdposer::protocol::recording::read(dir)?;
         let served = &recording.meta.model;
         if !served.is(model.manifest()) || served.body_sha256 != body.sha256() {
-            let recorded = if served.onnx_sha256.is_empty() {
-                &served.weights_sha256
-            } else {
-                &served.onnx_sha256
-            };
             bail!(
-                "{}: recorded on model {recorded} with body {}; this is model {} with body {} \
+                "{}: recorded on model {} with body {}; this is model {} with body {} \
                  (pass the same --model-dir and --body-model for the same poses)",
                 dir.display(),
+                served.model_sha256(),
                 served.body_sha256,
                 model.manifest().model_sha256(),
                 body.sha256()

@@ -70,7 +70,7 @@ fn weights_equal_the_python_importers() {
     let (out, imported) = import("python");
     let want_config: NetworkConfig =
         serde_json::from_str(&fs::read_to_string(fixture("python-config.json")).unwrap()).unwrap();
-    assert_eq!(imported.manifest.config, want_config);
+    assert_eq!(imported.dir.manifest().config, want_config);
 
     let mut ours = Npz::open(out.0.join("weights.npz")).unwrap();
     let mut theirs = Npz::open(fixture("python-weights.npz")).unwrap();
@@ -119,7 +119,7 @@ fn the_imported_directory_reproduces_the_pytorch_forward() {
     assert!(!dir.has_onnx() && dir.has_weights());
     assert_eq!(
         dir.manifest().model_sha256(),
-        imported.manifest.weights.as_ref().unwrap().sha256
+        imported.dir.manifest().weights.as_ref().unwrap().sha256
     );
     let provenance = &dir.manifest().provenance;
     assert_eq!(provenance.source.name(), "official-checkpoint");

@@ -50,11 +50,10 @@ pub enum CheckpointError {
     Output(String),
 }
 
-/// What an import wrote.
+/// What an import wrote: the directory, opened and checked as the server opens it.
 #[derive(Debug)]
 pub struct Imported {
-    pub out_dir: PathBuf,
-    pub manifest: Manifest,
+    pub dir: ModelDir,
     /// Tensors written to weights.npz.
     pub tensors: usize,
 }
@@ -129,10 +128,9 @@ pub fn import_official(
     // The manifest last: a directory without one is visibly unfinished.
     fs::write(&manifest_path, text + "\n").map_err(io(&manifest_path))?;
     // The contract check the server makes, so a bad import fails here and not at serve time.
-    ModelDir::open(out_dir).map_err(|e| CheckpointError::Output(e.to_string()))?;
+    let dir = ModelDir::open(out_dir).map_err(|e| CheckpointError::Output(e.to_string()))?;
     Ok(Imported {
-        out_dir: out_dir.to_path_buf(),
-        manifest,
+        dir,
         tensors: weights.len(),
     })
 }

@@ -672,4 +672,16 @@ mod tests {
         assert!(read(b"\x80\x02(t").is_err(), "no STOP");
         assert!(read(b"\x80\x09N.").is_err(), "unknown protocol");
     }
+
+    #[test]
+    fn stack_and_memo_are_bounded() {
+        let mut deep = vec![0x80, 2];
+        deep.extend(std::iter::repeat_n(b'N', MAX_STACK + 1));
+        let err = read(&deep).unwrap_err().to_string();
+        assert!(err.contains("stack is deeper"), "{err}");
+        let mut wide = vec![0x80, 2, b'N'];
+        wide.extend(std::iter::repeat_n(0x94, MAX_MEMO + 1));
+        let err = read(&wide).unwrap_err().to_string();
+        assert!(err.contains("memo is larger"), "{err}");
+    }
 }

@@ -63,13 +63,20 @@ pub struct RecordedModel {
 }
 
 impl RecordedModel {
-    /// Whether `manifest` is the network this was recorded on: the same ONNX (what identified
-    /// a model before weights-only directories), or with none, the same weights.
-    pub fn is(&self, manifest: &crate::model::Manifest) -> bool {
-        match &manifest.onnx_sha256 {
-            Some(onnx) => *onnx == self.onnx_sha256,
-            None => self.onnx_sha256.is_empty() && manifest.model_sha256() == self.weights_sha256,
+    /// The network's identity as `Manifest::model_sha256` defines it: the ONNX sha256, or for
+    /// a directory without ONNX, the weights'.
+    pub fn model_sha256(&self) -> &str {
+        if self.onnx_sha256.is_empty() {
+            &self.weights_sha256
+        } else {
+            &self.onnx_sha256
         }
+    }
+
+    /// Whether `manifest` is the network this was recorded on (an ONNX and a weights digest
+    /// never coincide, so comparing identities compares like with like).
+    pub fn is(&self, manifest: &crate::model::Manifest) -> bool {
+        self.model_sha256() == manifest.model_sha256()
     }
 
     pub fn new(model: &ModelInfo, body_sha256: String) -> RecordedModel {

@@ -154,20 +154,29 @@ def resume(last: Path, model, optimizer, generator, teacher_sha: str | None = No
     return state
 
 
-def fit(args) -> None:
+def open_run(args) -> tuple[Path, Log, np.random.Generator]:
+    """Where fit and distill begin: threads, the run directory and its log, both seeds."""
     torch.set_num_threads(args.threads)
     run = Path(args.run)
     run.mkdir(parents=True, exist_ok=True)
-    last = run / "last.pt"
-    log = Log(run / "train.log.jsonl")
     torch.manual_seed(args.seed)
-    generator = np.random.default_rng(args.seed)
-    body = OpenBody(Path(args.body))
+    return run / "last.pt", Log(run / "train.log.jsonl"), np.random.default_rng(args.seed)
+
+
+def trainee(args, generator: np.random.Generator):
+    """The data splits, the window sampler, the network to train and its optimizer."""
     train = load_split(Path(args.data) / "train.npz")
     test = load_split(Path(args.data) / "test.npz")
     sampler = WindowSampler(train, args.window, generator)
     model = build_model(model_config(args), args.dropout)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr, eps=1e-6)
+    return train, test, sampler, model, optimizer
+
+
+def fit(args) -> None:
+    last, log, generator = open_run(args)
+    body = OpenBody(Path(args.body))
+    train, test, sampler, model, optimizer = trainee(args, generator)
     state = {"step": 0, "elapsed_s": 0.0, "windows": 0, "best_val": None, "history": []}
     if args.resume and last.exists():
         state = resume(last, model, optimizer, generator)
@@ -231,36 +240,35 @@ def fit(args) -> None:
 
 
 @torch.no_grad()
-def agreement(student: HMDPoserNet, teacher: HMDPoserNet, split: Split) -> dict[str, float]:
+def teacher_targets(teacher: HMDPoserNet, split: Split) -> dict[str, list[tuple[torch.Tensor, torch.Tensor]]]:
+    """Per scenario, each held-out clip's masked input and the teacher's 6D rotations for it:
+    computed once, as the teacher never changes."""
+    targets = {}
+    for scenario in SCENARIOS:
+        inputs = [mask_scenario(split.clip(i)["input_feat"][:VAL_FRAMES_PER_CLIP], scenario)[None]
+                  for i in range(len(split.names))]
+        targets[scenario] = [(x, teacher.forward_sequence(x)[0]) for x in inputs]
+    return targets
+
+
+@torch.no_grad()
+def agreement(student: HMDPoserNet, targets: dict) -> dict[str, float]:
     """Mean |student - teacher| of the 6D rotation entries per scenario, on held-out clips."""
     student.eval()
-    result = {}
-    for scenario in SCENARIOS:
-        diffs = []
-        for index in range(len(split.names)):
-            features = split.clip(index)["input_feat"][:VAL_FRAMES_PER_CLIP]
-            x = mask_scenario(features, scenario)[None]
-            diffs.append(float((student.forward_sequence(x)[0] - teacher.forward_sequence(x)[0]).abs().mean()))
-        result[scenario] = float(np.mean(diffs))
+    result = {
+        scenario: float(np.mean([float((student.forward_sequence(x)[0] - want).abs().mean()) for x, want in pairs]))
+        for scenario, pairs in targets.items()
+    }
     student.train()
     return result
 
 
 def distill(args) -> None:
-    torch.set_num_threads(args.threads)
-    run = Path(args.run)
-    run.mkdir(parents=True, exist_ok=True)
-    last = run / "last.pt"
-    log = Log(run / "train.log.jsonl")
-    torch.manual_seed(args.seed)
-    generator = np.random.default_rng(args.seed)
+    last, log, generator = open_run(args)
     teacher, teacher_sha = load_checkpoint(Path(args.teacher), nhead=args.teacher_nhead)
     teacher.requires_grad_(False)
-    train = load_split(Path(args.data) / "train.npz")
-    test = load_split(Path(args.data) / "test.npz")
-    sampler = WindowSampler(train, args.window, generator)
-    model = build_model(model_config(args), args.dropout)
-    optimizer = torch.optim.Adam(model.parameters(), lr=args.lr, eps=1e-6)
+    train, test, sampler, model, optimizer = trainee(args, generator)
+    targets = teacher_targets(teacher, test)
     state = {"step": 0, "elapsed_s": 0.0, "windows": 0, "history": []}
     if args.resume and last.exists():
         state = resume(last, model, optimizer, generator, teacher_sha)
@@ -271,7 +279,7 @@ def distill(args) -> None:
 
     def evaluate() -> None:
         record = {"step": state["step"], "elapsed_s": round(state["elapsed_s"], 1),
-                  "teacher_gap_6d": agreement(model, teacher, test)}
+                  "teacher_gap_6d": agreement(model, targets)}
         state["history"].append(record)
         log({"event": "val", **record})
         print(f"\nstep {state['step']}: |student - teacher| 6D {json.dumps({k: round(v, 4) for k, v in record['teacher_gap_6d'].items()})}", flush=True)

@@ -181,43 +181,16 @@ impl PackedLinear {
         }
         let mut padded_bias = bias.to_vec();
         padded_bias.resize(n.div_ceil(NR) * NR, 0.0);
-        #[cfg(target_arch = "x86_64")]
-        if kernel == Kernel::AmxBf16 {
-            return Self {
-                k,
-                n,
-                body: Body::Amx(amx::AmxWeights::new(weight, n, k)),
-                bias: padded_bias,
-                kernel,
-            };
-        }
-        if kernel == Kernel::Int8Avx2 {
-            return Self {
-                k,
-                n,
-                body: Body::Int8(Int8Weights::new(weight, n, k, splits)),
-                bias: padded_bias,
-                kernel,
-            };
-        }
-        let panel_count = n.div_ceil(NR);
-        let mut flat = vec![0.0f32; panel_count * k * NR];
-        for p in 0..panel_count {
-            for j in 0..NR.min(n - p * NR) {
-                let row = &weight[(p * NR + j) * k..(p * NR + j + 1) * k];
-                for (kk, &w) in row.iter().enumerate() {
-                    flat[(p * k + kk) * NR + j] = w;
-                }
-            }
-        }
-        let panels = flat
-            .chunks_exact(16)
-            .map(|c| Aligned(c.try_into().expect("16 lanes")))
-            .collect();
+        let body = match kernel {
+            #[cfg(target_arch = "x86_64")]
+            Kernel::AmxBf16 => Body::Amx(amx::AmxWeights::new(weight, n, k)),
+            Kernel::Int8Avx2 => Body::Int8(Int8Weights::new(weight, n, k, splits)),
+            _ => Body::Panels(panels(weight, n, k)),
+        };
         Self {
             k,
             n,
-            body: Body::Panels(panels),
+            body,
             bias: padded_bias,
             kernel,
         }
@@ -307,6 +280,24 @@ impl PackedLinear {
             _ => portable_block(block, a, b, bias, c, ldc),
         }
     }
+}
+
+/// `weight` (`[n, k]`) in `NR`-column panels: panel `p`, depth `kk`, lane `j` at
+/// `(p * k + kk) * NR + j`; the columns past `n` in the last panel are zero.
+fn panels(weight: &[f32], n: usize, k: usize) -> Vec<Aligned> {
+    let panel_count = n.div_ceil(NR);
+    let mut flat = vec![0.0f32; panel_count * k * NR];
+    for p in 0..panel_count {
+        for j in 0..NR.min(n - p * NR) {
+            let row = &weight[(p * NR + j) * k..(p * NR + j + 1) * k];
+            for (kk, &w) in row.iter().enumerate() {
+                flat[(p * k + kk) * NR + j] = w;
+            }
+        }
+    }
+    flat.chunks_exact(16)
+        .map(|c| Aligned(c.try_into().expect("16 lanes")))
+        .collect()
 }
 
 /// One micro-kernel call: up to MR rows by up to NR columns over `depth` inputs; the first pass
