@@ -114,9 +114,10 @@ async fn sessions_beyond_the_limit_are_refused() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_saturated_batcher_refuses_new_sessions() {
     let mut limits = limits();
-    // Ticks sit in the queue for 30 s unless 64 sessions are ready: the queue fills
-    // deterministically.
+    // Ticks sit in the queue for 30 s unless 64 sessions are ready (the fixed rule: no
+    // latency budget): the queue fills deterministically.
     limits.max_wait = Duration::from_secs(30);
+    limits.latency_budget = Duration::ZERO;
     limits.max_queued_ticks = 10;
     let server = TestServer::start(limits).await;
     let (send, _replies) = open_grpc(&server).await.unwrap();

@@ -34,6 +34,20 @@ async fn sixty_four_sessions_share_batches() {
         batches > single,
         "every one of {batches} model calls held a single session"
     );
+    // Every tick's wait is split: the part with a worker free (waiting for partners) is
+    // within the whole, and the batcher's wait is between --max-wait-ms and the budget.
+    let metric = |name: &str| metric_value(&metrics, name).unwrap();
+    assert_eq!(
+        metric("hmdposer_batch_wait_seconds_count"),
+        metric("hmdposer_queue_wait_seconds_count")
+    );
+    assert!(metric("hmdposer_batch_wait_seconds_sum") <= metric("hmdposer_queue_wait_seconds_sum"));
+    let wait = metric("hmdposer_batch_wait_target_seconds");
+    let limits = limits();
+    assert!(
+        (limits.max_wait.as_secs_f64()..=limits.latency_budget.as_secs_f64()).contains(&wait),
+        "{wait}"
+    );
     let ticks = metric_value(&metrics, "hmdposer_model_ticks_total").unwrap();
     assert_eq!(ticks, (64 * expected.len()) as f64);
     server.wait_metric("hmdposer_sessions_live", 0.0).await;

@@ -101,6 +101,11 @@ pub struct TargetArgs {
     #[arg(long)]
     pub max_wait_ms: Option<f64>,
 
+    /// In-process server: a tick's longest wait for partners plus its model call, ms (0: the
+    /// fixed --max-wait-ms). Default: the server's.
+    #[arg(long)]
+    pub latency_budget_ms: Option<f64>,
+
     /// In-process server: most sessions at once. Default: the server's.
     #[arg(long)]
     pub max_sessions: Option<usize>,
@@ -275,6 +280,7 @@ impl TargetArgs {
             ("workers", self.workers.is_some()),
             ("max-batch", self.max_batch.is_some()),
             ("max-wait-ms", self.max_wait_ms.is_some()),
+            ("latency-budget-ms", self.latency_budget_ms.is_some()),
             ("max-sessions", self.max_sessions.is_some()),
         ];
         match knobs.into_iter().find(|(_, given)| *given) {
@@ -304,6 +310,7 @@ impl TargetArgs {
                     workers: self.workers,
                     max_batch: self.max_batch,
                     max_wait_ms: self.max_wait_ms,
+                    latency_budget_ms: self.latency_budget_ms,
                     max_sessions: self.max_sessions,
                 };
                 let server = InProcessServer::start(self.serve_model.as_deref(), &knobs).await?;

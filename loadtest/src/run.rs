@@ -15,7 +15,9 @@ use tokio::time::Instant;
 
 use crate::error::{arg_error, LoadtestError};
 use crate::server_cpu::{self, ServerCpu};
-use crate::session::{self, ServerTimings, SessionOutcome, SessionPlan, SessionReport};
+use crate::session::{
+    self, ServerTimings, SessionOutcome, SessionPlan, SessionReport, TIMING_FIELDS,
+};
 use crate::stats::{mean, LatencySummary};
 
 /// The demo motion repeats every 20 s (its 0.25, 0.2 and 0.5 Hz components all complete whole
@@ -246,7 +248,7 @@ pub fn aggregate(outcomes: &[SessionOutcome]) -> Aggregate {
         .flat_map(|o| o.latencies_us.iter().copied())
         .collect();
     let poses: usize = streamed.iter().map(|o| o.report.poses).sum();
-    let sums = streamed.iter().fold([0.0; 3], |mut acc, o| {
+    let sums = streamed.iter().fold([0.0; TIMING_FIELDS], |mut acc, o| {
         for (a, s) in acc.iter_mut().zip(o.timing_sums) {
             *a += s;
         }
@@ -271,11 +273,7 @@ pub fn aggregate(outcomes: &[SessionOutcome]) -> Aggregate {
             .filter_map(|o| o.report.max_pose_gap_ms)
             .fold(0.0, f64::max),
         discontinuous_sessions: streamed.iter().filter(|o| !o.report.continuous).count(),
-        server_timings: ServerTimings {
-            queue_us: mean(sums[0], poses),
-            inference_us: mean(sums[1], poses),
-            total_us: mean(sums[2], poses),
-        },
+        server_timings: ServerTimings::means(sums, poses),
     }
 }
 
@@ -366,8 +364,12 @@ pub fn print_run(report: &RunReport, out: &mut impl Write) -> std::io::Result<()
     let t = &a.server_timings;
     writeln!(
         out,
-        "     server timings (means): queue {:.0} us, inference {:.0} us, total {:.0} us",
-        t.queue_us, t.inference_us, t.total_us
+        "     server timings (means): waiting for batch partners {:.0} us, for a worker {:.0} us, \
+         inference {:.0} us, total {:.0} us",
+        t.batch_wait_us,
+        t.queue_us - t.batch_wait_us,
+        t.inference_us,
+        t.total_us
     )?;
     if let Some(cpu) = &report.server_cpu {
         writeln!(
@@ -402,7 +404,7 @@ mod tests {
                 ..SessionReport::default()
             },
             latencies_us: latencies_ms.iter().map(|ms| ms * 1000).collect(),
-            timing_sums: [0.0, 0.0, total_us],
+            timing_sums: [0.0, 0.0, 0.0, total_us],
         }
     }
 

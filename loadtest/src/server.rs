@@ -36,6 +36,7 @@ pub struct ServerKnobs {
     pub workers: Option<usize>,
     pub max_batch: Option<usize>,
     pub max_wait_ms: Option<f64>,
+    pub latency_budget_ms: Option<f64>,
     pub max_sessions: Option<usize>,
 }
 
@@ -71,6 +72,9 @@ pub fn service_config(
     }
     if let Some(ms) = knobs.max_wait_ms {
         flag("max-wait-ms", ms.to_string().into());
+    }
+    if let Some(ms) = knobs.latency_budget_ms {
+        flag("latency-budget-ms", ms.to_string().into());
     }
     if let Some(n) = knobs.max_sessions {
         flag("max-sessions", n.to_string().into());

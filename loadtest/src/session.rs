@@ -135,9 +135,27 @@ pub async fn connect(
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct ServerTimings {
     pub queue_us: f64,
+    /// Of `queue_us`, the time a worker was free: waiting for batch partners.
+    pub batch_wait_us: f64,
     pub inference_us: f64,
     pub total_us: f64,
 }
+
+impl ServerTimings {
+    /// Means of sums in `TIMING_FIELDS` order over `poses`.
+    pub fn means(sums: [f64; TIMING_FIELDS], poses: usize) -> Self {
+        let [queue, batch_wait, inference, total] = sums.map(|sum| mean(sum, poses));
+        ServerTimings {
+            queue_us: queue,
+            batch_wait_us: batch_wait,
+            inference_us: inference,
+            total_us: total,
+        }
+    }
+}
+
+/// Server timings summed per pose: queue, batch wait, inference, total.
+pub const TIMING_FIELDS: usize = 4;
 
 /// What one session saw.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -186,7 +204,7 @@ pub struct SessionOutcome {
     pub report: SessionReport,
     pub latencies_us: Vec<u64>,
     /// Sums of queue, inference and total us over the session's poses.
-    pub timing_sums: [f64; 3],
+    pub timing_sums: [f64; TIMING_FIELDS],
 }
 
 impl SessionOutcome {
@@ -295,7 +313,7 @@ struct Tally {
     latencies_us: Vec<u64>,
     late: usize,
     unattributed: usize,
-    timing_sums: [f64; 3],
+    timing_sums: [f64; TIMING_FIELDS],
 }
 
 impl Tally {
@@ -313,7 +331,7 @@ impl Tally {
             latencies_us: Vec::with_capacity(expected as usize),
             late: 0,
             unattributed: 0,
-            timing_sums: [0.0; 3],
+            timing_sums: [0.0; TIMING_FIELDS],
         }
     }
 
@@ -352,11 +370,12 @@ impl Tally {
             None => self.unattributed += 1,
         }
         let t = &pose.timings;
-        for (sum, us) in self
-            .timing_sums
-            .iter_mut()
-            .zip([t.queue_us, t.inference_us, t.total_us])
-        {
+        for (sum, us) in self.timing_sums.iter_mut().zip([
+            t.queue_us,
+            t.batch_wait_us,
+            t.inference_us,
+            t.total_us,
+        ]) {
             *sum += us as f64;
         }
     }
@@ -376,12 +395,7 @@ impl Tally {
         );
         report.late_ticks = self.late;
         report.unattributed_poses = self.unattributed;
-        let [queue, inference, total] = self.timing_sums;
-        report.server_timings = ServerTimings {
-            queue_us: mean(queue, self.poses),
-            inference_us: mean(inference, self.poses),
-            total_us: mean(total, self.poses),
-        };
+        report.server_timings = ServerTimings::means(self.timing_sums, self.poses);
         report.latency = LatencySummary::from_micros(&mut self.latencies_us);
         SessionOutcome {
             report,

@@ -80,6 +80,8 @@ fn assert_real_time(report: &RunReport) {
     assert!(a.min_rate_hz <= a.mean_rate_hz);
     assert!(a.server_timings.inference_us > 0.0);
     assert!(a.server_timings.total_us >= a.server_timings.inference_us);
+    // Waiting for partners is a part of the wait before the call.
+    assert!(a.server_timings.batch_wait_us <= a.server_timings.queue_us);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

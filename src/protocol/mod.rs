@@ -184,6 +184,9 @@ pub struct PoseMessage {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Timings {
     pub queue_us: u64,
+    /// Of `queue_us`, the time a model worker was free: waiting for batch partners.
+    #[serde(default)]
+    pub batch_wait_us: u64,
     pub inference_us: u64,
     pub total_us: u64,
 }

@@ -25,7 +25,13 @@ const SPLIT_GAIN: f64 = 0.8;
 #[derive(Debug, Clone, Copy)]
 pub struct BatchPolicy {
     pub max_batch: usize,
+    /// The oldest tick's wait for partners while the workers have headroom (`--max-wait-ms`);
+    /// without a latency budget, always.
     pub max_wait: Duration,
+    /// Longest a tick may spend waiting for partners plus in its model call
+    /// (`--latency-budget-ms`; `batch_wait::choose`). Zero: the fixed `max_wait`, for a full
+    /// batch.
+    pub latency_budget: Duration,
     pub max_chunk: usize,
     /// Smallest part worth a worker of its own (`MIN_SHARED_BATCH`, then from the model's
     /// measured call times, `min_shared_batch`).
@@ -76,6 +82,28 @@ impl BatchPolicy {
     }
 }
 
+/// When a round of model calls is due: `batch` sessions are queued, or the oldest tick has
+/// waited `wait` (`batch_wait::choose` picks both from the load).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WaitPlan {
+    pub wait: Duration,
+    pub batch: usize,
+    /// A round is shared across the idle workers (`BatchPolicy::share`); else it goes whole
+    /// to one of them.
+    pub split: bool,
+}
+
+impl WaitPlan {
+    /// The rule without measurements: `max_wait`, for a full batch, shared.
+    pub fn fixed(policy: &BatchPolicy) -> Self {
+        WaitPlan {
+            wait: policy.max_wait,
+            batch: policy.max_batch,
+            split: true,
+        }
+    }
+}
+
 /// One model call to make: these sessions, `frames` ticks each.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct BatchPlan {
@@ -100,17 +128,15 @@ impl ReadyQueue {
         self.queue.is_empty()
     }
 
-    /// When the oldest queued tick has waited `max_wait`.
-    pub fn deadline(&self, policy: &BatchPolicy) -> Option<Instant> {
-        self.queue
-            .front()
-            .map(|(_, since)| *since + policy.max_wait)
+    /// When the oldest queued tick has waited the plan's wait.
+    pub fn deadline(&self, plan: &WaitPlan) -> Option<Instant> {
+        self.queue.front().map(|(_, since)| *since + plan.wait)
     }
 
-    /// Whether a model call should start now: a full batch is waiting, or the oldest tick has
-    /// waited long enough.
-    pub fn is_due(&self, now: Instant, policy: &BatchPolicy) -> bool {
-        self.queue.len() >= policy.max_batch || self.deadline(policy).is_some_and(|d| d <= now)
+    /// Whether a model call should start now: the plan's batch is waiting, or the oldest tick
+    /// has waited long enough.
+    pub fn is_due(&self, now: Instant, plan: &WaitPlan) -> bool {
+        self.queue.len() >= plan.batch.max(1) || self.deadline(plan).is_some_and(|d| d <= now)
     }
 
     /// Takes the next batch for one of `idle_workers` free workers: the oldest session fixes
@@ -150,6 +176,7 @@ mod tests {
         BatchPolicy {
             max_batch: 3,
             max_wait: Duration::from_millis(2),
+            latency_budget: Duration::ZERO,
             max_chunk: 8,
             min_shared: MIN_SHARED_BATCH,
         }
@@ -207,7 +234,7 @@ mod tests {
 
     #[test]
     fn due_when_full_or_waited() {
-        let p = policy();
+        let p = WaitPlan::fixed(&policy());
         let t0 = Instant::now();
         let mut q = ReadyQueue::default();
         assert!(!q.is_due(t0, &p));
@@ -215,6 +242,9 @@ mod tests {
         assert!(!q.is_due(t0, &p));
         assert!(q.is_due(t0 + Duration::from_millis(2), &p));
         q.push(SessionId(2), t0);
+        // A plan that expects two sessions is due with two.
+        assert!(q.is_due(t0, &WaitPlan { batch: 2, ..p }));
+        assert!(!q.is_due(t0, &p));
         q.push(SessionId(3), t0);
         assert!(q.is_due(t0, &p));
     }

@@ -104,6 +104,14 @@ pub struct ServeArgs {
     #[arg(long, env = "HMDPOSER_MAX_WAIT_MS", default_value_t = 2.0)]
     pub max_wait_ms: f64,
 
+    /// Deadline-aware batching: the longest a ready tick may spend waiting for batch partners
+    /// plus in its model call, in milliseconds. When the model calls would fill the cores,
+    /// ticks wait past --max-wait-ms for bigger batches (fewer cores per tick) while the
+    /// measured call time still fits. 0 (the default): the fixed --max-wait-ms. Measured to
+    /// pay with --runtime native-int8 at the official size (20: docs/performance.md).
+    #[arg(long, env = "HMDPOSER_LATENCY_BUDGET_MS", default_value_t = 0.0)]
+    pub latency_budget_ms: f64,
+
     /// Model worker threads, each stepping the model on one core. Default: number of CPU cores.
     #[arg(long, env = "HMDPOSER_WORKERS")]
     pub workers: Option<usize>,
@@ -314,6 +322,8 @@ pub struct Limits {
     pub max_sessions: usize,
     pub max_batch: usize,
     pub max_wait: Duration,
+    /// Zero: the fixed `max_wait` (`BatchPolicy::latency_budget`).
+    pub latency_budget: Duration,
     pub workers: usize,
     pub max_chunk: usize,
     pub max_queued_ticks: usize,
@@ -431,6 +441,7 @@ impl ServeArgs {
             max_sessions: at_least_one("max-sessions", self.max_sessions)?,
             max_batch,
             max_wait: duration("max-wait-ms", self.max_wait_ms / 1000.0, 0.0)?,
+            latency_budget: duration("latency-budget-ms", self.latency_budget_ms / 1000.0, 0.0)?,
             workers,
             max_chunk: at_least_one("max-chunk", self.max_chunk)?,
             max_queued_ticks: at_least_one(

@@ -79,6 +79,13 @@ pub struct Metrics {
     pub batch_sessions: Histogram,
     pub batch_frames: Histogram,
     pub queue_wait_seconds: Histogram,
+    /// Of a tick's queue wait, the part a worker was free (waiting for batch partners).
+    pub batch_wait_seconds: Histogram,
+    /// The batcher's plan (`batch_wait`): the oldest tick's wait, the batch that ends it
+    /// early, and the measured over warm-up call time.
+    pub batch_wait_target_seconds: Gauge<f64, AtomicU64>,
+    pub batch_target_sessions: Gauge,
+    pub call_contention: Gauge<f64, AtomicU64>,
     pub inference_seconds: Histogram,
     /// CPU time of the model worker threads inside model calls.
     pub model_cpu_seconds: Counter<f64, AtomicU64>,
@@ -164,6 +171,10 @@ impl Metrics {
             batch_sessions: Histogram::new(exponential_buckets(1.0, 2.0, 10)),
             batch_frames: Histogram::new(exponential_buckets(1.0, 2.0, 7)),
             queue_wait_seconds: Histogram::new(latency_buckets()),
+            batch_wait_seconds: Histogram::new(latency_buckets()),
+            batch_wait_target_seconds: Gauge::default(),
+            batch_target_sessions: Gauge::default(),
+            call_contention: Gauge::default(),
             inference_seconds: Histogram::new(latency_buckets()),
             model_cpu_seconds: Counter::default(),
             latency_seconds: Histogram::new(latency_buckets()),
@@ -328,6 +339,27 @@ impl Metrics {
             "hmdposer_queue_wait_seconds",
             "From a tick becoming ready to its model call starting",
             m.queue_wait_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_batch_wait_seconds",
+            "Of a tick's queue wait, the time a model worker was free: waiting for batch partners",
+            m.batch_wait_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_batch_wait_target_seconds",
+            "How long the oldest ready tick waits for batch partners now (from the load and \
+             --latency-budget-ms)",
+            m.batch_wait_target_seconds.clone(),
+        );
+        registry.register(
+            "hmdposer_batch_target_sessions",
+            "Queued sessions that start a model call before that wait ends",
+            m.batch_target_sessions.clone(),
+        );
+        registry.register(
+            "hmdposer_call_contention",
+            "Model calls' time over their warm-up time, smoothed (the cores and memory are shared)",
+            m.call_contention.clone(),
         );
         registry.register(
             "hmdposer_inference_seconds",

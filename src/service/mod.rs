@@ -4,6 +4,7 @@
 //! the crate lives here and in `client`.
 
 pub mod auth;
+pub mod batch_wait;
 pub mod batcher;
 pub mod config;
 // The thread and process CPU clocks are libc calls.

@@ -11,6 +11,7 @@ use tokio::sync::mpsc;
 use tokio::time::Instant;
 
 use crate::model::{LstmState, Model, StepOutput, StepRequest};
+use crate::service::batch_wait::ReadyMark;
 use crate::service::cpu;
 use crate::service::session_id::SessionId;
 use crate::session::TickMeta;
@@ -23,8 +24,8 @@ pub struct JobItem {
     pub features: Vec<f32>,
     pub state: LstmState,
     pub metas: Vec<TickMeta>,
-    /// When each tick became ready (for queue-wait and latency metrics).
-    pub ready_at: Vec<Instant>,
+    /// When each tick became ready (for the wait and latency metrics).
+    pub ready_at: Vec<ReadyMark>,
 }
 
 /// A model call for several sessions, `frames` ticks each.
@@ -33,6 +34,8 @@ pub struct Job {
     pub frames: usize,
     pub items: Vec<JobItem>,
     pub dispatched: Instant,
+    /// The store's `BusyClock` at `dispatched`.
+    pub dispatched_busy: Duration,
     /// Fault injection (tests only, `Limits::fault_injection`): the call panics.
     pub panic: bool,
 }

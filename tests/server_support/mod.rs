@@ -38,6 +38,7 @@ pub fn limits() -> Limits {
         max_sessions: 128,
         max_batch: 64,
         max_wait: Duration::from_millis(2),
+        latency_budget: Duration::from_millis(20),
         workers: 1,
         max_chunk: 8,
         max_queued_ticks: 1 << 20,

@@ -366,6 +366,7 @@ pub fn pose_to_proto(p: &PoseMessage) -> pb::PoseUpdate {
         rig_quats: pose.rig_quats.as_ref().map(|q| flat(q)).unwrap_or_default(),
         timings: Some(pb::Timings {
             queue_us: p.timings.queue_us,
+            batch_wait_us: p.timings.batch_wait_us,
             inference_us: p.timings.inference_us,
             total_us: p.timings.total_us,
         }),
@@ -513,6 +514,7 @@ pub fn pose_json_from_proto(p: pb::PoseUpdate) -> JsonPose {
             .timings
             .map(|t| Timings {
                 queue_us: t.queue_us,
+                batch_wait_us: t.batch_wait_us,
                 inference_us: t.inference_us,
                 total_us: t.total_us,
             })

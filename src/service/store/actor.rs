@@ -19,7 +19,8 @@ use crate::protocol::{
     Timings,
 };
 use crate::service::auth::Tenant;
-use crate::service::batcher::{BatchPolicy, ReadyQueue};
+use crate::service::batch_wait::{BusyClock, Pacer, ReadyMark};
+use crate::service::batcher::{BatchPolicy, ReadyQueue, WaitPlan};
 use crate::service::metrics::Reason;
 use crate::service::rate::{self, TokenBucket};
 use crate::service::vmc::VmcStream;
@@ -46,9 +47,13 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
     let policy = BatchPolicy {
         max_batch: parts.limits.max_batch,
         max_wait: parts.limits.max_wait,
+        latency_budget: parts.limits.latency_budget,
         max_chunk: parts.limits.max_chunk,
         min_shared: crate::service::batcher::MIN_SHARED_BATCH,
     };
+    // No worker is ready yet: ticks that wait now wait for a worker.
+    let mut busy_clock = BusyClock::default();
+    busy_clock.set(true, Instant::now());
     let pool = WorkerPool::start(
         Arc::clone(&parts.model),
         parts.limits.workers,
@@ -60,6 +65,8 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
     let (commands_tx, commands) = mpsc::channel(COMMAND_CAPACITY);
     let (control_tx, control) = mpsc::unbounded_channel();
     let store = Store {
+        pacer: Pacer::new(&policy),
+        busy_clock,
         policy,
         sessions: HashMap::new(),
         ready: ReadyQueue::default(),
@@ -90,6 +97,10 @@ pub fn spawn(parts: StoreParts) -> std::io::Result<(StoreHandle, tokio::task::Jo
 struct Store {
     parts: StoreParts,
     policy: BatchPolicy,
+    /// How long ready ticks wait for partners, from the load (`batch_wait`).
+    pacer: Pacer,
+    /// Time with every worker busy: splits a tick's wait into batching and queueing.
+    busy_clock: BusyClock,
     sessions: HashMap<SessionId, Live>,
     ready: ReadyQueue,
     idle_workers: Vec<usize>,
@@ -131,7 +142,7 @@ impl Store {
         let (mut commands_open, mut control_open) = (true, true);
         while commands_open || control_open {
             let deadline = (!self.idle_workers.is_empty())
-                .then(|| self.ready.deadline(&self.policy))
+                .then(|| self.ready.deadline(&self.pacer.current()))
                 .flatten();
             tokio::select! {
                 biased;
@@ -350,7 +361,8 @@ impl Store {
         // Ticks a restored session brought with it, as if they had just become ready.
         let backlog = live.pending();
         if backlog > 0 {
-            live.ready_at.extend(std::iter::repeat_n(now, backlog));
+            let mark = self.busy_clock.mark(now);
+            live.ready_at.extend(std::iter::repeat_n(mark, backlog));
             live.queued = true;
             self.ready.push(id, now);
             self.queued_ticks += backlog;
@@ -418,7 +430,9 @@ impl Store {
                 let Some(live) = self.sessions.get_mut(&id) else {
                     return;
                 };
-                live.ready_at.extend(std::iter::repeat_n(received, ready));
+                let mark = self.busy_clock.mark(received);
+                live.ready_at.extend(std::iter::repeat_n(mark, ready));
+                self.pacer.ticks_ready(ready, received);
                 self.queued_ticks += ready;
                 metrics.queued_ticks.set(self.queued_ticks as i64);
                 if ready > 0 && !live.in_flight && !live.queued {

@@ -9,6 +9,7 @@ use tracing::Span;
 use crate::protocol::error::ServiceError;
 use crate::protocol::{Outbound, StartParams};
 use crate::service::auth::Tenant;
+use crate::service::batch_wait::ReadyMark;
 use crate::service::rate::TokenBucket;
 use crate::service::recorder::Recording;
 use crate::service::store::{Outlet, Undeliverable};
@@ -22,7 +23,7 @@ pub(super) struct Live {
     pub(super) out: Outlet,
     pub(super) span: Span,
     /// When each pending tick became ready, oldest first.
-    pub(super) ready_at: VecDeque<Instant>,
+    pub(super) ready_at: VecDeque<ReadyMark>,
     pub(super) in_flight: bool,
     pub(super) queued: bool,
     pub(super) ending: bool,

@@ -7,36 +7,51 @@ impl Store {
     /// Sends the ready batches while a worker is idle.
     pub(super) fn dispatch(&mut self) {
         let now = Instant::now();
+        let workers = self
+            .parts
+            .limits
+            .workers
+            .saturating_sub(self.failed_workers);
+        let plan = self
+            .pacer
+            .plan(now, &self.policy, workers, self.sessions.len());
+        self.note_plan(plan);
         // Draining sessions flush at once instead of waiting for batch partners. Whether a
         // round is due is decided once: a burst shared across workers leaves the queue below
-        // `max_batch` after the first share, and the rest must not wait for the deadline.
-        let due = self.draining.is_some() || self.ready.is_due(now, &self.policy);
+        // the plan's batch after the first share, and the rest must not wait for the deadline.
+        let due = self.draining.is_some() || self.ready.is_due(now, &plan);
         if !due {
             return;
         }
+        let busy_now = self.busy_clock.reading(now);
         while let Some(&worker) = self.idle_workers.last() {
             let sessions = &self.sessions;
-            let Some(plan) = self
-                .ready
-                .next_batch(&self.policy, self.idle_workers.len(), |id| {
-                    sessions.get(&id).map(Live::pending)
-                })
-            else {
+            let sharing = if plan.split {
+                self.idle_workers.len()
+            } else {
+                1
+            };
+            let Some(batch) = self.ready.next_batch(&self.policy, sharing, |id| {
+                sessions.get(&id).map(Live::pending)
+            }) else {
                 break;
             };
-            let mut items = Vec::with_capacity(plan.sessions.len());
-            for id in &plan.sessions {
+            let mut items = Vec::with_capacity(batch.sessions.len());
+            for id in &batch.sessions {
                 let live = self
                     .sessions
                     .get_mut(id)
                     .expect("planned sessions are live");
                 let session = &mut live.session;
-                let mut features = Vec::with_capacity(plan.frames * FEATURE_LEN);
-                let metas = session.take_ticks(plan.frames, &mut features);
-                let ready_at: Vec<Instant> = live.ready_at.drain(..metas.len()).collect();
-                for at in &ready_at {
-                    let wait = now.duration_since(*at).as_secs_f64();
-                    self.parts.metrics.queue_wait_seconds.observe(wait);
+                let mut features = Vec::with_capacity(batch.frames * FEATURE_LEN);
+                let metas = session.take_ticks(batch.frames, &mut features);
+                let ready_at: Vec<ReadyMark> = live.ready_at.drain(..metas.len()).collect();
+                for mark in &ready_at {
+                    let metrics = &self.parts.metrics;
+                    let wait = now.duration_since(mark.at).as_secs_f64();
+                    metrics.queue_wait_seconds.observe(wait);
+                    let batching = mark.batch_wait(now, busy_now).as_secs_f64();
+                    metrics.batch_wait_seconds.observe(batching);
                 }
                 self.queued_ticks -= metas.len();
                 live.queued = false;
@@ -52,7 +67,7 @@ impl Store {
             let metrics = &self.parts.metrics;
             metrics.queued_ticks.set(self.queued_ticks as i64);
             metrics.batch_sessions.observe(items.len() as f64);
-            metrics.batch_frames.observe(plan.frames as f64);
+            metrics.batch_frames.observe(batch.frames as f64);
             let panic = self.parts.limits.fault_injection.as_ref().is_some_and(|f| {
                 items.iter().any(|item| {
                     self.sessions
@@ -61,12 +76,14 @@ impl Store {
                 })
             });
             let job = Job {
-                frames: plan.frames,
+                frames: batch.frames,
                 items,
                 dispatched: now,
+                dispatched_busy: busy_now,
                 panic,
             };
             self.idle_workers.pop();
+            self.busy_clock.set(self.idle_workers.is_empty(), now);
             let pool = self
                 .pool
                 .as_ref()
@@ -88,6 +105,7 @@ impl Store {
                 let measured = crate::service::batcher::min_shared_batch(&costs);
                 // Never worth splitting: no batch is large enough to share.
                 self.policy.min_shared = measured.unwrap_or(usize::MAX);
+                self.pacer.measured(&costs);
                 let costs_ms: Vec<String> = costs
                     .iter()
                     .map(|(b, t)| format!("{b}:{:.3}", t.as_secs_f64() * 1e3))
@@ -101,6 +119,7 @@ impl Store {
             Event::WorkerReady(worker) => {
                 info!(worker, "model worker ready");
                 self.idle_workers.push(worker);
+                self.busy_clock.set(false, Instant::now());
                 self.parts.metrics.workers_ready.inc();
                 self.parts.readiness.worker_ready();
             }
@@ -114,6 +133,9 @@ impl Store {
 
     fn on_job_done(&mut self, done: JobDone) {
         self.idle_workers.push(done.worker);
+        self.busy_clock.set(false, Instant::now());
+        self.pacer
+            .call_done(done.job.items.len(), done.job.frames, done.inference);
         if let Some(busy) = self.busy_since.get_mut(done.worker) {
             *busy = None;
         }
@@ -135,10 +157,21 @@ impl Store {
             }
         };
         let inference_us = done.inference.as_micros() as u64;
+        let dispatched = (done.job.dispatched, done.job.dispatched_busy);
         for (item, output) in done.job.items.into_iter().zip(outputs) {
             metrics.model_ticks.inc_by(item.metas.len() as u64);
-            self.deliver(item, output, done.job.dispatched, inference_us);
+            self.deliver(item, output, dispatched, inference_us);
         }
+    }
+
+    /// The batcher's plan, as metrics (it changes at most every few ticks).
+    fn note_plan(&self, plan: WaitPlan) {
+        let metrics = &self.parts.metrics;
+        metrics
+            .batch_wait_target_seconds
+            .set(plan.wait.as_secs_f64());
+        metrics.batch_target_sessions.set(plan.batch as i64);
+        metrics.call_contention.set(self.pacer.contention());
     }
 
     fn fail_job(&mut self, job: Job, message: String) {
@@ -155,7 +188,7 @@ impl Store {
         &mut self,
         item: JobItem,
         output: StepOutput,
-        dispatched: Instant,
+        (dispatched, dispatched_busy): (Instant, Duration),
         inference_us: u64,
     ) {
         let id = item.session;
@@ -179,13 +212,14 @@ impl Store {
             }
         };
         let now = Instant::now();
-        for (mut pose, ready_at) in poses.into_iter().zip(item.ready_at) {
+        for (mut pose, ready) in poses.into_iter().zip(item.ready_at) {
             if let (Some(vmc), Some(rig)) = (&live.vmc, pose.pose.unity_rig.take()) {
                 vmc.send(pose.time_s, rig);
             }
-            let total = now.duration_since(ready_at);
+            let total = now.duration_since(ready.at);
             let timings = Timings {
-                queue_us: dispatched.duration_since(ready_at).as_micros() as u64,
+                queue_us: dispatched.duration_since(ready.at).as_micros() as u64,
+                batch_wait_us: ready.batch_wait(dispatched, dispatched_busy).as_micros() as u64,
                 inference_us,
                 total_us: total.as_micros() as u64,
             };
@@ -203,9 +237,9 @@ impl Store {
                 .latency_seconds
                 .observe(total.as_secs_f64());
         }
-        if let Some(&oldest) = live.ready_at.front() {
+        if let Some(oldest) = live.ready_at.front() {
             live.queued = true;
-            self.ready.push(id, oldest);
+            self.ready.push(id, oldest.at);
         }
         let snapshot = std::mem::take(&mut live.snapshot_wanted);
         for _ in 0..std::mem::take(&mut live.checkpoints_wanted) {

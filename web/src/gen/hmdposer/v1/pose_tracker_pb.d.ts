@@ -1044,6 +1044,14 @@ export declare type Timings = Message<"hmdposer.v1.Timings"> & {
    * @generated from field: uint64 total_us = 3;
    */
   totalUs: bigint;
+
+  /**
+   * Of queue_us, the time a model worker was free: the tick waiting for batch partners (the
+   * rest of queue_us it waited for a worker).
+   *
+   * @generated from field: uint64 batch_wait_us = 4;
+   */
+  batchWaitUs: bigint;
 };
 
 /**
