@@ -9,7 +9,9 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use crate::convention::{AccelerationInput, Convention};
 use crate::device_profile::{ControllerPose, DeviceProfile};
 use crate::features::Scenario;
-use crate::model::{open_model_and_body, ModelAndBody, OpenError, Runtime};
+use crate::model::{
+    open_model_and_body, ModelAndBody, OpenError, Precision, PrecisionChoice, Runtime,
+};
 use crate::names::Named;
 use crate::protocol::Encoding;
 use crate::rig::Rig;
@@ -49,6 +51,9 @@ pub fn named_or<T: Named + Send + Sync>(
 /// `--runtime`: a runtime, or `auto` (None) to let the model directory decide.
 pub type RuntimeChoice = NamedOr<Runtime>;
 
+/// `--precision`: a precision, or `auto` (None): the fastest this CPU runs.
+pub type PrecisionFlag = NamedOr<Precision>;
+
 /// The network and the body its joints are computed on, as `serve`, `replay` and `eval` take
 /// them.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -69,6 +74,14 @@ pub struct ModelArgs {
           value_parser = named_or::<Runtime>("auto"))]
     pub runtime: RuntimeChoice,
 
+    /// Arithmetic of the network's products when --runtime is auto: fp32 (the reference's
+    /// numbers), bf16 (native-bf16, needs AMX-BF16), int8 (native-int8, needs AVX2), or auto:
+    /// the fastest this CPU has (bf16 with AMX, else int8 with AVX2, else fp32). Lower
+    /// precisions trade accuracy for speed (docs/performance.md). Default: the runtime's own,
+    /// fp32 for auto; with a named --runtime it must agree.
+    #[arg(long, env = "HMDPOSER_PRECISION", value_parser = named_or::<Precision>("auto"))]
+    pub precision: Option<PrecisionFlag>,
+
     /// Body model file for forward kinematics (SMPL-H model.npz or an open body .npz).
     /// Default: the body model the model directory ships (the embedded model's open body).
     #[arg(long, env = "HMDPOSER_BODY_MODEL")]
@@ -79,9 +92,13 @@ impl ModelArgs {
     /// Loads the model and its body (parsing and packing take a while: call it off any async
     /// runtime).
     pub fn open(&self) -> Result<ModelAndBody, OpenError> {
+        let precision = self.precision.as_ref().map(|flag| match flag.0 {
+            Some(precision) => PrecisionChoice::Exactly(precision),
+            None => PrecisionChoice::Fastest,
+        });
         open_model_and_body(
             self.model_dir.as_deref(),
-            self.runtime.0,
+            (self.runtime.0, precision),
             self.body_model.as_deref(),
         )
     }
@@ -113,6 +130,25 @@ mod tests {
         assert!(parse(&["--runtime", "onnx"]).is_err());
         let help = Flags::command().render_long_help().to_string();
         assert!(help.contains("native-bf16"), "{help}");
+    }
+
+    #[test]
+    fn precision_is_unset_auto_or_a_precision_name() {
+        use clap::Parser;
+        let parse = |args: &[&str]| {
+            Flags::try_parse_from(std::iter::once("x").chain(args.iter().copied()))
+                .map(|f| f.model.precision)
+        };
+        assert_eq!(parse(&[]).unwrap(), None);
+        assert_eq!(
+            parse(&["--precision", "auto"]).unwrap(),
+            Some(NamedOr(None))
+        );
+        for &p in Precision::ALL {
+            let given = parse(&["--precision", p.name()]).unwrap();
+            assert_eq!(given, Some(NamedOr(Some(p))));
+        }
+        assert!(parse(&["--precision", "fp16"]).is_err());
     }
 
     #[test]

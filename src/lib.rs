@@ -15,7 +15,8 @@
 //!                                of it as plain values, `SessionState`, for snapshots)
 //!   -> model                     manifest + native (weights.npz; fp32 on AVX-512, AVX2 or
 //!                                portable kernels, bf16 on AMX or int8 on AVX2) or
-//!                                tract (ONNX) runtime, batched stateful step
+//!                                tract (ONNX) runtime (`model::Precision` picks one by its
+//!                                arithmetic on this CPU), batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored
 //!   -> pose                      what a client receives: SMPL joints, optionally smoothed
 //!                                (`smoothing`: One Euro) and with an avatar rig's bones

@@ -22,6 +22,7 @@ mod jwt;
 mod kinematics_golden;
 mod model_fixture;
 mod native_runtime;
+mod precision;
 mod properties;
 mod recording;
 mod replicas;

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use crate::body::{BodyModel, BodyModelError};
 
-use super::{Model, ModelDir, ModelError, ModelParts, Runtime};
+use super::{Model, ModelDir, ModelError, ModelParts, PrecisionChoice, Runtime};
 
 /// What errors and `/v1/model` call the embedded model in place of a directory path.
 pub const DEFAULT_MODEL_LABEL: &str = "<embedded default>";
@@ -47,13 +47,18 @@ pub fn default_model() -> Result<Model, ModelError> {
 }
 
 /// The model directory `dir`, or the embedded model when `None`, on `runtime` (`None`: the
-/// directory's preferred one): how `serve`, `replay` and `eval` load their model.
-pub fn open_model(dir: Option<&Path>, runtime: Option<Runtime>) -> Result<Model, ModelError> {
+/// directory's preferred one) in `precision` (`None`: the runtime's own; `Runtime::resolve`):
+/// how `serve`, `replay` and `eval` load their model.
+pub fn open_model(
+    dir: Option<&Path>,
+    runtime: Option<Runtime>,
+    precision: Option<PrecisionChoice>,
+) -> Result<Model, ModelError> {
     let dir = match dir {
         Some(dir) => ModelDir::open(dir)?,
         None => default_model_dir()?,
     };
-    let runtime = runtime.unwrap_or_else(|| Runtime::preferred(&dir));
+    let runtime = Runtime::resolve(&dir, runtime, precision)?;
     Model::from_dir_with(dir, runtime)
 }
 
@@ -86,10 +91,10 @@ pub enum OpenError {
 /// `open_model`, then the body: the file given, or the one the model ships.
 pub fn open_model_and_body(
     dir: Option<&Path>,
-    runtime: Option<Runtime>,
+    (runtime, precision): (Option<Runtime>, Option<PrecisionChoice>),
     body: Option<&Path>,
 ) -> Result<ModelAndBody, OpenError> {
-    let model = open_model(dir, runtime).map_err(|source| OpenError::Model {
+    let model = open_model(dir, runtime, precision).map_err(|source| OpenError::Model {
         label: dir.map_or(DEFAULT_MODEL_LABEL.to_owned(), |d| d.display().to_string()),
         source,
     })?;

@@ -6,6 +6,7 @@ mod manifest;
 // SIMD and AMX intrinsics; each unsafe block states the CPU feature or layout it relies on.
 #[allow(unsafe_code)]
 pub mod native;
+mod precision;
 mod runtime;
 #[cfg(feature = "tract")]
 mod tract;
@@ -22,6 +23,7 @@ pub use manifest::{
     ProvenanceSource, StateSpec, TensorSpec, WeightsSpec, ARCHITECTURE, FEATURE_LAYOUT, FORMAT,
     WEIGHTS_LAYOUT,
 };
+pub use precision::{Precision, PrecisionChoice};
 pub use runtime::{batch_bucket, Model, Runtime};
 pub use worker::ModelWorker;
 
@@ -119,6 +121,9 @@ pub enum ModelError {
         runtime: Runtime,
         feature: &'static str,
     },
+    /// A runtime and a precision that disagree, or a precision this directory cannot run.
+    #[error("{0}")]
+    PrecisionChoice(String),
     #[error("a step must advance at least one frame")]
     NoFrames,
     /// A caller-side mistake in one request; nothing was run and no state changed.
