@@ -130,6 +130,7 @@ fn motion(i: usize) -> Vec<Frame> {
 /// A session through the balancer: its connection, its frames, its poses so far, and how
 /// long it was away from any replica on each move of the current phase.
 struct Tracked {
+    index: usize,
     connection: Connection,
     frames: Vec<Frame>,
     poses: Vec<JsonPose>,
@@ -144,11 +145,23 @@ impl Tracked {
     /// Sends frames `range` and waits for the poses through tick `last`; `signal` is when this
     /// phase's replica was signalled.
     async fn phase(&mut self, range: std::ops::Range<usize>, last: u64, signal: Instant) {
-        send_frames(&self.connection, self.frames[range].to_vec()).await;
+        send_frames(&self.connection, self.frames[range.clone()].to_vec()).await;
         self.longest_move = Duration::ZERO;
         let mut left = signal;
         while self.poses.last().is_none_or(|p| p.tick_index < last) {
-            match next(&mut self.connection).await {
+            let heard =
+                tokio::time::timeout(Duration::from_secs(30), self.connection.receive.recv());
+            let Ok(Some(received)) = heard.await else {
+                panic!(
+                    "session {} (kind {}): no message within 30 s (or its stream gone) in frames {range:?}: last pose \
+                     tick {:?} of {last}, {} resumes so far",
+                    self.index,
+                    self.index % 6,
+                    self.poses.last().map(|p| p.tick_index),
+                    self.resumes
+                )
+            };
+            match received {
                 Received::Message(JsonServerMessage::Pose(p)) => self.poses.push(p),
                 Received::Message(JsonServerMessage::Notice(n))
                     if n.kind == NoticeKind::Migrate =>
@@ -249,6 +262,7 @@ async fn processes_behind_haproxy_survive_a_drain_a_kill_and_a_rolling_restart()
         };
         let (connection, _) = opened.unwrap_or_else(|e| panic!("session {i} opens: {e}"));
         sessions.push(Tracked {
+            index: i,
             connection,
             frames: motion(i),
             poses: Vec::new(),
