@@ -153,8 +153,8 @@ impl Tracked {
                 tokio::time::timeout(Duration::from_secs(30), self.connection.receive.recv());
             let Ok(Some(received)) = heard.await else {
                 panic!(
-                    "session {} (kind {}): no message within 30 s (or its stream gone) in frames {range:?}: last pose \
-                     tick {:?} of {last}, {} resumes so far",
+                    "session {} (kind {}): no message within 30 s (or its stream gone) in \
+                     frames {range:?}: last pose tick {:?} of {last}, {} resumes so far",
                     self.index,
                     self.index % 6,
                     self.poses.last().map(|p| p.tick_index),
