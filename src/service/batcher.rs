@@ -128,6 +128,11 @@ impl ReadyQueue {
         self.queue.is_empty()
     }
 
+    /// When the oldest queued tick became ready.
+    pub fn oldest(&self) -> Option<Instant> {
+        self.queue.front().map(|(_, since)| *since)
+    }
+
     /// When the oldest queued tick has waited the plan's wait.
     pub fn deadline(&self, plan: &WaitPlan) -> Option<Instant> {
         self.queue.front().map(|(_, since)| *since + plan.wait)
@@ -137,6 +142,24 @@ impl ReadyQueue {
     /// has waited long enough.
     pub fn is_due(&self, now: Instant, plan: &WaitPlan) -> bool {
         self.queue.len() >= plan.batch.max(1) || self.deadline(plan).is_some_and(|d| d <= now)
+    }
+
+    /// The chunk length the next batch would have (its oldest live session's), dropping gone
+    /// sessions from the front.
+    pub fn next_frames(
+        &mut self,
+        policy: &BatchPolicy,
+        pending: impl Fn(SessionId) -> Option<usize>,
+    ) -> Option<usize> {
+        while let Some(&(id, _)) = self.queue.front() {
+            match pending(id) {
+                Some(ticks) if ticks > 0 => return Some(policy.chunk_len(ticks)),
+                _ => {
+                    self.queue.pop_front();
+                }
+            }
+        }
+        None
     }
 
     /// Takes the next batch for one of `idle_workers` free workers: the oldest session fixes
@@ -271,6 +294,30 @@ mod tests {
         let third = q.next_batch(&p, 1, lookup).unwrap();
         assert_eq!(third.sessions, [SessionId(5)]);
         assert!(q.next_batch(&p, 1, lookup).is_none());
+    }
+
+    #[test]
+    fn the_next_chunk_length_is_the_oldest_live_sessions() {
+        let p = policy();
+        let mut q = ReadyQueue::default();
+        let t0 = Instant::now();
+        for id in 1..=3 {
+            q.push(SessionId(id), t0);
+        }
+        let pending = |id: SessionId| match id.0 {
+            1 => None,
+            2 => Some(5),
+            _ => Some(1),
+        };
+        assert_eq!(q.next_frames(&p, pending), Some(4));
+        // The gone session left the queue; the others stay for their batch.
+        assert_eq!(
+            q.next_batch(&p, 1, pending).unwrap().sessions,
+            [SessionId(2)]
+        );
+        assert_eq!(q.next_frames(&p, pending), Some(1));
+        assert_eq!(q.next_frames(&p, |_| None), None);
+        assert!(q.is_empty());
     }
 
     #[test]

@@ -107,8 +107,9 @@ pub struct ServeArgs {
     /// Deadline-aware batching: the longest a ready tick may spend waiting for batch partners
     /// plus in its model call, in milliseconds. When the model calls would fill the cores,
     /// ticks wait past --max-wait-ms for bigger batches (fewer cores per tick) while the
-    /// measured call time still fits. 0 (the default): the fixed --max-wait-ms. Measured to
-    /// pay with --runtime native-int8 at the official size (20: docs/performance.md).
+    /// measured call time still fits. 0 (the default): the fixed --max-wait-ms. With 20 and
+    /// --runtime native-int8 at the official size it saved 5-25 % of the model's CPU on a
+    /// stream per session, and cost capacity with TrackMany rooms (docs/performance.md).
     #[arg(long, env = "HMDPOSER_LATENCY_BUDGET_MS", default_value_t = 0.0)]
     pub latency_budget_ms: f64,
 

@@ -24,16 +24,25 @@ impl Store {
             return;
         }
         let busy_now = self.busy_clock.reading(now);
+        // Only a round that waited past the floor for its partners was paid for with latency
+        // (a lockstep room arrives whole and does not wait).
+        let waited = self
+            .ready
+            .oldest()
+            .map(|at| now.saturating_duration_since(at));
+        let whole = !plan.split && waited.is_some_and(|w| w > self.policy.max_wait);
         while let Some(&worker) = self.idle_workers.last() {
             let sessions = &self.sessions;
-            let sharing = if plan.split {
-                self.idle_workers.len()
-            } else {
+            let pending = |id| sessions.get(&id).map(Live::pending);
+            // A round waited for goes whole to one worker; catch-up chunks are always shared,
+            // as a backlogged session's lag is what a split cuts.
+            let chunk = self.ready.next_frames(&self.policy, pending).unwrap_or(1);
+            let sharing = if whole && chunk == 1 {
                 1
+            } else {
+                self.idle_workers.len()
             };
-            let Some(batch) = self.ready.next_batch(&self.policy, sharing, |id| {
-                sessions.get(&id).map(Live::pending)
-            }) else {
+            let Some(batch) = self.ready.next_batch(&self.policy, sharing, pending) else {
                 break;
             };
             let mut items = Vec::with_capacity(batch.sessions.len());
