@@ -88,8 +88,8 @@ impl BatchPolicy {
 pub struct WaitPlan {
     pub wait: Duration,
     pub batch: usize,
-    /// A round is shared across the idle workers (`BatchPolicy::share`); else it goes whole
-    /// to one of them.
+    /// A round is shared across the idle workers (`BatchPolicy::share`); else one that waited
+    /// past `max_wait` goes whole to one of them (catch-up chunks are shared still).
     pub split: bool,
 }
 
