@@ -2,7 +2,7 @@
 //! ones), on each runtime: per-call time at B = 1, 8, 32 with one frame, and a 4-frame catch-up
 //! step at B = 8. The model directory comes from HMDPOSER_BENCH_MODEL (default
 //! models/local/official-random); the native runtimes run when it has weights.npz (bf16 only
-//! where the CPU has AMX-BF16).
+//! where the CPU has AMX-BF16, int8 on each int8 kernel the CPU has).
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -55,22 +55,40 @@ fn bench_steps(c: &mut Criterion) {
             Err(reason) => eprintln!("model_step: native-bf16 skipped: {reason}"),
         }
     }
+    let mut models: Vec<(String, Model)> = runtimes
+        .into_iter()
+        .map(|runtime| {
+            let model = Model::load_with(&dir, runtime).expect("load benchmark model");
+            (runtime.to_string(), model)
+        })
+        .collect();
+    if has_weights {
+        for kernel in Kernel::INT8 {
+            match kernel.runnable() {
+                Ok(()) => {
+                    let open = ModelDir::open(&dir).expect("benchmark model");
+                    let model = Model::native_with_kernel(open, kernel).expect("load int8");
+                    models.push((kernel.to_string(), model));
+                }
+                Err(reason) => eprintln!("model_step: {kernel} skipped: {reason}"),
+            }
+        }
+    }
     let mut group = c.benchmark_group("model_step");
     group
         .sample_size(20)
         .measurement_time(Duration::from_secs(8));
-    for runtime in runtimes {
-        bench_runtime(&mut group, &dir, runtime);
+    for (label, model) in &models {
+        bench_model(&mut group, label, model);
     }
     group.finish();
 }
 
-fn bench_runtime(
+fn bench_model(
     group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    dir: &std::path::Path,
-    runtime: Runtime,
+    runtime: &str,
+    model: &Model,
 ) {
-    let model = Model::load_with(dir, runtime).expect("load benchmark model");
     let cases = [(1, 1), (8, 1), (32, 1), (8, 4)];
     let started = std::time::Instant::now();
     for (sessions, frames) in cases {

@@ -67,8 +67,8 @@ pub struct ModelArgs {
 
     /// Engine that steps the network: native (hand-written kernels over the directory's
     /// weights.npz), native-bf16 (the same on Intel AMX tiles in bf16: faster, less exact;
-    /// needs AMX-BF16), native-int8 (int8 products with AVX2: 1.5-4x faster on CPUs without
-    /// AMX, less exact), tract (model.onnx through tract-onnx; binaries built with the
+    /// needs AMX-BF16), native-int8 (int8 products with AVX-512 VNNI, AVX-512BW or AVX2,
+    /// whichever the CPU has: 1.5-4x faster on CPUs without AMX, less exact), tract (model.onnx through tract-onnx; binaries built with the
     /// `tract` feature), or auto: native when the directory has weights.npz, tract otherwise.
     #[arg(long, env = "HMDPOSER_RUNTIME", default_value = "auto",
           value_parser = named_or::<Runtime>("auto"))]

@@ -14,7 +14,8 @@
 //!   -> session                   per-session resampler, feature history, LSTM state (and all
 //!                                of it as plain values, `SessionState`, for snapshots)
 //!   -> model                     manifest + native (weights.npz; fp32 on AVX-512, AVX2 or
-//!                                portable kernels, bf16 on AMX or int8 on AVX2) or
+//!                                portable kernels, bf16 on AMX or int8 on AVX-512 VNNI,
+//!                                AVX-512BW or AVX2) or
 //!                                tract (ONNX) runtime (`model::Precision` picks one by its
 //!                                arithmetic on this CPU), batched stateful step
 //!   -> kinematics (body)         6D local rotations + betas -> joints, head-anchored

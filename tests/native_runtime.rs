@@ -143,14 +143,14 @@ fn native_bf16_stays_near_fp32_on_the_embedded_default_model() {
 /// native-int8 is opt-in for the same reason; this pins its drift on the default model.
 #[test]
 fn native_int8_stays_near_fp32_on_the_embedded_default_model() {
-    if let Err(reason) = Kernel::Int8Avx2.runnable() {
+    if let Err(reason) = Kernel::int8().runnable() {
         println!("native-int8 not tested here: {reason}");
         return;
     }
     let dir = default_model_dir().unwrap();
     let int8 = Model::from_dir_with(dir.clone(), Runtime::NativeInt8).unwrap();
     assert_eq!(int8.runtime(), Runtime::NativeInt8);
-    assert_eq!(int8.native_kernel(), Some(Kernel::Int8Avx2));
+    assert_eq!(int8.native_kernel(), Some(Kernel::int8()));
     let fp32 = Model::from_dir_with(dir, Runtime::Native).unwrap();
     let (a, b) = (stream_model(&int8), stream_model(&fp32));
     let worst = worst_frame_diff(&a, &b);
@@ -162,6 +162,46 @@ fn native_int8_stays_near_fp32_on_the_embedded_default_model() {
     assert!(
         worst <= INT8_TOLERANCE,
         "native-int8 drifts {worst} from fp32"
+    );
+}
+
+/// The int8 kernels differ only in the instructions that sum the integers (and the fp32
+/// layers' AVX2 or AVX-512 build, which give the same bits): a session gives the same bits on
+/// every int8 kernel, so it can move between replicas of different CPU classes.
+#[test]
+fn every_int8_kernel_gives_the_same_bits() {
+    let dir = default_model_dir().unwrap();
+    let state_len = Model::from_dir(dir.clone()).unwrap().state_len();
+    let mut runs = Vec::new();
+    for kernel in Kernel::INT8 {
+        if let Err(reason) = kernel.runnable() {
+            println!("{kernel:?} not tested here: {reason}");
+            continue;
+        }
+        let mut worker =
+            NativeWorker::new(Arc::new(NativeNetwork::load_with(&dir, kernel).unwrap()));
+        let frames = stream(
+            &mut |batch| {
+                let mut outputs = vec![StepOutput::default(); batch.len()];
+                worker.step_into(1, batch, &mut outputs).unwrap();
+                outputs
+            },
+            state_len,
+        );
+        runs.push((kernel, frames));
+    }
+    for (kernel, frames) in &runs[1.min(runs.len())..] {
+        let (first, want) = &runs[0];
+        let same = frames
+            .iter()
+            .flatten()
+            .zip(want.iter().flatten())
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same, "{kernel:?} differs from {first:?}");
+    }
+    println!(
+        "int8 kernels compared: {:?}",
+        runs.iter().map(|(k, _)| *k).collect::<Vec<_>>()
     );
 }
 

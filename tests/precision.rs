@@ -13,7 +13,7 @@ use hmdposer::protocol::Encoding;
 async fn precision_auto_serves_the_fastest_runtime_of_this_cpu() {
     let expected = if Kernel::AmxBf16.runnable().is_ok() {
         Runtime::NativeBf16
-    } else if Kernel::Int8Avx2.runnable().is_ok() {
+    } else if Kernel::int8().runnable().is_ok() {
         Runtime::NativeInt8
     } else {
         Runtime::Native

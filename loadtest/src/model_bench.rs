@@ -1,6 +1,6 @@
 //! `hmdposer-loadtest model`: the same network stepped through the project's runtimes (native
 //! over weights.npz in fp32 and, where the CPU has AMX, in bf16; tract over the ONNX; state fed
-//! back) and through onnxruntime
+//! back; native-int8 on each int8 kernel the CPU has) and through onnxruntime
 //! (tools/model/bench_ort.py) on the same ONNX, side by side in one run.
 
 use std::io::{Read, Write};
@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use hmdposer::model::native::Kernel;
 use hmdposer::model::{LstmState, Model, ModelDir, Runtime, StepRequest, FEATURE_LEN};
 use serde::{Deserialize, Serialize};
 
@@ -57,9 +58,13 @@ pub struct ModelBenchReport {
     pub native_bf16: Vec<BenchRow>,
     /// Why native-bf16 was not measured (no weights.npz, no AMX-BF16).
     pub native_bf16_skipped: Option<String>,
-    /// `native-int8` (AVX2 `vpmaddubsw`); empty where the CPU has no AVX2 or no weights.npz.
+    /// `native-int8` on its fastest kernel for this CPU (`native_int8_kernel`); empty where the
+    /// CPU has no AVX2 or no weights.npz.
     pub native_int8: Vec<BenchRow>,
     pub native_int8_skipped: Option<String>,
+    pub native_int8_kernel: Option<String>,
+    /// The CPU's slower int8 kernels (AVX2 beside AVX-512 VNNI, say), for their ratio.
+    pub int8_kernels: Vec<KernelRows>,
     pub tract: Vec<BenchRow>,
     pub ort: Vec<BenchRow>,
     /// Why onnxruntime was not measured (python3 or onnxruntime missing, script failed).
@@ -67,6 +72,13 @@ pub struct ModelBenchReport {
     /// onnxruntime on the `quantize_dynamic` int8 model, and why not.
     pub ort_int8: Vec<BenchRow>,
     pub ort_int8_skipped: Option<String>,
+}
+
+/// One kernel's rows (`hmdposer::model::native::Kernel` names).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KernelRows {
+    pub kernel: String,
+    pub rows: Vec<BenchRow>,
 }
 
 /// Deterministic, bounded feature values: dense kernels take the same time whatever they hold,
@@ -86,7 +98,11 @@ pub fn bench_runtime(
     spec: &ModelBenchSpec,
     runtime: Runtime,
 ) -> Result<Vec<BenchRow>, LoadtestError> {
-    let model = Model::load_with(&spec.model_dir, runtime)?;
+    bench_model(spec, &Model::load_with(&spec.model_dir, runtime)?)
+}
+
+/// The same for a model loaded by the caller (a native kernel named by hand).
+fn bench_model(spec: &ModelBenchSpec, model: &Model) -> Result<Vec<BenchRow>, LoadtestError> {
     let mut worker = model.worker();
     let mut rows = Vec::new();
     for &batch in &spec.batches {
@@ -223,6 +239,21 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
     };
     let (native_bf16, native_bf16_skipped) = optional(Runtime::NativeBf16)?;
     let (native_int8, native_int8_skipped) = optional(Runtime::NativeInt8)?;
+    let chosen = Kernel::int8();
+    let mut int8_kernels = Vec::new();
+    if native_int8_skipped.is_none() {
+        for kernel in Kernel::INT8 {
+            if kernel == chosen || kernel.runnable().is_err() {
+                continue;
+            }
+            let dir = ModelDir::open(&spec.model_dir)?;
+            let rows = bench_model(spec, &Model::native_with_kernel(dir, kernel)?)?;
+            int8_kernels.push(KernelRows {
+                kernel: kernel.name().to_owned(),
+                rows,
+            });
+        }
+    }
     let tract = bench_runtime(spec, Runtime::Tract)?;
     let (ort, ort_skipped) = match bench_ort(spec, false) {
         Ok(rows) => (rows, None),
@@ -245,8 +276,12 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
         native,
         native_bf16,
         native_bf16_skipped,
+        native_int8_kernel: native_int8_skipped
+            .is_none()
+            .then(|| chosen.name().to_owned()),
         native_int8,
         native_int8_skipped,
+        int8_kernels,
         tract,
         ort,
         ort_skipped,
@@ -370,6 +405,22 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
     if let Some(reason) = &report.native_int8_skipped {
         writeln!(out, "native-int8 skipped: {reason}")?;
     }
+    if let Some(kernel) = &report.native_int8_kernel {
+        writeln!(out, "native-int8 kernel: {kernel}")?;
+    }
+    for other in &report.int8_kernels {
+        let cells: Vec<String> = other
+            .rows
+            .iter()
+            .map(|r| {
+                let ratio = find(&report.native_int8, r.batch).map_or("-".into(), |best| {
+                    format!("{:.2}", best.frames_per_s / r.frames_per_s)
+                });
+                format!("B={} {:.0} fr/s (int8 {ratio}x)", r.batch, r.frames_per_s)
+            })
+            .collect();
+        writeln!(out, "native-int8 on {}: {}", other.kernel, cells.join(", "))?;
+    }
     if let Some(reason) = &report.ort_skipped {
         writeln!(out, "onnxruntime skipped: {reason}")?;
     } else if let Some(reason) = &report.ort_int8_skipped {
@@ -382,6 +433,30 @@ pub fn print_table(report: &ModelBenchReport, out: &mut impl Write) -> std::io::
 mod tests {
     use super::*;
 
+    /// A report with every runtime skipped, for the tests to fill in.
+    fn skipped_report() -> ModelBenchReport {
+        ModelBenchReport {
+            cpu: "test CPU".into(),
+            native_kernel: "avx2".into(),
+            model_dir: "m".into(),
+            frames_per_call: 1,
+            ort_threads: 1,
+            seconds_per_batch: 1.0,
+            native: vec![],
+            native_bf16: vec![],
+            native_bf16_skipped: Some("no AMX".into()),
+            native_int8: vec![],
+            native_int8_skipped: Some("no AVX2".into()),
+            native_int8_kernel: None,
+            int8_kernels: vec![],
+            tract: vec![],
+            ort: vec![],
+            ort_skipped: Some("no onnxruntime".into()),
+            ort_int8: vec![],
+            ort_int8_skipped: Some("no onnxruntime".into()),
+        }
+    }
+
     #[test]
     fn rows_convert_time_to_throughput() {
         let r = row(8, 2, 10, Duration::from_millis(50));
@@ -393,21 +468,9 @@ mod tests {
     fn table_marks_a_skipped_runtime() {
         let report = ModelBenchReport {
             cpu: "test CPU; avx2 fma".into(),
-            native_kernel: "avx2".into(),
-            model_dir: "m".into(),
-            frames_per_call: 1,
-            ort_threads: 1,
-            seconds_per_batch: 1.0,
             native: vec![row(1, 1, 5, Duration::from_millis(10))],
-            native_bf16: vec![],
-            native_bf16_skipped: Some("no AMX".into()),
-            native_int8: vec![],
-            native_int8_skipped: Some("no AVX2".into()),
             tract: vec![row(1, 1, 10, Duration::from_millis(10))],
-            ort: vec![],
-            ort_skipped: Some("no onnxruntime".into()),
-            ort_int8: vec![],
-            ort_int8_skipped: Some("no onnxruntime".into()),
+            ..skipped_report()
         };
         let mut out = Vec::new();
         print_table(&report, &mut out).unwrap();
@@ -429,26 +492,47 @@ mod tests {
     }
 
     #[test]
+    fn slower_int8_kernels_are_listed_with_the_chosen_ones_lead() {
+        let ms = |ms: u64| Duration::from_millis(ms);
+        let report = ModelBenchReport {
+            native_kernel: "avx512".into(),
+            native: vec![row(8, 1, 1, ms(40))],
+            // 8 frames in 10 ms on VNNI, in 20 ms on AVX2.
+            native_int8: vec![row(8, 1, 1, ms(10))],
+            native_int8_skipped: None,
+            native_int8_kernel: Some("int8-avx512vnni".into()),
+            int8_kernels: vec![KernelRows {
+                kernel: "int8-avx2".into(),
+                rows: vec![row(8, 1, 1, ms(20))],
+            }],
+            tract: vec![row(8, 1, 1, ms(80))],
+            ..skipped_report()
+        };
+        let mut out = Vec::new();
+        print_table(&report, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(
+            text.contains("native-int8 kernel: int8-avx512vnni\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("native-int8 on int8-avx2: B=8 400 fr/s (int8 2.00x)\n"),
+            "{text}"
+        );
+    }
+
+    #[test]
     fn the_best_ratio_compares_the_fastest_of_each_side() {
         let ms = |ms: u64| Duration::from_millis(ms);
         let report = ModelBenchReport {
-            cpu: "test CPU".into(),
-            native_kernel: "avx2".into(),
-            model_dir: "m".into(),
-            frames_per_call: 1,
-            ort_threads: 1,
-            seconds_per_batch: 1.0,
             // 1 frame in 10 ms: 100 fr/s native, 50 tract; onnxruntime 80 fp32, 125 int8.
             native: vec![row(1, 1, 1, ms(10))],
-            native_bf16: vec![],
-            native_bf16_skipped: Some("no AMX".into()),
-            native_int8: vec![],
-            native_int8_skipped: Some("no AVX2".into()),
             tract: vec![row(1, 1, 1, ms(20))],
             ort: vec![row(1, 1, 1, Duration::from_micros(12_500))],
             ort_skipped: None,
             ort_int8: vec![row(1, 1, 1, ms(8))],
             ort_int8_skipped: None,
+            ..skipped_report()
         };
         let mut out = Vec::new();
         print_table(&report, &mut out).unwrap();

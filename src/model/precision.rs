@@ -14,7 +14,7 @@ crate::named_enum! {
         Fp32 = "fp32",
         /// bf16 factors, fp32 sums, on Intel AMX (native-bf16).
         Bf16 = "bf16",
-        /// int8 weights and activations, exact integer sums, on AVX2 (native-int8).
+        /// int8 weights and activations, exact integer sums, on AVX2 or AVX-512 (native-int8).
         Int8 = "int8",
     }
 }
@@ -94,7 +94,7 @@ impl Runtime {
     fn fastest_native() -> Runtime {
         if Kernel::AmxBf16.runnable().is_ok() {
             Runtime::NativeBf16
-        } else if Kernel::Int8Avx2.runnable().is_ok() {
+        } else if Kernel::int8().runnable().is_ok() {
             Runtime::NativeInt8
         } else {
             Runtime::Native
@@ -176,7 +176,7 @@ mod tests {
         let runtime = Runtime::resolve(&dir, None, Some(PrecisionChoice::Fastest)).unwrap();
         let expected = if Kernel::AmxBf16.runnable().is_ok() {
             Runtime::NativeBf16
-        } else if Kernel::Int8Avx2.runnable().is_ok() {
+        } else if Kernel::int8().runnable().is_ok() {
             Runtime::NativeInt8
         } else {
             Runtime::Native

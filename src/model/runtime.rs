@@ -52,9 +52,10 @@ crate::named_enum! {
         /// without `weights.npz` (built with the `tract` cargo feature).
         Tract = "tract",
         /// The native step with the LSTM gate and transformer linear layers in int8 (weights
-        /// quantised per output column, activations per row; exact integer sums with AVX2
-        /// `vpmaddubsw`), embedding and heads fp32, opt-in: for CPUs without AMX, at a
-        /// measured accuracy cost (docs/performance.md). Needs AVX2.
+        /// quantised per output column, activations per row; exact integer sums with AVX-512
+        /// VNNI `vpdpbusd`, AVX-512BW or AVX2 `vpmaddubsw`, whichever the CPU has, all with the
+        /// same bits), embedding and heads fp32, opt-in: for CPUs without AMX, at a measured
+        /// accuracy cost (docs/performance.md). Needs AVX2.
         NativeInt8 = "native-int8",
     }
 }
@@ -114,6 +115,15 @@ impl Model {
         Self::from_dir_with(dir, runtime)
     }
 
+    /// A native runtime on a kernel named by hand (benchmarks comparing the kernels of one
+    /// CPU); an error where this CPU cannot run it. The runtime follows from the kernel.
+    pub fn native_with_kernel(dir: ModelDir, kernel: Kernel) -> Result<Self, ModelError> {
+        let backend = Backend::Native(Arc::new(NativeNetwork::load_with(&dir, kernel)?));
+        Ok(Self {
+            inner: Arc::new(Inner { dir, backend }),
+        })
+    }
+
     /// Native: reads and packs `weights.npz` (an error if the directory has none). Tract:
     /// checks the graph against the manifest and types it.
     pub fn from_dir_with(dir: ModelDir, runtime: Runtime) -> Result<Self, ModelError> {
@@ -123,7 +133,7 @@ impl Model {
                 Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::AmxBf16)?))
             }
             Runtime::NativeInt8 => {
-                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::Int8Avx2)?))
+                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::int8())?))
             }
             #[cfg(feature = "tract")]
             Runtime::Tract => Backend::Tract(Box::new(TractGraph::load(&dir)?)),
@@ -143,7 +153,7 @@ impl Model {
     pub fn runtime(&self) -> Runtime {
         match &self.inner.backend {
             Backend::Native(net) if net.kernel() == Kernel::AmxBf16 => Runtime::NativeBf16,
-            Backend::Native(net) if net.kernel() == Kernel::Int8Avx2 => Runtime::NativeInt8,
+            Backend::Native(net) if net.kernel().is_int8() => Runtime::NativeInt8,
             Backend::Native(_) => Runtime::Native,
             #[cfg(feature = "tract")]
             Backend::Tract(_) => Runtime::Tract,

@@ -1,12 +1,13 @@
-//! Int8 layers (`Kernel::Int8Avx2`): weights quantised once per output column, activations per
-//! row and call, products summed exactly in integers with AVX2 `vpmaddubsw` (u8 x s8 pairs),
-//! then scaled back to f32. A quarter of the fp32 weight bytes, and more products per
-//! instruction than fp32 FMA on CPUs without VNNI.
+//! Int8 layers (the `Kernel::Int8*` kernels): weights quantised once per output column,
+//! activations per row and call, products summed exactly in integers, then scaled back to f32.
+//! A quarter of the fp32 weight bytes. The sums run on AVX2 `vpmaddubsw` (u8 x s8 pairs), the
+//! same on 512-bit registers with AVX-512BW, or AVX-512 VNNI `vpdpbusd` (4 products into i32
+//! in one instruction).
 //!
 //! `vpmaddubsw` saturates each pair sum to i16: weights are held to +-64 and activations to
 //! 0..255, so a pair is at most 2 * 255 * 64 = 32640 and no sum ever saturates; the i32
-//! accumulators hold K * 255 * 64 (< 2^31 for K < 131 000). The result is therefore exactly
-//! `reference_forward`'s, and the tests hold the AVX2 path to it bit for bit.
+//! accumulators hold K * 255 * 64 (< 2^31 for K < 131 000). Every path therefore gives exactly
+//! the scalar reference's sums, and the tests hold each one to it bit for bit.
 
 use super::linear::grow;
 
@@ -14,11 +15,27 @@ use super::linear::grow;
 pub(super) const WEIGHT_LEVELS: i32 = 64;
 /// Activations are unsigned 0..=ACTIVATION_MAX with a zero point per row.
 const ACTIVATION_MAX: i32 = 255;
-/// Output columns per panel: two 8-lane i32 registers.
+/// Output columns per panel: two 8-lane i32 registers, or one 16-lane.
 const COLS: usize = 16;
-/// Activation rows per micro-kernel tile (8 accumulators, 2 weights, 1 broadcast, 1 ones of
-/// the 16 ymm registers).
+/// Activation rows per micro-kernel tile (AVX2: 8 accumulators, 2 weights, 1 broadcast, 1 ones
+/// of the 16 ymm registers).
 const ROWS: usize = 4;
+
+/// Which instructions sum the products; all give the same integers. The caller has checked
+/// the CPU (`Kernel::runnable`) before naming a SIMD path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Path {
+    /// Plain Rust (any CPU; the tests' yardstick). No kernel names it: every CPU that runs
+    /// native-int8 has AVX2.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Reference,
+    /// AVX2 `vpmaddubsw` + `vpmaddwd` on 256-bit registers.
+    Avx2,
+    /// The same pair on 512-bit registers: one register per 16-column panel.
+    Avx512Bw,
+    /// AVX-512 VNNI `vpdpbusd`: 64 products and their sums in one instruction.
+    Avx512Vnni,
+}
 
 /// Depth rounded up to whole groups of 4 (one i32 lane of `vpmaddwd` sums 4 products).
 fn depth4(k: usize) -> usize {
@@ -90,11 +107,10 @@ impl Int8Weights {
     }
 
     /// `y[r * y_stride + j] = b[j] + sum_kk x[r, kk] W[j, kk]` through the quantised weights,
-    /// on the AVX2 micro-kernel when `avx2` is set (the caller has checked the CPU), else on
-    /// the scalar reference; both give the same bits. `scratch` holds the quantised rows.
+    /// summed on `path`; every path gives the same bits. `scratch` holds the quantised rows.
     ///
-    /// Safety: with `avx2`, the CPU supports AVX2 and FMA; the slices are as
-    /// `PackedLinear::forward` asserts.
+    /// Safety: the CPU supports `path`'s instructions (AVX2 and FMA for all SIMD paths, plus
+    /// AVX-512F/BW, plus AVX-512 VNNI); the slices are as `PackedLinear::forward` asserts.
     #[allow(clippy::too_many_arguments)]
     pub unsafe fn forward(
         &self,
@@ -105,7 +121,7 @@ impl Int8Weights {
         y_stride: usize,
         bias: &[f32],
         scratch: &mut Vec<f32>,
-        avx2: bool,
+        path: Path,
     ) {
         let io = Io {
             x,
@@ -115,12 +131,15 @@ impl Int8Weights {
             y_stride,
             bias,
         };
-        #[cfg(target_arch = "x86_64")]
-        if avx2 {
-            return self.forward_avx2(io, scratch);
+        match path {
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx2 => self.forward_avx2(io, scratch),
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx512Bw => self.forward_avx512bw(io, scratch),
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx512Vnni => self.forward_vnni(io, scratch),
+            _ => self.forward_body(io, scratch, reference_tile, reference_pack),
         }
-        let _ = avx2;
-        self.forward_body(io, scratch, reference_tile, reference_pack);
     }
 
     /// The body built with AVX2 and FMA, so the quantisation and the scaling (`mul_add`)
@@ -140,12 +159,42 @@ impl Int8Weights {
         )
     }
 
+    /// The body built with AVX-512 (the epilogue on 16 lanes) over the 512-bit pair sums.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx512bw,avx2,fma")]
+    unsafe fn forward_avx512bw(&self, io: Io<'_>, scratch: &mut Vec<f32>) {
+        self.forward_body(
+            io,
+            scratch,
+            // Safety (both): this function runs only on CPUs with AVX-512BW (and so AVX2).
+            |a, w, groups, rows, sums| unsafe { avx512bw_tile(a, w, groups, rows, sums) },
+            |values, inverse, zero_point, dst| unsafe {
+                avx2_pack(values, inverse, zero_point, dst)
+            },
+        )
+    }
+
+    /// The same over `vpdpbusd`.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni,avx2,fma")]
+    unsafe fn forward_vnni(&self, io: Io<'_>, scratch: &mut Vec<f32>) {
+        self.forward_body(
+            io,
+            scratch,
+            // Safety (both): this function runs only on CPUs with AVX-512 VNNI (and so AVX2).
+            |a, w, groups, rows, sums| unsafe { vnni_tile(a, w, groups, rows, sums) },
+            |values, inverse, zero_point, dst| unsafe {
+                avx2_pack(values, inverse, zero_point, dst)
+            },
+        )
+    }
+
     #[inline(always)]
     fn forward_body(
         &self,
         io: Io<'_>,
         scratch: &mut Vec<f32>,
-        tile: impl Fn(&[u8], &[i8], usize, usize, &mut Sums),
+        tile: impl Fn(&[u8], PanelRun<'_>, usize, usize, &mut Sums),
         pack: impl Fn(&[f32], f32, i32, &mut [u8]),
     ) {
         let Io {
@@ -181,34 +230,49 @@ impl Int8Weights {
             pack,
         );
         let padded_n = self.scale.len();
-        let mut sums: Sums = [[0i32; COLS]; ROWS];
-        for p in 0..self.n.div_ceil(COLS) {
-            let cols = COLS.min(self.n - p * COLS);
-            let w = &self.panels[p * groups * COLS * 4..(p + 1) * groups * COLS * 4];
+        let panel_bytes = groups * COLS * 4;
+        let panel_count = self.n.div_ceil(COLS);
+        let mut sums: Sums = [[0i32; COLS * PANELS]; ROWS];
+        for p in (0..panel_count).step_by(PANELS) {
+            let count = PANELS.min(panel_count - p);
+            let first = p * COLS;
+            let cols = (count * COLS).min(self.n - first);
             for rb in 0..blocks {
                 let a = &packed[rb * groups * ROWS * 4..(rb + 1) * groups * ROWS * 4];
                 let real = ROWS.min(rows - rb * ROWS);
-                for row in rb * ROWS..rb * ROWS + real {
-                    y[row * y_stride + p * COLS..][..cols]
-                        .copy_from_slice(&bias[p * COLS..p * COLS + cols]);
-                }
                 for (seg, &(start, end)) in self.segments.iter().enumerate() {
                     let (g0, g1) = (start / 4, depth4(end));
                     let a = &a[g0 * ROWS * 4..g1 * ROWS * 4];
-                    let w = &w[g0 * COLS * 4..g1 * COLS * 4];
-                    tile(a, w, g1 - g0, real, &mut sums);
-                    let colsum = &self.colsum[seg * padded_n + p * COLS..][..cols];
-                    let scale = &self.scale[p * COLS..][..cols];
+                    let run = PanelRun {
+                        w: &self.panels[p * panel_bytes + g0 * COLS * 4
+                            ..(p + count - 1) * panel_bytes + g1 * COLS * 4],
+                        stride: panel_bytes,
+                        count,
+                    };
+                    tile(a, run, g1 - g0, real, &mut sums);
+                    let colsum = &self.colsum[seg * padded_n + first..][..cols];
+                    let scale = &self.scale[first..][..cols];
+                    let bias = &bias[first..][..cols];
                     for (r, sums) in sums.iter().enumerate().take(real) {
                         let row = rb * ROWS + r;
                         let at = (row * nseg + seg) * 2;
                         let (row_scale, zero_point) = (quants[at], quants[at + 1] as i32);
-                        let out = &mut y[row * y_stride + p * COLS..][..cols];
-                        for (((o, &sum), &colsum), &w_scale) in
-                            out.iter_mut().zip(sums).zip(colsum).zip(scale)
-                        {
-                            let exact = sum - zero_point * colsum;
-                            *o = (exact as f32).mul_add(row_scale * w_scale, *o);
+                        let out = &mut y[row * y_stride + first..][..cols];
+                        // The first segment starts from the bias, the others from its sum
+                        // (one pass over the outputs instead of a bias copy per tile).
+                        let terms = sums.iter().zip(colsum).zip(scale);
+                        if seg == 0 {
+                            for ((o, ((&sum, &colsum), &w_scale)), &b) in
+                                out.iter_mut().zip(terms).zip(bias)
+                            {
+                                let exact = sum - zero_point * colsum;
+                                *o = (exact as f32).mul_add(row_scale * w_scale, b);
+                            }
+                        } else {
+                            for (o, ((&sum, &colsum), &w_scale)) in out.iter_mut().zip(terms) {
+                                let exact = sum - zero_point * colsum;
+                                *o = (exact as f32).mul_add(row_scale * w_scale, *o);
+                            }
                         }
                     }
                 }
@@ -217,8 +281,31 @@ impl Int8Weights {
     }
 }
 
-/// One tile's integer sums: `ROWS` rows (the first `rows` real) by `COLS` columns.
-type Sums = [[i32; COLS]; ROWS];
+/// Panels one tile covers: a row's broadcast feeds both, and (VNNI) 8 accumulators hide the
+/// instruction's latency.
+const PANELS: usize = 2;
+
+/// One tile's integer sums: `ROWS` rows (the first `rows` real) by up to `PANELS * COLS`
+/// columns.
+type Sums = [[i32; COLS * PANELS]; ROWS];
+
+/// The weights of one tile: `count` (1 or `PANELS`) panels `stride` bytes apart, each from the
+/// segment's first group; `w` ends with the last panel's last group.
+#[derive(Clone, Copy)]
+struct PanelRun<'a> {
+    w: &'a [i8],
+    stride: usize,
+    count: usize,
+}
+
+impl PanelRun<'_> {
+    /// Checks that `groups` groups of every panel lie inside `w` (the SIMD tiles read through
+    /// raw pointers).
+    fn holds(&self, groups: usize) -> bool {
+        (1..=PANELS).contains(&self.count)
+            && self.w.len() >= (self.count - 1) * self.stride + groups * COLS * 4
+    }
+}
 
 /// A forward call's operands, passed as one to the per-CPU bodies.
 struct Io<'a> {
@@ -315,16 +402,18 @@ unsafe fn avx2_pack(values: &[f32], inverse: f32, zero_point: i32, dst: &mut [u8
     }
 }
 
-/// The integer sums of one block's first `rows` rows by one panel, in plain Rust.
-fn reference_tile(a: &[u8], w: &[i8], groups: usize, rows: usize, sums: &mut Sums) {
+/// The integer sums of one block's first `rows` rows by the run's panels, in plain Rust.
+fn reference_tile(a: &[u8], run: PanelRun<'_>, groups: usize, rows: usize, sums: &mut Sums) {
+    assert!(run.holds(groups));
     for (r, row) in sums.iter_mut().enumerate().take(rows) {
-        for (j, s) in row.iter_mut().enumerate() {
+        for (j, s) in row.iter_mut().enumerate().take(run.count * COLS) {
+            let w = &run.w[j / COLS * run.stride..];
             *s = (0..groups)
                 .map(|g| {
                     (0..4)
                         .map(|b| {
                             i32::from(a[(g * ROWS + r) * 4 + b])
-                                * i32::from(w[(g * COLS + j) * 4 + b])
+                                * i32::from(w[(g * COLS + j % COLS) * 4 + b])
                         })
                         .sum::<i32>()
                 })
@@ -337,23 +426,35 @@ fn reference_tile(a: &[u8], w: &[i8], groups: usize, rows: usize, sums: &mut Sum
 /// here) and `vpmaddwd` by ones (pairs of those into i32): 32 products in three instructions.
 /// A tile of fewer real rows computes only those (a single session's step is one row).
 ///
-/// Safety: the CPU supports AVX2; `a` holds `groups * ROWS * 4` bytes, `w` `groups * COLS * 4`.
+/// The 16 ymm registers hold one panel's tile, so the run's panels go one after the other.
+///
+/// Safety: the CPU supports AVX2; `a` holds `groups * ROWS * 4` bytes.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn avx2_tile(a: &[u8], w: &[i8], groups: usize, rows: usize, sums: &mut Sums) {
-    debug_assert!(a.len() >= groups * ROWS * 4 && w.len() >= groups * COLS * 4);
-    let (a, w) = (a.as_ptr(), w.as_ptr());
-    match rows {
-        4 => avx2_rows::<4>(a, w, groups, sums),
-        3 => avx2_rows::<3>(a, w, groups, sums),
-        2 => avx2_rows::<2>(a, w, groups, sums),
-        _ => avx2_rows::<1>(a, w, groups, sums),
+unsafe fn avx2_tile(a: &[u8], run: PanelRun<'_>, groups: usize, rows: usize, sums: &mut Sums) {
+    assert!(a.len() >= groups * ROWS * 4 && run.holds(groups));
+    for panel in 0..run.count {
+        let (a, w) = (a.as_ptr(), run.w.as_ptr().add(panel * run.stride));
+        let col = panel * COLS;
+        match rows {
+            4 => avx2_rows::<4>(a, w, groups, sums, col),
+            3 => avx2_rows::<3>(a, w, groups, sums, col),
+            2 => avx2_rows::<2>(a, w, groups, sums, col),
+            _ => avx2_rows::<1>(a, w, groups, sums, col),
+        }
     }
 }
 
+/// One panel's sums into columns `col..col + COLS`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn avx2_rows<const R: usize>(a: *const u8, w: *const i8, groups: usize, sums: &mut Sums) {
+unsafe fn avx2_rows<const R: usize>(
+    a: *const u8,
+    w: *const i8,
+    groups: usize,
+    sums: &mut Sums,
+    col: usize,
+) {
     use std::arch::x86_64::*;
     let ones = _mm256_set1_epi16(1);
     let mut lo = [_mm256_setzero_si256(); R];
@@ -368,14 +469,140 @@ unsafe fn avx2_rows<const R: usize>(a: *const u8, w: *const i8, groups: usize, s
         }
     }
     for r in 0..R {
-        _mm256_storeu_si256(sums[r].as_mut_ptr().cast(), lo[r]);
-        _mm256_storeu_si256(sums[r].as_mut_ptr().add(8).cast(), hi[r]);
+        _mm256_storeu_si256(sums[r][col..].as_mut_ptr().cast(), lo[r]);
+        _mm256_storeu_si256(sums[r][col + 8..].as_mut_ptr().cast(), hi[r]);
+    }
+}
+
+/// The AVX2 pair sums on 512-bit registers: one register holds a 16-column panel's group, so
+/// a row costs three instructions per 64 products instead of six.
+///
+/// Safety: the CPU supports AVX-512BW; `a` holds `groups * ROWS * 4` bytes.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn avx512bw_tile(a: &[u8], run: PanelRun<'_>, groups: usize, rows: usize, sums: &mut Sums) {
+    assert!(a.len() >= groups * ROWS * 4 && run.holds(groups));
+    let (a, w) = (a.as_ptr(), run.w.as_ptr());
+    match (run.count, rows) {
+        (2, 4) => avx512bw_rows::<4, 2>(a, w, run.stride, groups, sums),
+        (2, 3) => avx512bw_rows::<3, 2>(a, w, run.stride, groups, sums),
+        (2, 2) => avx512bw_rows::<2, 2>(a, w, run.stride, groups, sums),
+        (2, _) => avx512bw_rows::<1, 2>(a, w, run.stride, groups, sums),
+        (_, 4) => avx512bw_rows::<4, 1>(a, w, run.stride, groups, sums),
+        (_, 3) => avx512bw_rows::<3, 1>(a, w, run.stride, groups, sums),
+        (_, 2) => avx512bw_rows::<2, 1>(a, w, run.stride, groups, sums),
+        _ => avx512bw_rows::<1, 1>(a, w, run.stride, groups, sums),
+    }
+}
+
+/// `R` rows by `P` panels `stride` bytes apart.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+// Rows and panels index the broadcasts, the weights and the accumulators together.
+#[allow(clippy::needless_range_loop)]
+unsafe fn avx512bw_rows<const R: usize, const P: usize>(
+    a: *const u8,
+    w: *const i8,
+    stride: usize,
+    groups: usize,
+    sums: &mut Sums,
+) {
+    use std::arch::x86_64::*;
+    let ones = _mm512_set1_epi16(1);
+    let mut acc = [[_mm512_setzero_si512(); R]; P];
+    for g in 0..groups {
+        let wv: [__m512i; P] =
+            std::array::from_fn(|p| _mm512_loadu_si512(w.add(p * stride + g * COLS * 4).cast()));
+        for r in 0..R {
+            let x = _mm512_set1_epi32(a.add((g * ROWS + r) * 4).cast::<i32>().read_unaligned());
+            for p in 0..P {
+                let pairs = _mm512_madd_epi16(_mm512_maddubs_epi16(x, wv[p]), ones);
+                acc[p][r] = _mm512_add_epi32(acc[p][r], pairs);
+            }
+        }
+    }
+    for (p, acc) in acc.iter().enumerate() {
+        for (r, acc) in acc.iter().enumerate() {
+            _mm512_storeu_si512(sums[r][p * COLS..].as_mut_ptr().cast(), *acc);
+        }
+    }
+}
+
+/// `vpdpbusd` sums: one instruction per row and group. A few rows alone would wait on the
+/// instruction's latency through one accumulator each, so they take turns over several
+/// (integer sums do not depend on the order).
+///
+/// Safety: the CPU supports AVX-512 VNNI; `a` holds `groups * ROWS * 4` bytes.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+unsafe fn vnni_tile(a: &[u8], run: PanelRun<'_>, groups: usize, rows: usize, sums: &mut Sums) {
+    assert!(a.len() >= groups * ROWS * 4 && run.holds(groups));
+    let (a, w, stride) = (a.as_ptr(), run.w.as_ptr(), run.stride);
+    // At least 4 independent accumulators (R * P * C) whatever the tile's shape.
+    match (run.count, rows) {
+        (2, 4) => vnni_rows::<4, 2, 1>(a, w, stride, groups, sums),
+        (2, 3) => vnni_rows::<3, 2, 1>(a, w, stride, groups, sums),
+        (2, 2) => vnni_rows::<2, 2, 1>(a, w, stride, groups, sums),
+        (2, _) => vnni_rows::<1, 2, 2>(a, w, stride, groups, sums),
+        (_, 4) => vnni_rows::<4, 1, 1>(a, w, stride, groups, sums),
+        (_, 3) => vnni_rows::<3, 1, 2>(a, w, stride, groups, sums),
+        (_, 2) => vnni_rows::<2, 1, 2>(a, w, stride, groups, sums),
+        _ => vnni_rows::<1, 1, 4>(a, w, stride, groups, sums),
+    }
+}
+
+/// `R` rows by `P` panels `stride` bytes apart, each sum over `C` accumulators that take the
+/// groups in turn.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+unsafe fn vnni_rows<const R: usize, const P: usize, const C: usize>(
+    a: *const u8,
+    w: *const i8,
+    stride: usize,
+    groups: usize,
+    sums: &mut Sums,
+) {
+    use std::arch::x86_64::*;
+    let mut acc = [[[_mm512_setzero_si512(); R]; P]; C];
+    // One group into one accumulator set (a macro, so the intrinsics inline here).
+    macro_rules! group {
+        ($acc:expr, $g:expr) => {{
+            let g = $g;
+            let wv: [__m512i; P] = std::array::from_fn(|p| {
+                _mm512_loadu_si512(w.add(p * stride + g * COLS * 4).cast())
+            });
+            for r in 0..R {
+                let x = _mm512_set1_epi32(a.add((g * ROWS + r) * 4).cast::<i32>().read_unaligned());
+                for p in 0..P {
+                    $acc[p][r] = _mm512_dpbusd_epi32($acc[p][r], x, wv[p]);
+                }
+            }
+        }};
+    }
+    let whole = groups / C * C;
+    for g0 in (0..whole).step_by(C) {
+        for (c, acc) in acc.iter_mut().enumerate() {
+            group!(acc, g0 + c);
+        }
+    }
+    // The groups past the last whole turn go to the first set alone.
+    for g in whole..groups {
+        group!(acc[0], g);
+    }
+    for p in 0..P {
+        for r in 0..R {
+            let total = acc[1..]
+                .iter()
+                .fold(acc[0][p][r], |sum, more| _mm512_add_epi32(sum, more[p][r]));
+            _mm512_storeu_si512(sums[r][p * COLS..].as_mut_ptr().cast(), total);
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::linear::tests::values;
+    use super::super::linear::Kernel;
     use super::*;
 
     fn run(
@@ -384,34 +611,47 @@ mod tests {
         xs: usize,
         rows: usize,
         b: &[f32],
-        avx2: bool,
+        path: Path,
     ) -> Vec<f32> {
         let ys = layer.n + 3;
         let mut y = vec![f32::NAN; rows * ys];
         let mut bias = b.to_vec();
         bias.resize(layer.scale.len(), 0.0);
-        unsafe { layer.forward(x, xs, rows, &mut y, ys, &bias, &mut Vec::new(), avx2) };
+        // Safety: `path` is the reference or one `Kernel::runnable` allows on this CPU.
+        unsafe { layer.forward(x, xs, rows, &mut y, ys, &bias, &mut Vec::new(), path) };
         for r in 0..rows {
             assert!(y[r * ys + layer.n..(r + 1) * ys].iter().all(|v| v.is_nan()));
         }
         y
     }
 
-    /// The quantisation error stays within what 7-bit weights and 8-bit activations allow,
-    /// and the AVX2 sums are the reference's bit for bit (sizes with row, column and depth
-    /// tails).
-    #[test]
-    fn avx2_equals_the_reference_and_both_approximate_fp32() {
-        let avx2 = cfg!(target_arch = "x86_64") && std::is_x86_feature_detected!("avx2");
-        if !avx2 {
-            eprintln!("no AVX2 on this CPU: only the reference path is tested");
+    /// The SIMD paths this CPU runs; the others are named with the reason.
+    fn simd_paths() -> Vec<Path> {
+        let mut paths = Vec::new();
+        for kernel in Kernel::INT8 {
+            match kernel.runnable() {
+                Ok(()) => paths.extend(kernel.int8_path()),
+                Err(reason) => eprintln!("{kernel:?} not tested: {reason}"),
+            }
         }
+        paths
+    }
+
+    /// The quantisation error stays within what 7-bit weights and 8-bit activations allow,
+    /// and every SIMD path's sums are the reference's bit for bit (sizes with row, column and
+    /// depth tails, and group counts that are not multiples of the VNNI accumulator turns).
+    #[test]
+    fn every_path_equals_the_reference_and_all_approximate_fp32() {
+        let paths = simd_paths();
         for &(rows, k, n) in &[
             (1, 3, 5),
             (4, 64, 16),
             (5, 135, 132),
             (13, 257, 47),
             (9, 2048, 40),
+            (2, 22, 33),
+            (3, 70, 17),
+            (6, 9, 64),
         ] {
             let xs = k + 2;
             let mut x = values(rows * xs, 1);
@@ -422,14 +662,14 @@ mod tests {
             let w = values(n * k, 2);
             let b = values(n, 3);
             let layer = Int8Weights::new(&w, n, k, if k > 64 { &[64] } else { &[] });
-            let reference = run(&layer, &x, xs, rows, &b, false);
-            if avx2 {
-                let fast = run(&layer, &x, xs, rows, &b, true);
+            let reference = run(&layer, &x, xs, rows, &b, Path::Reference);
+            for &path in &paths {
+                let fast = run(&layer, &x, xs, rows, &b, path);
                 let same = reference
                     .iter()
                     .zip(&fast)
                     .all(|(a, b)| a.to_bits() == b.to_bits());
-                assert!(same, "{rows}x{k}x{n}: AVX2 differs from the reference");
+                assert!(same, "{rows}x{k}x{n}: {path:?} differs from the reference");
             }
             let ys = n + 3;
             for r in 0..rows {

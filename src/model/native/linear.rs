@@ -2,7 +2,7 @@
 //! packs its (small) activations. AVX-512 micro-kernel where the CPU has it, else AVX2 + FMA,
 //! portable otherwise; AMX bf16 tiles when asked for (`amx`).
 
-use super::int8::Int8Weights;
+use super::int8::{self, Int8Weights};
 #[cfg(target_arch = "x86_64")]
 use super::{amx, simd};
 
@@ -34,6 +34,12 @@ crate::named_enum! {
         /// (per row and call), exact integer sums (`int8`): opt-in, for CPUs without AMX, as it
         /// quantises every factor.
         Int8Avx2 = "int8-avx2",
+        /// The same products on 512-bit registers (AVX-512BW: Skylake-SP to Sapphire Rapids,
+        /// Zen 4 and later); the same integers, so the same bits as `Int8Avx2`.
+        Int8Avx512Bw = "int8-avx512bw",
+        /// AVX-512 VNNI `vpdpbusd` (Cascade Lake, Ice Lake, Zen 4 and later): four products
+        /// and their sum per lane in one instruction; again the same integers.
+        Int8Avx512Vnni = "int8-avx512vnni",
     }
 }
 
@@ -63,6 +69,36 @@ impl Kernel {
             .collect()
     }
 
+    /// The int8 kernels, fastest first.
+    pub const INT8: [Kernel; 3] = [
+        Kernel::Int8Avx512Vnni,
+        Kernel::Int8Avx512Bw,
+        Kernel::Int8Avx2,
+    ];
+
+    /// The fastest int8 kernel this CPU runs, or `Int8Avx2` (whose load then says why not).
+    pub fn int8() -> Self {
+        Self::INT8
+            .into_iter()
+            .find(|k| k.runnable().is_ok())
+            .unwrap_or(Kernel::Int8Avx2)
+    }
+
+    /// Whether the layers' products are int8 (`native-int8`).
+    pub fn is_int8(self) -> bool {
+        self.int8_path().is_some()
+    }
+
+    /// The instructions an int8 kernel sums with; none for the others.
+    pub(super) fn int8_path(self) -> Option<int8::Path> {
+        match self {
+            Kernel::Int8Avx2 => Some(int8::Path::Avx2),
+            Kernel::Int8Avx512Bw => Some(int8::Path::Avx512Bw),
+            Kernel::Int8Avx512Vnni => Some(int8::Path::Avx512Vnni),
+            _ => None,
+        }
+    }
+
     /// The AMX-BF16 kernel, or why this CPU or OS cannot run it.
     pub fn amx_bf16() -> Result<Self, String> {
         #[cfg(target_arch = "x86_64")]
@@ -88,6 +124,22 @@ impl Kernel {
             Kernel::Avx2 => Err("this CPU has no AVX2 and FMA".into()),
             Kernel::AmxBf16 => Kernel::amx_bf16().map(|_| ()),
             Kernel::Int8Avx2 => Kernel::Avx2.runnable(),
+            Kernel::Int8Avx512Bw => {
+                Kernel::Avx512.runnable()?;
+                #[cfg(target_arch = "x86_64")]
+                if std::is_x86_feature_detected!("avx512bw") {
+                    return Ok(());
+                }
+                Err("this CPU has no AVX-512BW".into())
+            }
+            Kernel::Int8Avx512Vnni => {
+                Kernel::Int8Avx512Bw.runnable()?;
+                #[cfg(target_arch = "x86_64")]
+                if std::is_x86_feature_detected!("avx512vnni") {
+                    return Ok(());
+                }
+                Err("this CPU has no AVX-512 VNNI".into())
+            }
         }
     }
 
@@ -96,18 +148,19 @@ impl Kernel {
         match self {
             Kernel::AmxBf16 => Kernel::Avx512,
             Kernel::Int8Avx2 => Kernel::Avx2,
+            Kernel::Int8Avx512Bw | Kernel::Int8Avx512Vnni => Kernel::Avx512,
             other => other,
         }
     }
 
     /// Whether the element-wise ops may be built for AVX-512 (every AMX CPU has it too).
     pub fn avx512(self) -> bool {
-        matches!(self, Kernel::Avx512 | Kernel::AmxBf16)
+        self.fp32() == Kernel::Avx512
     }
 
     /// Whether the element-wise ops may be built for AVX2 and FMA.
     pub fn avx2(self) -> bool {
-        matches!(self, Kernel::Avx2 | Kernel::Int8Avx2)
+        self.fp32() == Kernel::Avx2
     }
 }
 
@@ -184,7 +237,7 @@ impl PackedLinear {
         let body = match kernel {
             #[cfg(target_arch = "x86_64")]
             Kernel::AmxBf16 => Body::Amx(amx::AmxWeights::new(weight, n, k)),
-            Kernel::Int8Avx2 => Body::Int8(Int8Weights::new(weight, n, k, splits)),
+            _ if kernel.is_int8() => Body::Int8(Int8Weights::new(weight, n, k, splits)),
             _ => Body::Panels(panels(weight, n, k)),
         };
         Self {
@@ -224,12 +277,13 @@ impl PackedLinear {
                     tiles.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch)
                 }
             }
-            // Safety: an `Int8` body is only built for `Kernel::Int8Avx2` after `runnable()`
-            // (AVX2 reported); the asserts above bound the slices.
+            // Safety: an `Int8` body is only built for an int8 kernel after `runnable()` (its
+            // instructions reported); the asserts above bound the slices.
             Body::Int8(weights) => {
+                let path = self.kernel.int8_path().expect("an int8 kernel");
                 return unsafe {
-                    weights.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch, true)
-                }
+                    weights.forward(x, x_stride, rows, y, y_stride, &self.bias, scratch, path)
+                };
             }
         };
         let row_blocks = rows.div_ceil(MR);

@@ -87,7 +87,7 @@ impl NativeNetwork {
             .map_err(|reason| ModelError::Unsupported {
                 runtime: match kernel {
                     Kernel::AmxBf16 => Runtime::NativeBf16.name(),
-                    Kernel::Int8Avx2 => Runtime::NativeInt8.name(),
+                    k if k.is_int8() => Runtime::NativeInt8.name(),
                     _ => Runtime::Native.name(),
                 },
                 reason,
@@ -174,12 +174,14 @@ impl NativeNetwork {
     fn chunk(&self, n: usize, frames: usize, s: &mut Scratch) {
         #[cfg(target_arch = "x86_64")]
         if self.kernel.avx512() {
-            // Safety: both AVX-512 kernels are only chosen on CPUs that report AVX-512F.
+            // Safety: the AVX-512 kernels (fp32, AMX-BF16, the AVX-512 int8 ones) are only
+            // chosen on CPUs that report AVX-512F (`Kernel::runnable`).
             return unsafe { self.chunk_avx512(n, frames, s) };
         }
         #[cfg(target_arch = "x86_64")]
         if self.kernel.avx2() {
-            // Safety: the AVX2 kernel is only chosen on CPUs that report AVX2 and FMA.
+            // Safety: the AVX2 kernels (fp32, int8) are only chosen on CPUs that report AVX2
+            // and FMA.
             return unsafe { self.chunk_avx2(n, frames, s) };
         }
         self.chunk_body(n, frames, s)

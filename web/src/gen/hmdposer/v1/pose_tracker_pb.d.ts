@@ -1250,8 +1250,9 @@ export declare type ModelInfo = Message<"hmdposer.v1.ModelInfo"> & {
   auth: string;
 
   /**
-   * The native runtimes' inner loop on this CPU: "avx512", "avx2", "portable", "amx-bf16" or
-   * "int8-avx2" (chosen at load from the CPU's features and the runtime); empty for tract.
+   * The native runtimes' inner loop on this CPU: "avx512", "avx2", "portable", "amx-bf16",
+   * "int8-avx2", "int8-avx512bw" or "int8-avx512vnni" (chosen at load from the CPU's features
+   * and the runtime); empty for tract.
    *
    * @generated from field: string kernel = 12;
    */
