@@ -40,7 +40,8 @@ fn bench_steps(c: &mut Criterion) {
         );
         return;
     }
-    let has_weights = ModelDir::open(&dir).expect("benchmark model").has_weights();
+    let open = ModelDir::open(&dir).expect("benchmark model");
+    let has_weights = open.has_weights();
     let mut runtimes = Vec::new();
     if cfg!(feature = "tract") {
         runtimes.push(Runtime::Tract);
@@ -66,8 +67,7 @@ fn bench_steps(c: &mut Criterion) {
         for kernel in Kernel::INT8 {
             match kernel.runnable() {
                 Ok(()) => {
-                    let open = ModelDir::open(&dir).expect("benchmark model");
-                    let model = Model::native_with_kernel(open, kernel).expect("load int8");
+                    let model = Model::native_with_kernel(open.clone(), kernel).expect("load int8");
                     models.push((kernel.to_string(), model));
                 }
                 Err(reason) => eprintln!("model_step: {kernel} skipped: {reason}"),

@@ -5,19 +5,16 @@
 use crate::server_support::*;
 use hmdposer::cli::NamedOr;
 use hmdposer::client::transport::http_get;
-use hmdposer::model::native::Kernel;
-use hmdposer::model::{Precision, Runtime};
+use hmdposer::model::{default_model_dir, Precision, PrecisionChoice, Runtime};
 use hmdposer::protocol::Encoding;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn precision_auto_serves_the_fastest_runtime_of_this_cpu() {
-    let expected = if Kernel::AmxBf16.runnable().is_ok() {
-        Runtime::NativeBf16
-    } else if Kernel::int8().runnable().is_ok() {
-        Runtime::NativeInt8
-    } else {
-        Runtime::Native
-    };
+    // Which runtime that is on this CPU is pinned by the unit test beside `Runtime::resolve`;
+    // here the server must serve it.
+    let dir = default_model_dir().unwrap();
+    let expected = Runtime::resolve(&dir, None, Some(PrecisionChoice::Fastest)).unwrap();
+    assert_ne!(expected, Runtime::Tract);
     let mut config = config(limits());
     config.model.precision = Some(NamedOr(None));
     let server = TestServer::start_config(config).await;

@@ -215,7 +215,8 @@ pub fn bench_ort(spec: &ModelBenchSpec, int8: bool) -> Result<Vec<BenchRow>, Str
 
 /// Both halves; onnxruntime's absence is reported, not an error.
 pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestError> {
-    let has_weights = ModelDir::open(&spec.model_dir)?.has_weights();
+    let dir = ModelDir::open(&spec.model_dir)?;
+    let has_weights = dir.has_weights();
     let native = if has_weights {
         bench_runtime(spec, Runtime::Native)?
     } else {
@@ -246,8 +247,7 @@ pub fn bench_models(spec: &ModelBenchSpec) -> Result<ModelBenchReport, LoadtestE
             if kernel == chosen || kernel.runnable().is_err() {
                 continue;
             }
-            let dir = ModelDir::open(&spec.model_dir)?;
-            let rows = bench_model(spec, &Model::native_with_kernel(dir, kernel)?)?;
+            let rows = bench_model(spec, &Model::native_with_kernel(dir.clone(), kernel)?)?;
             int8_kernels.push(KernelRows {
                 kernel: kernel.name().to_owned(),
                 rows,

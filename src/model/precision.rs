@@ -90,7 +90,7 @@ impl Runtime {
         }
     }
 
-    /// bf16 on AMX (about 2x fp32 there), else int8 on AVX2 (1.5-4x), else fp32.
+    /// bf16 on AMX (about 2x fp32 there), else int8 on AVX2 or AVX-512 (1.5-4x), else fp32.
     fn fastest_native() -> Runtime {
         if Kernel::AmxBf16.runnable().is_ok() {
             Runtime::NativeBf16

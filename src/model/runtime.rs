@@ -61,6 +61,15 @@ crate::named_enum! {
 }
 
 impl Runtime {
+    /// The native runtime a kernel belongs to.
+    pub fn of_kernel(kernel: Kernel) -> Self {
+        match kernel {
+            Kernel::AmxBf16 => Runtime::NativeBf16,
+            k if k.is_int8() => Runtime::NativeInt8,
+            _ => Runtime::Native,
+        }
+    }
+
     /// Native (fp32) when the directory has its weights file, tract otherwise.
     pub fn preferred(dir: &ModelDir) -> Self {
         if dir.has_weights() {
@@ -116,7 +125,8 @@ impl Model {
     }
 
     /// A native runtime on a kernel named by hand (benchmarks comparing the kernels of one
-    /// CPU); an error where this CPU cannot run it. The runtime follows from the kernel.
+    /// CPU; `from_dir_with` names the runtime's own); an error where this CPU cannot run it.
+    /// The runtime follows from the kernel (`Runtime::of_kernel`).
     pub fn native_with_kernel(dir: ModelDir, kernel: Kernel) -> Result<Self, ModelError> {
         let backend = Backend::Native(Arc::new(NativeNetwork::load_with(&dir, kernel)?));
         Ok(Self {
@@ -127,16 +137,17 @@ impl Model {
     /// Native: reads and packs `weights.npz` (an error if the directory has none). Tract:
     /// checks the graph against the manifest and types it.
     pub fn from_dir_with(dir: ModelDir, runtime: Runtime) -> Result<Self, ModelError> {
-        let backend = match runtime {
-            Runtime::Native => Backend::Native(Arc::new(NativeNetwork::load(&dir)?)),
-            Runtime::NativeBf16 => {
-                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::AmxBf16)?))
-            }
-            Runtime::NativeInt8 => {
-                Backend::Native(Arc::new(NativeNetwork::load_with(&dir, Kernel::int8())?))
-            }
+        let kernel = match runtime {
+            Runtime::Native => Kernel::detect(),
+            Runtime::NativeBf16 => Kernel::AmxBf16,
+            Runtime::NativeInt8 => Kernel::int8(),
             #[cfg(feature = "tract")]
-            Runtime::Tract => Backend::Tract(Box::new(TractGraph::load(&dir)?)),
+            Runtime::Tract => {
+                let backend = Backend::Tract(Box::new(TractGraph::load(&dir)?));
+                return Ok(Self {
+                    inner: Arc::new(Inner { dir, backend }),
+                });
+            }
             #[cfg(not(feature = "tract"))]
             Runtime::Tract => {
                 return Err(ModelError::NotBuilt {
@@ -145,16 +156,12 @@ impl Model {
                 })
             }
         };
-        Ok(Self {
-            inner: Arc::new(Inner { dir, backend }),
-        })
+        Self::native_with_kernel(dir, kernel)
     }
 
     pub fn runtime(&self) -> Runtime {
         match &self.inner.backend {
-            Backend::Native(net) if net.kernel() == Kernel::AmxBf16 => Runtime::NativeBf16,
-            Backend::Native(net) if net.kernel().is_int8() => Runtime::NativeInt8,
-            Backend::Native(_) => Runtime::Native,
+            Backend::Native(net) => Runtime::of_kernel(net.kernel()),
             #[cfg(feature = "tract")]
             Backend::Tract(_) => Runtime::Tract,
         }

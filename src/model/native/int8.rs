@@ -258,21 +258,13 @@ impl Int8Weights {
                         let at = (row * nseg + seg) * 2;
                         let (row_scale, zero_point) = (quants[at], quants[at + 1] as i32);
                         let out = &mut y[row * y_stride + first..][..cols];
-                        // The first segment starts from the bias, the others from its sum
-                        // (one pass over the outputs instead of a bias copy per tile).
-                        let terms = sums.iter().zip(colsum).zip(scale);
-                        if seg == 0 {
-                            for ((o, ((&sum, &colsum), &w_scale)), &b) in
-                                out.iter_mut().zip(terms).zip(bias)
-                            {
-                                let exact = sum - zero_point * colsum;
-                                *o = (exact as f32).mul_add(row_scale * w_scale, b);
-                            }
-                        } else {
-                            for (o, ((&sum, &colsum), &w_scale)) in out.iter_mut().zip(terms) {
-                                let exact = sum - zero_point * colsum;
-                                *o = (exact as f32).mul_add(row_scale * w_scale, *o);
-                            }
+                        let terms = sums.iter().zip(colsum).zip(scale).zip(bias);
+                        for (o, (((&sum, &colsum), &w_scale), &b)) in out.iter_mut().zip(terms) {
+                            let exact = sum - zero_point * colsum;
+                            // The first segment starts from the bias, the others from its sum
+                            // (no bias copy per tile).
+                            let from = if seg == 0 { b } else { *o };
+                            *o = (exact as f32).mul_add(row_scale * w_scale, from);
                         }
                     }
                 }

@@ -85,11 +85,7 @@ impl NativeNetwork {
         kernel
             .runnable()
             .map_err(|reason| ModelError::Unsupported {
-                runtime: match kernel {
-                    Kernel::AmxBf16 => Runtime::NativeBf16.name(),
-                    k if k.is_int8() => Runtime::NativeInt8.name(),
-                    _ => Runtime::Native.name(),
-                },
+                runtime: Runtime::of_kernel(kernel).name(),
                 reason,
             })?;
         let bytes = dir.weights_bytes()?;
