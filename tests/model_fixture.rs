@@ -20,9 +20,9 @@ const GOLDEN_TOLERANCE: f32 = 1e-4;
 /// reaches 14.4).
 const BF16_GOLDEN_RELATIVE: f32 = 2.5e-2;
 
-/// native-int8 quantises the same layers' weights to 7 bits per output column and their
-/// activations to 8 bits per row, so its bound is relative too: measured 6.1 % (pose6d) on
-/// this fixture's random weights.
+/// native-int8 quantises the same layers' weights to 7 bits per output column (coarser where
+/// the AVX2 kernel's i16 quads need it) and their activations to 8 bits per row, so its bound
+/// is relative too: measured 4.0 % (pose6d) and 0.079 (hn) on this fixture's random weights.
 const INT8_GOLDEN_RELATIVE: f32 = 1e-1;
 
 fn golden_tolerance(runtime: Runtime, golden: &[f32]) -> f32 {

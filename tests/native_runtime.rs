@@ -21,8 +21,9 @@ const RUNTIME_TOLERANCE: f32 = 1e-4;
 /// Max abs difference allowed between native-bf16 and native fp32 on the default model's
 /// outputs (6D rotation entries and betas); measured 3.4e-2.
 const BF16_TOLERANCE: f32 = 6e-2;
-/// The same for native-int8 (7-bit weights, 8-bit activations): measured 0.25 (the held-out
-/// accuracy table in docs/performance.md is what it costs in joints).
+/// The same for native-int8 (7-bit weights, coarser where the AVX2 kernel's i16 quads need it;
+/// 8-bit activations): measured 0.33, every int8 kernel alike (the held-out accuracy table in
+/// docs/performance.md is what it costs in joints).
 const INT8_TOLERANCE: f32 = 3.5e-1;
 
 /// The tiny fixture's 2 x 24 golden feature frames: realistic inputs for any hidden size.

@@ -5,11 +5,18 @@
 //! in one instruction).
 //!
 //! `vpmaddubsw` saturates each pair sum to i16: weights are held to +-64 and activations to
-//! 0..255, so a pair is at most 2 * 255 * 64 = 32640 and no sum ever saturates; the i32
-//! accumulators hold K * 255 * 64 (< 2^31 for K < 131 000). Every path therefore gives exactly
-//! the scalar reference's sums, and the tests hold each one to it bit for bit.
+//! 0..255, so a pair is at most 2 * 255 * 64 = 32640 and never saturates. The AVX2 path also
+//! adds two groups' pair sums in i16 before widening (three multiplier instructions per 64
+//! products instead of four), so each column's step is coarse enough that every quad of
+//! weights one i16 lane then sums has positive and negative totals of at most 128
+//! (`QUAD_LIMIT`). The i32 accumulators hold K * 255 * 64 (< 2^31 for K < 131 000). Every path
+//! therefore gives exactly the scalar reference's sums, and the tests hold each one to it bit
+//! for bit.
 
 use super::linear::grow;
+use quads::{limit_quad, quads, QUAD_LIMIT};
+
+mod quads;
 
 /// Largest weight magnitude after quantisation (see the module note on saturation).
 pub(super) const WEIGHT_LEVELS: i32 = 64;
@@ -17,8 +24,8 @@ pub(super) const WEIGHT_LEVELS: i32 = 64;
 const ACTIVATION_MAX: i32 = 255;
 /// Output columns per panel: two 8-lane i32 registers, or one 16-lane.
 const COLS: usize = 16;
-/// Activation rows per micro-kernel tile (AVX2: 8 accumulators, 2 weights, 1 broadcast, 1 ones
-/// of the 16 ymm registers).
+/// Activation rows per micro-kernel tile (AVX2: 8 accumulators, two groups' 4 weight vectors and
+/// 2 broadcasts, 1 ones of the 16 ymm registers).
 const ROWS: usize = 4;
 
 /// Which instructions sum the products; all give the same integers. The caller has checked
@@ -29,7 +36,8 @@ pub(super) enum Path {
     /// native-int8 has AVX2.
     #[cfg_attr(not(test), allow(dead_code))]
     Reference,
-    /// AVX2 `vpmaddubsw` + `vpmaddwd` on 256-bit registers.
+    /// AVX2 `vpmaddubsw` (two groups' pair sums added in i16) + `vpmaddwd` on 256-bit
+    /// registers.
     Avx2,
     /// The same pair on 512-bit registers: one register per 16-column panel.
     Avx512Bw,
@@ -76,21 +84,33 @@ impl Int8Weights {
         let mut panels = vec![0i8; panel_count * groups * COLS * 4];
         let mut scale = vec![0.0f32; padded_n];
         let mut colsum = vec![0i32; segments.len() * padded_n];
+        let mut q = vec![0i32; k];
         for j in 0..n {
             let row = &weight[j * k..(j + 1) * k];
+            // The finest step at which every weight fits +-WEIGHT_LEVELS and every quad
+            // QUAD_LIMIT: a column with a heavy quad gets a coarser step rather than a clipped
+            // weight (clipping cost more accuracy; 71 % of the default model's columns keep
+            // all 64 levels).
             let max = row.iter().fold(0.0f32, |m, w| m.max(w.abs()));
-            let s = if max > 0.0 {
-                max / WEIGHT_LEVELS as f32
-            } else {
-                1.0
-            };
+            let quad_max = segments
+                .iter()
+                .flat_map(|&(start, end)| quads(start, end))
+                .fold(0.0f32, |m, quad| m.max(quad.extent(row)));
+            let step = (max / WEIGHT_LEVELS as f32).max(quad_max / QUAD_LIMIT as f32);
+            let s = if step > 0.0 { step } else { 1.0 };
             scale[j] = s;
-            let (p, jj) = (j / COLS, j % COLS);
-            for (kk, &w) in row.iter().enumerate() {
-                let q = (w / s)
+            for (q, &w) in q.iter_mut().zip(row) {
+                *q = (w / s)
                     .round()
-                    .clamp(-WEIGHT_LEVELS as f32, WEIGHT_LEVELS as f32)
-                    as i32;
+                    .clamp(-WEIGHT_LEVELS as f32, WEIGHT_LEVELS as f32) as i32;
+            }
+            for &(start, end) in &segments {
+                for quad in quads(start, end) {
+                    limit_quad(&mut q, &quad);
+                }
+            }
+            let (p, jj) = (j / COLS, j % COLS);
+            for (kk, &q) in q.iter().enumerate() {
                 let segment = segments.iter().position(|&(_, end)| kk < end).unwrap_or(0);
                 colsum[segment * padded_n + j] += q;
                 panels[((p * groups + kk / 4) * COLS + jj) * 4 + kk % 4] = q as i8;
@@ -415,8 +435,10 @@ fn reference_tile(a: &[u8], run: PanelRun<'_>, groups: usize, rows: usize, sums:
 }
 
 /// The same sums with `vpmaddubsw` (u8 x s8, adjacent pairs added into i16, never saturating
-/// here) and `vpmaddwd` by ones (pairs of those into i32): 32 products in three instructions.
-/// A tile of fewer real rows computes only those (a single session's step is one row).
+/// here), two groups' pair sums added in i16, and `vpmaddwd` by ones (pairs of those into
+/// i32): 64 products in five instructions, three of them multiplies (four before the i16
+/// add: +20 % on the layers of the official size, AMD EPYC). A tile of fewer real rows
+/// computes only those (a single session's step is one row).
 ///
 /// The 16 ymm registers hold one panel's tile, so the run's panels go one after the other.
 ///
@@ -451,13 +473,40 @@ unsafe fn avx2_rows<const R: usize>(
     let ones = _mm256_set1_epi16(1);
     let mut lo = [_mm256_setzero_si256(); R];
     let mut hi = [_mm256_setzero_si256(); R];
-    for g in 0..groups {
-        let w0 = _mm256_loadu_si256(w.add(g * COLS * 4).cast());
-        let w1 = _mm256_loadu_si256(w.add(g * COLS * 4 + 32).cast());
+    // Macros, not closures, so the intrinsics inline into this AVX2 function.
+    macro_rules! weights {
+        ($g:expr, $half:expr) => {
+            _mm256_loadu_si256(w.add($g * COLS * 4 + $half * 32).cast())
+        };
+    }
+    macro_rules! x {
+        ($g:expr, $r:expr) => {
+            _mm256_set1_epi32(a.add(($g * ROWS + $r) * 4).cast::<i32>().read_unaligned())
+        };
+    }
+    let pairs = groups / 2;
+    for m in 0..pairs {
+        let (g, h) = (2 * m, 2 * m + 1);
+        let (w0, w1) = (weights!(g, 0), weights!(g, 1));
+        let (v0, v1) = (weights!(h, 0), weights!(h, 1));
         for r in 0..R {
-            let x = _mm256_set1_epi32(a.add((g * ROWS + r) * 4).cast::<i32>().read_unaligned());
-            lo[r] = _mm256_add_epi32(lo[r], _mm256_madd_epi16(_mm256_maddubs_epi16(x, w0), ones));
-            hi[r] = _mm256_add_epi32(hi[r], _mm256_madd_epi16(_mm256_maddubs_epi16(x, w1), ones));
+            let (xg, xh) = (x!(g, r), x!(h, r));
+            // Wrapping i16 adds: `QUAD_LIMIT` keeps every quad's sum inside i16.
+            let quads =
+                _mm256_add_epi16(_mm256_maddubs_epi16(xg, w0), _mm256_maddubs_epi16(xh, v0));
+            lo[r] = _mm256_add_epi32(lo[r], _mm256_madd_epi16(quads, ones));
+            let quads =
+                _mm256_add_epi16(_mm256_maddubs_epi16(xg, w1), _mm256_maddubs_epi16(xh, v1));
+            hi[r] = _mm256_add_epi32(hi[r], _mm256_madd_epi16(quads, ones));
+        }
+    }
+    // An odd last group alone.
+    for g in 2 * pairs..groups {
+        let (w0, w1) = (weights!(g, 0), weights!(g, 1));
+        for r in 0..R {
+            let xg = x!(g, r);
+            lo[r] = _mm256_add_epi32(lo[r], _mm256_madd_epi16(_mm256_maddubs_epi16(xg, w0), ones));
+            hi[r] = _mm256_add_epi32(hi[r], _mm256_madd_epi16(_mm256_maddubs_epi16(xg, w1), ones));
         }
     }
     for r in 0..R {
@@ -592,107 +641,4 @@ unsafe fn vnni_rows<const R: usize, const P: usize, const C: usize>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::linear::tests::values;
-    use super::super::linear::Kernel;
-    use super::*;
-
-    fn run(
-        layer: &Int8Weights,
-        x: &[f32],
-        xs: usize,
-        rows: usize,
-        b: &[f32],
-        path: Path,
-    ) -> Vec<f32> {
-        let ys = layer.n + 3;
-        let mut y = vec![f32::NAN; rows * ys];
-        let mut bias = b.to_vec();
-        bias.resize(layer.scale.len(), 0.0);
-        // Safety: `path` is the reference or one `Kernel::runnable` allows on this CPU.
-        unsafe { layer.forward(x, xs, rows, &mut y, ys, &bias, &mut Vec::new(), path) };
-        for r in 0..rows {
-            assert!(y[r * ys + layer.n..(r + 1) * ys].iter().all(|v| v.is_nan()));
-        }
-        y
-    }
-
-    /// The SIMD paths this CPU runs; the others are named with the reason.
-    fn simd_paths() -> Vec<Path> {
-        let mut paths = Vec::new();
-        for kernel in Kernel::INT8 {
-            match kernel.runnable() {
-                Ok(()) => paths.extend(kernel.int8_path()),
-                Err(reason) => eprintln!("{kernel:?} not tested: {reason}"),
-            }
-        }
-        paths
-    }
-
-    /// The quantisation error stays within what 7-bit weights and 8-bit activations allow,
-    /// and every SIMD path's sums are the reference's bit for bit (sizes with row, column and
-    /// depth tails, and group counts that are not multiples of the VNNI accumulator turns).
-    #[test]
-    fn every_path_equals_the_reference_and_all_approximate_fp32() {
-        let paths = simd_paths();
-        for &(rows, k, n) in &[
-            (1, 3, 5),
-            (4, 64, 16),
-            (5, 135, 132),
-            (13, 257, 47),
-            (9, 2048, 40),
-            (2, 22, 33),
-            (3, 70, 17),
-            (6, 9, 64),
-        ] {
-            let xs = k + 2;
-            let mut x = values(rows * xs, 1);
-            // A post-ReLU row: the asymmetric range must cover it with all 256 levels.
-            for v in &mut x[..k] {
-                *v = v.max(0.0);
-            }
-            let w = values(n * k, 2);
-            let b = values(n, 3);
-            let layer = Int8Weights::new(&w, n, k, if k > 64 { &[64] } else { &[] });
-            let reference = run(&layer, &x, xs, rows, &b, Path::Reference);
-            for &path in &paths {
-                let fast = run(&layer, &x, xs, rows, &b, path);
-                let same = reference
-                    .iter()
-                    .zip(&fast)
-                    .all(|(a, b)| a.to_bits() == b.to_bits());
-                assert!(same, "{rows}x{k}x{n}: {path:?} differs from the reference");
-            }
-            let ys = n + 3;
-            for r in 0..rows {
-                for j in 0..n {
-                    let exact: f64 = b[j] as f64
-                        + (0..k)
-                            .map(|kk| f64::from(x[r * xs + kk]) * f64::from(w[j * k + kk]))
-                            .sum::<f64>();
-                    // Error per product <= |x| dw + |w| dx with dw = max|w|/128, dx = range/510,
-                    // summed as random signs: a generous sqrt(k) bound.
-                    let bound = 0.5 * 0.5 / 64.0 * (k as f64).sqrt() + 1e-3;
-                    let err = (f64::from(reference[r * ys + j]) - exact).abs();
-                    assert!(err < bound, "{rows}x{k}x{n} [{r},{j}]: {err} > {bound}");
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn weights_never_exceed_the_saturation_bound() {
-        let w = values(40 * 70, 9);
-        let layer = Int8Weights::new(&w, 40, 70, &[]);
-        assert!(layer
-            .panels
-            .iter()
-            .all(|&q| i32::from(q).abs() <= WEIGHT_LEVELS));
-        assert!(layer
-            .panels
-            .iter()
-            .any(|&q| i32::from(q).abs() == WEIGHT_LEVELS));
-        // 2 * 255 * 64 fits i16: vpmaddubsw cannot saturate.
-        assert!(2 * ACTIVATION_MAX * WEIGHT_LEVELS <= i32::from(i16::MAX));
-    }
-}
+mod tests;
