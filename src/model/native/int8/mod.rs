@@ -14,7 +14,7 @@
 //! for bit.
 
 use super::linear::grow;
-use quads::{limit_quad, quads, QUAD_LIMIT};
+use quads::{limit_quad, quads, Quad, QUAD_LIMIT};
 
 mod quads;
 
@@ -85,6 +85,11 @@ impl Int8Weights {
         let mut scale = vec![0.0f32; padded_n];
         let mut colsum = vec![0i32; segments.len() * padded_n];
         let mut q = vec![0i32; k];
+        // The same depth indices for every column.
+        let layer_quads: Vec<Quad> = segments
+            .iter()
+            .flat_map(|&(start, end)| quads(start, end))
+            .collect();
         for j in 0..n {
             let row = &weight[j * k..(j + 1) * k];
             // The finest step at which every weight fits +-WEIGHT_LEVELS and every quad
@@ -92,9 +97,8 @@ impl Int8Weights {
             // weight (clipping cost more accuracy; 71 % of the default model's columns keep
             // all 64 levels).
             let max = row.iter().fold(0.0f32, |m, w| m.max(w.abs()));
-            let quad_max = segments
+            let quad_max = layer_quads
                 .iter()
-                .flat_map(|&(start, end)| quads(start, end))
                 .fold(0.0f32, |m, quad| m.max(quad.extent(row)));
             let step = (max / WEIGHT_LEVELS as f32).max(quad_max / QUAD_LIMIT as f32);
             let s = if step > 0.0 { step } else { 1.0 };
@@ -104,10 +108,8 @@ impl Int8Weights {
                     .round()
                     .clamp(-WEIGHT_LEVELS as f32, WEIGHT_LEVELS as f32) as i32;
             }
-            for &(start, end) in &segments {
-                for quad in quads(start, end) {
-                    limit_quad(&mut q, &quad);
-                }
+            for quad in &layer_quads {
+                limit_quad(&mut q, quad);
             }
             let (p, jj) = (j / COLS, j % COLS);
             for (kk, &q) in q.iter().enumerate() {

@@ -57,13 +57,8 @@ pub(super) fn quads(start: usize, end: usize) -> impl Iterator<Item = Quad> {
 /// those back, one level at a time.
 pub(super) fn limit_quad(q: &mut [i32], quad: &Quad) {
     for sign in [1, -1] {
-        let total = |q: &[i32]| {
-            quad.indices()
-                .iter()
-                .map(|&kk| (sign * q[kk]).max(0))
-                .sum::<i32>()
-        };
-        let mut excess = total(q) - QUAD_LIMIT;
+        let total: i32 = quad.indices().iter().map(|&kk| (sign * q[kk]).max(0)).sum();
+        let mut excess = total - QUAD_LIMIT;
         while excess > 0 {
             let largest = *quad
                 .indices()

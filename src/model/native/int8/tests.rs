@@ -147,7 +147,9 @@ fn every_quad_fits_i16_and_light_columns_keep_every_level() {
     assert_eq!(stored(&layer, 2, 5), WEIGHT_LEVELS);
     // Two adjacent segments' quads never mix their depth ranges.
     assert!(quads(0, 32).all(|quad| quad.indices().iter().all(|&kk| kk < 32)));
-    assert_eq!(quads(32, 70).count(), 2 * depth4(38) / 2);
+    // 38 inputs: 10 groups, so 5 pairs of groups and 2 quads each (the last two hold 4 and 2
+    // weights).
+    assert_eq!(quads(32, 70).count(), 10);
 }
 
 #[test]
